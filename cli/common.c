@@ -1,0 +1,56 @@
+/* cli/common.c: shared verb plumbing. */
+#include "cli/common.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "platform/simd_backend.h"
+#include "platform/threads.h"
+
+void lt_cli_error(const char *verb, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "lutra %s: ", verb);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+int lt_cli_apply_common(const char *verb, const lt_cli_common *c)
+{
+    char err[256];
+    if (lt_simd_init_from_env(err, sizeof err) != 0) {
+        lt_cli_error(verb, "%s", err);
+        return -1;
+    }
+    if (c && c->simd && lt_simd_set_by_name(c->simd, err, sizeof err) != 0) {
+        lt_cli_error(verb, "--simd: %s", err);
+        return -1;
+    }
+    return 0;
+}
+
+int lt_cli_threads(const lt_cli_common *c) { return c && c->threads > 0 ? c->threads : lt_cpu_online(); }
+
+int lt_cli_subverbs(const char *verb, const lt_subverb *subs, int argc, char **argv)
+{
+    if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+        FILE *out = argc < 2 ? stderr : stdout;
+        fprintf(out, "usage: lutra %s <subverb> [options]\n\nsubverbs:\n", verb);
+        for (const lt_subverb *s = subs; s->name; s++) fprintf(out, "  %-12s %s\n", s->name, s->summary);
+        fprintf(out, "\n'lutra %s <subverb> --help' shows each one's options.\n", verb);
+        return argc < 2 ? 2 : 0;
+    }
+    for (const lt_subverb *s = subs; s->name; s++) {
+        if (strcmp(argv[1], s->name) == 0) {
+            char name[64];
+            snprintf(name, sizeof name, "%s %s", verb, s->name);
+            argv[1] = name;
+            return s->fn(argc - 1, argv + 1);
+        }
+    }
+    lt_cli_error(verb, "unknown subverb '%s'; see 'lutra %s --help'", argv[1], verb);
+    return 2;
+}

@@ -1,0 +1,43 @@
+/* cli/common.h: what every verb shares: the --simd and --threads options, error reporting,
+ * and the subverb dispatcher. */
+#ifndef LT_CLI_COMMON_H
+#define LT_CLI_COMMON_H
+
+#include "cli/opts.h"
+
+#define LT_VERB(name, fn, summary) int fn(int argc, char **argv);
+#include "cli/verbs.def"
+#undef LT_VERB
+
+typedef struct lt_cli_common {
+    const char *simd; /* NULL: LUTRA_SIMD or the best available */
+    int threads;      /* 0: online cores */
+    int quiet;
+} lt_cli_common;
+
+/* Option-table entries for the common options; splice into a verb's table with
+ * LT_CLI_COMMON_OPTS(&common). */
+#define LT_CLI_COMMON_OPTS(c)                                                                   \
+    {"simd", LT_OPT_CHOICE, &(c)->simd, "B", "SIMD backend: scalar|sse2|avx2|neon (default: best)", \
+     .choices = "scalar|sse2|avx2|neon"},                                                       \
+    {"threads", LT_OPT_INT, &(c)->threads, "N", "worker threads (default: online cores)", .min = 1, .max = 256}, \
+    {"quiet", LT_OPT_FLAG, &(c)->quiet, NULL, "no progress output"}
+
+/* Applies --simd (or LUTRA_SIMD). Returns 0, or prints why to stderr and returns -1. */
+int lt_cli_apply_common(const char *verb, const lt_cli_common *c);
+/* Threads to use: --threads or the online core count. */
+int lt_cli_threads(const lt_cli_common *c);
+
+/* Prints "lutra VERB: message" to stderr. */
+void lt_cli_error(const char *verb, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+typedef struct lt_subverb {
+    const char *name;
+    int (*fn)(int argc, char **argv);
+    const char *summary;
+} lt_subverb;
+/* Dispatches argv[1] to a subverb ("lutra tables build ..."); argv passed on starts at the
+ * subverb, whose argv[0] becomes "tables build". Unknown subverbs get an error naming them. */
+int lt_cli_subverbs(const char *verb, const lt_subverb *subs, int argc, char **argv);
+
+#endif

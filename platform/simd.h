@@ -1,0 +1,54 @@
+/* platform/simd.h: the SIMD abstraction. float32 lanes (lt_vf) and int32 lanes (lt_vi).
+ *
+ * Include this only from a *.simd.c translation unit: the Makefile compiles such a unit once per
+ * backend with -DLT_SIMD_BACKEND_<NAME>=1 and that backend's -m flags. Write the kernel once;
+ * name its entry points with LT_SIMD_FN(name), which appends the backend suffix (_scalar, _sse2,
+ * _avx2, _neon), and pick the right one at run time with lt_simd_active() (simd_backend.h).
+ *
+ * Semantics every backend must give bit for bit (tests/core/test_simd.c checks them op by op):
+ *  - masks are lt_vi lanes of all ones (true) or zero (false); float compares are IEEE (any
+ *    compare with NaN is false, except ne which is true).
+ *  - min(a,b) = a < b ? a : b and max(a,b) = a > b ? a : b, lane by lane (x86 semantics: when
+ *    either is NaN the result is b).
+ *  - float->int conversion truncates (lt_vf_to_vi) or rounds to nearest even (lt_vf_round_vi);
+ *    NaN and out-of-range give INT32_MIN (x86 "integer indefinite").
+ *  - int add/sub/mul wrap modulo 2^32; shifts by an immediate count 0..31.
+ *  - fma(a,b,c) = a*b + c, fused where the ISA has it (avx2, neon on aarch64): results may differ
+ *    from an unfused backend by the rounding of a*b.
+ *  - rcp and rsqrt are the hardware estimate plus one Newton step (relative error < 2^-22
+ *    on normal inputs); rcp(±0) = ±Inf, rcp(±Inf) = ±0, rsqrt(0) = +Inf, rsqrt(+Inf) = 0.
+ *  - sqrt and div are IEEE.
+ *  - armv7 NEON flushes denormals to zero in vector arithmetic (the ISA does), so on armv7 the
+ *    neon backend may differ from scalar on denormal inputs; aarch64 does not.
+ *  - masked load reads only the lanes whose mask is set (others become 0); masked store writes
+ *    only those lanes.
+ *  - gather reads base[idx[i]] per lane; lt_vf_gather_mask reads only masked lanes (others 0).
+ */
+#ifndef LT_PLATFORM_SIMD_H
+#define LT_PLATFORM_SIMD_H
+
+#include <stdint.h>
+
+#define LT_SIMD_CAT2(a, b) a##_##b
+#define LT_SIMD_CAT(a, b) LT_SIMD_CAT2(a, b)
+#define LT_SIMD_FN(name) LT_SIMD_CAT(name, LT_SIMD_BACKEND)
+
+#if defined(LT_SIMD_BACKEND_AVX2)
+#include "platform/simd_avx2.h"
+#elif defined(LT_SIMD_BACKEND_SSE2)
+#include "platform/simd_sse2.h"
+#elif defined(LT_SIMD_BACKEND_NEON)
+#include "platform/simd_neon.h"
+#elif defined(LT_SIMD_BACKEND_SCALAR)
+#include "platform/simd_scalar.h"
+#else
+#error "platform/simd.h is for *.simd.c units; the Makefile defines LT_SIMD_BACKEND_<NAME>"
+#endif
+
+/* Helpers every backend gets from the primitives above. */
+static inline lt_vf lt_vf_clamp(lt_vf x, lt_vf lo, lt_vf hi) { return lt_vf_min(lt_vf_max(x, lo), hi); }
+static inline lt_vf lt_vf_lerp(lt_vf a, lt_vf b, lt_vf t) { return lt_vf_fma(t, lt_vf_sub(b, a), a); }
+static inline int lt_vi_any(lt_vi m) { return lt_vi_movemask(m) != 0; }
+static inline int lt_vi_all(lt_vi m) { return lt_vi_movemask(m) == (1 << LT_W) - 1; }
+
+#endif

@@ -1,0 +1,33 @@
+/* platform/simd_backend.h: which SIMD backends this build holds, which the CPU can run, and
+ * the one in use. The active backend is the best available unless LUTRA_SIMD or
+ * lt_simd_set() (the --simd flag) overrides it. */
+#ifndef LT_PLATFORM_SIMD_BACKEND_H
+#define LT_PLATFORM_SIMD_BACKEND_H
+
+typedef enum lt_simd_backend {
+    LT_SIMD_SCALAR = 0,
+    LT_SIMD_SSE2,
+    LT_SIMD_AVX2,
+    LT_SIMD_NEON,
+    LT_SIMD_COUNT
+} lt_simd_backend;
+
+const char *lt_simd_name(lt_simd_backend b);
+/* Parses "scalar", "sse2", "avx2" or "neon"; returns -1 for anything else. */
+int lt_simd_parse(const char *name);
+int lt_simd_lanes(lt_simd_backend b);
+/* Compiled into this build. */
+int lt_simd_compiled(lt_simd_backend b);
+/* Compiled in and runnable on this CPU. */
+int lt_simd_available(lt_simd_backend b);
+lt_simd_backend lt_simd_best(void);
+/* The backend in use: LUTRA_SIMD if set (checked on first call), else the best. */
+lt_simd_backend lt_simd_active(void);
+/* Overrides the active backend. Returns 0, or -1 with a message in err (size n) if the name is
+ * unknown or the backend is not available here. */
+int lt_simd_set_by_name(const char *name, char *err, unsigned long n);
+void lt_simd_set(lt_simd_backend b);
+/* Reads LUTRA_SIMD; returns 0 or -1 with a message (bad value) in err. */
+int lt_simd_init_from_env(char *err, unsigned long n);
+
+#endif
