@@ -1,0 +1,43 @@
+/* io/exr_write.h: writing OpenEXR through OpenEXRCore: RGBA plus any named float or uint layers
+ * (depth, N.x, id, ...), stored half, float or uint, ZIP by default, scanline or tiled, written to
+ * a temporary name and renamed (io/atomic.h). Half storage saturates at +-65504 (never Inf).
+ * Channels may come in any order: EXR stores them sorted by name, and they are matched by name. */
+#ifndef LT_IO_EXR_WRITE_H
+#define LT_IO_EXR_WRITE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "io/atomic.h"
+#include "tables/env_image.h"
+
+typedef enum lt_exr_type { LT_EXR_HALF = 1, LT_EXR_FLOAT, LT_EXR_UINT } lt_exr_type;
+
+typedef struct lt_exr_channel {
+    const char *name;    /* "R", "G", "B", "A", "depth", "N.x", "id", ... */
+    lt_exr_type stored;  /* type in the file */
+    int src_uint;        /* 1: the source is uint32_t; 0: float */
+    const void *data;    /* the source pixel (0, 0) */
+    size_t pixel_stride; /* bytes between pixels (0: 4) */
+    size_t line_stride;  /* bytes between rows (0: pixel_stride * w) */
+} lt_exr_channel;
+
+typedef struct lt_exr_write_opts {
+    const char *compression; /* NULL or "zip"; none|rle|zips|zip|piz|pxr24|b44|b44a (dwaa|dwab: see below) */
+    int tile;                /* 0: scanline; N: tiled N x N, one level */
+} lt_exr_write_opts;
+
+/* Returns 0 or -1 with what/where/why in err. */
+int lt_io_write_exr(const char *path, int w, int h, const lt_exr_channel *ch, int nch, const lt_exr_write_opts *o,
+                    char *err, size_t errn);
+/* R, G, B (+ A = 1 when with_alpha) from an lt_image, half or float. */
+int lt_io_write_exr_image(const char *path, const lt_image *img, lt_exr_type stored, int with_alpha,
+                          const lt_exr_write_opts *o, char *err, size_t errn);
+/* Compression name -> OpenEXR enum value (exr_compression_t / IMF_*_COMPRESSION agree), or -1. */
+int lt_io_exr_compression_parse(const char *name);
+
+/* RGB half through ImfCRgbaFile (C++), the only writer of DWAA/DWAB here. imf_compression is an
+ * IMF_*_COMPRESSION value (lt_io_exr_compression_parse gives it). */
+int lt_io_write_exr_rgba_half(const char *path, const lt_image *img, int imf_compression, char *err, size_t errn);
+
+#endif

@@ -1,0 +1,59 @@
+/* io/png.c: PNG writing, and the one stb_image_write implementation in lutra. */
+#include "io/png.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "io/atomic.h"
+#include "platform/mem.h"
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+#define STBIW_MALLOC(sz) lt_malloc(sz)
+#define STBIW_REALLOC(p, newsz) lt_realloc(p, newsz)
+#define STBIW_FREE(p) lt_free(p)
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-prototypes"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
+#pragma GCC diagnostic ignored "-Wstrict-prototypes"
+#endif
+#include <stb/stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+typedef struct {
+    FILE *f;
+    int bad;
+} sink;
+
+static void put(void *ctx, void *data, int size)
+{
+    sink *s = ctx;
+    if (size > 0 && fwrite(data, 1, (size_t)size, s->f) != (size_t)size) s->bad = 1;
+}
+
+int lt_io_write_png_rgba8(const char *path, int w, int h, const uint8_t *rgba, size_t stride, char *err, size_t errn)
+{
+    if (w <= 0 || h <= 0 || w > 65536 || h > 65536) {
+        snprintf(err, errn, "%s: bad PNG size %dx%d", path, w, h);
+        return -1;
+    }
+    if (!stride) stride = 4 * (size_t)w;
+    lt_io_atomic a;
+    if (lt_io_atomic_open(&a, path, err, errn) != 0) return -1;
+    sink s = {a.f, 0};
+    int ok = stbi_write_png_to_func(put, &s, w, h, 4, rgba, (int)stride);
+    if (!ok || s.bad) {
+        snprintf(err, errn, "%s: PNG write failed: %s", path, s.bad ? strerror(errno) : "encoder error");
+        lt_io_atomic_abort(&a);
+        return -1;
+    }
+    return lt_io_atomic_commit(&a, err, errn);
+}
