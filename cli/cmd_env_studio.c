@@ -1,10 +1,46 @@
-/* cli/cmd_env_studio.c: `lutra env studio`. */
+/* cli/cmd_env_studio.c: `lutra env studio [--size WxH] -o studio.exr`. */
+#include <stdio.h>
+#include <string.h>
+
 #include "cli/cmd_env.h"
 #include "cli/common.h"
+#include "io/exr_write.h"
+#include "tables/env_studio.h"
 
 int lt_cmd_env_studio(int argc, char **argv)
 {
-    (void)argc;
-    lt_cli_error(argv[0], "not yet");
-    return 1;
+    int w = LT_STUDIO_DEFAULT_W, h = LT_STUDIO_DEFAULT_H, half = 0;
+    const char *out = NULL, *comp = "zip";
+    static const lt_verb_info v = {"env studio", "[--size WxH] [--half] [--compression C] -o FILE.exr",
+                                   "Writes the built-in procedural studio environment (sky gradient, ground, four\n"
+                                   "softboxes of radiance 10..40, a sun of radiance ~5000 and radius 0.75 deg) as an\n"
+                                   "equirectangular EXR (float by default, ZIP). It is the default environment of every\n"
+                                   "verb; the sun's energy is the same at every size.",
+                                   "lutra env studio --size 2048x1024 -o studio.exr"};
+    const lt_opt opts[] = {{"size", LT_OPT_SIZE, &w, "WxH", "equirect size (default 1024x512)", .dst2 = &h},
+                           {"half", LT_OPT_FLAG, &half, NULL, "store half floats (the sun still fits: < 65504)", .min = 0},
+                           {"compression", LT_OPT_CHOICE, &comp, "C", "EXR compression (default zip)",
+                            .choices = "none|rle|zips|zip|piz|pxr24|b44|b44a"},
+                           {"output", LT_OPT_STRING, &out, "FILE", "output EXR", .shortname = 'o'},
+                           {0}};
+    int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
+    if (rc) return rc > 0 ? 0 : 2;
+    if (!out) {
+        lt_cli_error(argv[0], "missing -o FILE.exr");
+        return 2;
+    }
+    lt_image img;
+    if (lt_env_studio_make(&img, w, h) != 0) {
+        lt_cli_error(argv[0], "cannot make a %dx%d studio: out of memory", w, h);
+        return 1;
+    }
+    char err[1024];
+    lt_exr_write_opts o = {comp, 0};
+    rc = lt_io_write_exr_image(out, &img, half ? LT_EXR_HALF : LT_EXR_FLOAT, 0, &o, err, sizeof err);
+    lt_image_free(&img);
+    if (rc != 0) {
+        lt_cli_error(argv[0], "%s", err);
+        return 1;
+    }
+    return 0;
 }
