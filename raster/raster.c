@@ -1,0 +1,871 @@
+/* raster/raster.c: frame setup (vertex transform, clipping, snapping, binning), tile dispatch and
+ * the per-tile resolve of barycentrics. docs/raster.md explains the numbers used here. */
+#include "raster/raster.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "platform/clock.h"
+#include "platform/mem.h"
+#include "platform/simd_backend.h"
+#include "raster/raster_internal.h"
+
+#define MAX_CHUNKS 64
+#define CHUNK_MAX_TRIS ((uint64_t)1 << 21) /* x8 from clipping still fits a 24-bit ref index */
+#define WEPS 8.67361737988403547e-19f      /* 2^-60: clip plane w >= WEPS */
+
+enum {
+    OC_XL = 1 << 0, OC_XR = 1 << 1, OC_YB = 1 << 2, OC_YT = 1 << 3,
+    OC_NEAR = 1 << 4, OC_FAR = 1 << 5, OC_W = 1 << 6,
+    OC_GXL = 1 << 7, OC_GXR = 1 << 8, OC_GYB = 1 << 9, OC_GYT = 1 << 10,
+    OC_NAN = 1 << 11,
+};
+#define OC_REJECT (OC_XL | OC_XR | OC_YB | OC_YT | OC_NEAR | OC_FAR | OC_W)
+#define OC_CLIP (OC_NEAR | OC_FAR | OC_W | OC_GXL | OC_GXR | OC_GYB | OC_GYT)
+#define NPLANES 11
+
+typedef struct rs_vert {
+    float c[4];
+    int32_t X, Y;
+    double z;  /* window depth in [0, 1] */
+    double iw; /* 1 / w */
+    uint32_t oc;
+} rs_vert;
+
+typedef struct rs_chunk {
+    lt_rs_tri *tris;
+    size_t ntris, cap;
+    uint32_t *counts; /* ntiles + 1: counts, then offsets after the prefix sum */
+    uint32_t *entries;
+    size_t nentries, ecap;
+    uint64_t t0, t1;  /* global triangle range */
+    int overflow;
+    lt_raster_stats st;
+} rs_chunk;
+
+typedef struct rs_worker {
+    int32_t *depth;
+    uint32_t *ref, *overdraw;
+    const lt_rs_tri **list;
+    uint32_t *refs;
+    size_t lcap;
+    uint64_t fragments;
+} rs_worker;
+
+struct lt_raster {
+    lt_raster_config cfg;
+    int T, tiles_x, tiles_y, ntiles;
+    float gx, gy;
+    double sw, sh;
+    rs_vert *verts;
+    size_t vcap;
+    uint64_t *vbase, *tbase;
+    float *mvp;
+    int dcap;
+    rs_chunk chunks[MAX_CHUNKS];
+    int nchunks;
+    rs_worker *ws;
+    lt_raster_vis vis;
+    lt_raster_stats st;
+    /* the frame being set up */
+    const lt_raster_draw *draws;
+    int ndraws;
+    uint64_t nv_total, nt_total;
+    int vpieces;
+};
+
+/* ---- small helpers ---- */
+
+static int64_t floor_div16(int64_t v) { return v >= 0 ? v / 16 : -((-v + 15) / 16); }
+
+static int grow(void **p, size_t *cap, size_t need, size_t elem)
+{
+    if (need <= *cap) return 0;
+    size_t n = *cap ? *cap : 64;
+    while (n < need) n *= 2;
+    size_t bytes;
+    if (lt_size_mul(n, elem, &bytes) != 0) return -1;
+    void *q = lt_realloc(*p, bytes);
+    if (!q) return -1;
+    *p = q;
+    *cap = n;
+    return 0;
+}
+
+static uint32_t outcode(const float c[4], float gx, float gy)
+{
+    float x = c[0], y = c[1], z = c[2], w = c[3];
+    if (!isfinite(x) || !isfinite(y) || !isfinite(z) || !isfinite(w)) return OC_NAN;
+    uint32_t oc = 0;
+    if (x + w < 0.0f) oc |= OC_XL;
+    if (w - x < 0.0f) oc |= OC_XR;
+    if (y + w < 0.0f) oc |= OC_YB;
+    if (w - y < 0.0f) oc |= OC_YT;
+    if (z + w < 0.0f) oc |= OC_NEAR;
+    if (w - z < 0.0f) oc |= OC_FAR;
+    if (w - WEPS < 0.0f) oc |= OC_W;
+    if (x + gx * w < 0.0f) oc |= OC_GXL;
+    if (gx * w - x < 0.0f) oc |= OC_GXR;
+    if (y + gy * w < 0.0f) oc |= OC_GYB;
+    if (gy * w - y < 0.0f) oc |= OC_GYT;
+    return oc;
+}
+
+/* Signed distance to clip plane p (bit 4 + p of the outcode); the same expressions as outcode(). */
+static float plane_dist(int p, const float c[4], float gx, float gy)
+{
+    switch (p) {
+    case 0: return c[2] + c[3];
+    case 1: return c[3] - c[2];
+    case 2: return c[3] - WEPS;
+    case 3: return c[0] + gx * c[3];
+    case 4: return gx * c[3] - c[0];
+    case 5: return c[1] + gy * c[3];
+    default: return gy * c[3] - c[1];
+    }
+}
+
+static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* Window position in subpixels, window depth and 1/w, all in double so that every
+ * architecture gets the same bits. */
+static void snap(const lt_raster *r, const float c[4], int32_t *X, int32_t *Y, double *z, double *iw)
+{
+    double w = (double)c[3];
+    double xn = (double)c[0] / w, yn = (double)c[1] / w, zn = (double)c[2] / w;
+    const double lim = (double)(LT_RS_COORD_MAX - 1);
+    double xs = clampd((xn * 0.5 + 0.5) * r->sw, -lim, lim);
+    double ys = clampd((0.5 - yn * 0.5) * r->sh, -lim, lim);
+    *X = (int32_t)nearbyint(xs);
+    *Y = (int32_t)nearbyint(ys);
+    *z = clampd(zn * 0.5 + 0.5, 0.0, 1.0);
+    *iw = 1.0 / w;
+}
+
+/* ---- create / destroy ---- */
+
+static void vis_free(lt_raster_vis *v)
+{
+    lt_free_aligned(v->draw);
+    lt_free_aligned(v->tri);
+    lt_free_aligned(v->b1);
+    lt_free_aligned(v->b2);
+    lt_free_aligned(v->depth);
+    lt_free_aligned(v->overdraw);
+}
+
+lt_raster *lt_raster_create(const lt_raster_config *cfg, char *err, unsigned long errn)
+{
+    char dummy[8];
+    if (!err) {
+        err = dummy;
+        errn = sizeof dummy;
+    }
+    if (!cfg || cfg->width < 1 || cfg->height < 1 || cfg->width > LT_RASTER_MAX_SIZE || cfg->height > LT_RASTER_MAX_SIZE) {
+        snprintf(err, errn, "raster: viewport must be 1..%d pixels a side", LT_RASTER_MAX_SIZE);
+        return NULL;
+    }
+    int T = cfg->tile_size ? cfg->tile_size : LT_RASTER_DEFAULT_TILE;
+    if (T != 32 && T != 64) {
+        snprintf(err, errn, "raster: tile size %d (expected 32 or 64)", cfg->tile_size);
+        return NULL;
+    }
+    if (cfg->workers < 0 || cfg->workers > 1024) {
+        snprintf(err, errn, "raster: workers %d (expected 0..1024)", cfg->workers);
+        return NULL;
+    }
+    lt_raster *r = lt_calloc(1, sizeof *r);
+    if (!r) goto oom;
+    r->cfg = *cfg;
+    r->cfg.tile_size = T;
+    r->cfg.workers = cfg->workers ? cfg->workers : 1;
+    r->T = T;
+    r->tiles_x = (cfg->width + T - 1) / T;
+    r->tiles_y = (cfg->height + T - 1) / T;
+    r->ntiles = r->tiles_x * r->tiles_y;
+    r->gx = (float)(LT_RS_GUARD_PX / (0.5 * cfg->width));
+    r->gy = (float)(LT_RS_GUARD_PX / (0.5 * cfg->height));
+    r->sw = (double)cfg->width * LT_RS_SUB;
+    r->sh = (double)cfg->height * LT_RS_SUB;
+    size_t npx = (size_t)cfg->width * (size_t)cfg->height;
+    lt_raster_vis *v = &r->vis;
+    v->width = cfg->width;
+    v->height = cfg->height;
+    v->draw = lt_malloc_aligned(npx * 4, 64);
+    v->tri = lt_malloc_aligned(npx * 4, 64);
+    v->b1 = lt_malloc_aligned(npx * 4, 64);
+    v->b2 = lt_malloc_aligned(npx * 4, 64);
+    v->depth = lt_malloc_aligned(npx * 4, 64);
+    if (cfg->overdraw) v->overdraw = lt_malloc_aligned(npx * 4, 64);
+    if (!v->draw || !v->tri || !v->b1 || !v->b2 || !v->depth || (cfg->overdraw && !v->overdraw)) goto oom;
+    for (size_t i = 0; i < npx; i++) {
+        v->draw[i] = v->tri[i] = LT_RASTER_NONE;
+        v->b1[i] = v->b2[i] = 0.0f;
+        v->depth[i] = LT_RASTER_DEPTH_CLEAR;
+        if (v->overdraw) v->overdraw[i] = 0;
+    }
+    r->ws = lt_calloc((size_t)r->cfg.workers, sizeof *r->ws);
+    if (!r->ws) goto oom;
+    size_t tt = (size_t)T * (size_t)T;
+    for (int i = 0; i < r->cfg.workers; i++) {
+        rs_worker *w = &r->ws[i];
+        w->depth = lt_malloc_aligned(tt * 4, 64);
+        w->ref = lt_malloc_aligned(tt * 4, 64);
+        if (cfg->overdraw) w->overdraw = lt_malloc_aligned(tt * 4, 64);
+        if (!w->depth || !w->ref || (cfg->overdraw && !w->overdraw)) goto oom;
+    }
+    for (int c = 0; c < MAX_CHUNKS; c++) {
+        r->chunks[c].counts = NULL;
+    }
+    return r;
+oom:
+    snprintf(err, errn, "raster: out of memory for a %dx%d viewport", cfg->width, cfg->height);
+    lt_raster_destroy(r);
+    return NULL;
+}
+
+void lt_raster_destroy(lt_raster *r)
+{
+    if (!r) return;
+    vis_free(&r->vis);
+    if (r->ws) {
+        for (int i = 0; i < r->cfg.workers; i++) {
+            lt_free_aligned(r->ws[i].depth);
+            lt_free_aligned(r->ws[i].ref);
+            lt_free_aligned(r->ws[i].overdraw);
+            lt_free((void *)r->ws[i].list);
+            lt_free(r->ws[i].refs);
+        }
+        lt_free(r->ws);
+    }
+    for (int c = 0; c < MAX_CHUNKS; c++) {
+        lt_free(r->chunks[c].tris);
+        lt_free(r->chunks[c].counts);
+        lt_free(r->chunks[c].entries);
+    }
+    lt_free(r->verts);
+    lt_free(r->vbase);
+    lt_free(r->tbase);
+    lt_free(r->mvp);
+    lt_free(r);
+}
+
+int lt_raster_tile_size(const lt_raster *r) { return r->T; }
+int lt_raster_tile_count(const lt_raster *r) { return r->ntiles; }
+const lt_raster_vis *lt_raster_vis_get(const lt_raster *r) { return &r->vis; }
+
+void lt_raster_tile_rect(const lt_raster *r, int tile, int *x0, int *y0, int *x1, int *y1)
+{
+    int tx = (tile % r->tiles_x) * r->T, ty = (tile / r->tiles_x) * r->T;
+    *x0 = tx;
+    *y0 = ty;
+    *x1 = tx + r->T < r->cfg.width ? tx + r->T : r->cfg.width;
+    *y1 = ty + r->T < r->cfg.height ? ty + r->T : r->cfg.height;
+}
+
+/* ---- vertex stage ---- */
+
+static void mat_mul_d(double out[16], const double a[16], const double b[16])
+{
+    for (int c = 0; c < 4; c++)
+        for (int rr = 0; rr < 4; rr++) {
+            double s = 0.0;
+            for (int k = 0; k < 4; k++) s += a[k * 4 + rr] * b[c * 4 + k];
+            out[c * 4 + rr] = s;
+        }
+}
+
+static int draw_of_vertex(const lt_raster *r, uint64_t v)
+{
+    int lo = 0, hi = r->ndraws - 1;
+    while (lo < hi) {
+        int mid = (lo + hi + 1) / 2;
+        if (r->vbase[mid] <= v) lo = mid;
+        else hi = mid - 1;
+    }
+    return lo;
+}
+
+static void vertex_task(void *ctx, int piece, int worker)
+{
+    (void)worker;
+    lt_raster *r = ctx;
+    uint64_t v0 = r->nv_total * (uint64_t)piece / (uint64_t)r->vpieces;
+    uint64_t v1 = r->nv_total * (uint64_t)(piece + 1) / (uint64_t)r->vpieces;
+    if (v0 >= v1) return;
+    int d = draw_of_vertex(r, v0);
+    for (uint64_t v = v0; v < v1; v++) {
+        while (v >= r->vbase[d + 1]) d++;
+        const float *m = &r->mvp[d * 16];
+        const float *p = &r->draws[d].positions[3 * (v - r->vbase[d])];
+        rs_vert *o = &r->verts[v];
+        for (int k = 0; k < 4; k++) o->c[k] = m[k] * p[0] + m[4 + k] * p[1] + m[8 + k] * p[2] + m[12 + k];
+        o->oc = outcode(o->c, r->gx, r->gy);
+        if (!(o->oc & (OC_CLIP | OC_NAN))) snap(r, o->c, &o->X, &o->Y, &o->z, &o->iw);
+    }
+}
+
+/* ---- triangle setup ---- */
+
+typedef struct sv {
+    int32_t X, Y;
+    double z, iw;
+    double b1, b2; /* barycentrics of this vertex in the original triangle */
+} sv;
+
+static void bin_count(const lt_raster *r, rs_chunk *ch, const lt_rs_tri *t)
+{
+    int tx0 = t->minx / r->T, tx1 = t->maxx / r->T, ty0 = t->miny / r->T, ty1 = t->maxy / r->T;
+    for (int ty = ty0; ty <= ty1; ty++)
+        for (int tx = tx0; tx <= tx1; tx++) ch->counts[ty * r->tiles_x + tx]++;
+    ch->nentries += (size_t)((tx1 - tx0 + 1) * (ty1 - ty0 + 1));
+}
+
+/* Sets up one (possibly clipped) triangle; returns 0, or -1 when the chunk's array is full. */
+static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, uint32_t draw, uint32_t tri)
+{
+    int64_t area = ((int64_t)in[1].X - in[0].X) * ((int64_t)in[2].Y - in[0].Y) -
+                   ((int64_t)in[1].Y - in[0].Y) * ((int64_t)in[2].X - in[0].X);
+    if (area == 0) {
+        ch->st.degenerate++;
+        return 0;
+    }
+    /* front faces are counter-clockwise in NDC, which is area < 0 with y pointing down */
+    if (cull && area > 0) {
+        ch->st.culled++;
+        return 0;
+    }
+    int64_t xmin = in[0].X, xmax = in[0].X, ymin = in[0].Y, ymax = in[0].Y;
+    for (int k = 1; k < 3; k++) {
+        if (in[k].X < xmin) xmin = in[k].X;
+        if (in[k].X > xmax) xmax = in[k].X;
+        if (in[k].Y < ymin) ymin = in[k].Y;
+        if (in[k].Y > ymax) ymax = in[k].Y;
+    }
+    int64_t minx = floor_div16(xmin - LT_RS_HALF + 15), maxx = floor_div16(xmax - LT_RS_HALF);
+    int64_t miny = floor_div16(ymin - LT_RS_HALF + 15), maxy = floor_div16(ymax - LT_RS_HALF);
+    if (minx < 0) minx = 0;
+    if (miny < 0) miny = 0;
+    if (maxx > r->cfg.width - 1) maxx = r->cfg.width - 1;
+    if (maxy > r->cfg.height - 1) maxy = r->cfg.height - 1;
+    if (minx > maxx || miny > maxy) {
+        ch->st.no_pixel++;
+        return 0;
+    }
+    if (ch->ntris >= ch->cap) {
+        ch->overflow = 1;
+        return -1;
+    }
+    /* canonical order: sort by (Y, X), then orient so that area > 0 */
+    int s[3] = {0, 1, 2};
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2 - i; j++) {
+            const sv *a = &in[s[j]], *b = &in[s[j + 1]];
+            if (a->Y > b->Y || (a->Y == b->Y && a->X > b->X)) {
+                int tmp = s[j];
+                s[j] = s[j + 1];
+                s[j + 1] = tmp;
+            }
+        }
+    const sv *v[3] = {&in[s[0]], &in[s[1]], &in[s[2]]};
+    int64_t a2 = ((int64_t)v[1]->X - v[0]->X) * ((int64_t)v[2]->Y - v[0]->Y) -
+                 ((int64_t)v[1]->Y - v[0]->Y) * ((int64_t)v[2]->X - v[0]->X);
+    if (a2 < 0) {
+        const sv *tmp = v[1];
+        v[1] = v[2];
+        v[2] = tmp;
+        a2 = -a2;
+    }
+    lt_rs_tri *t = &ch->tris[ch->ntris];
+    t->ox = (int32_t)minx;
+    t->oy = (int32_t)miny;
+    t->minx = (int32_t)minx;
+    t->miny = (int32_t)miny;
+    t->maxx = (int32_t)maxx;
+    t->maxy = (int32_t)maxy;
+    t->draw = draw;
+    t->tri = tri;
+    t->flags = 0;
+    const int64_t cx = 16 * (int64_t)t->ox + LT_RS_HALF, cy = 16 * (int64_t)t->oy + LT_RS_HALF;
+    double eo[3];
+    for (int k = 0; k < 3; k++) {
+        const sv *a = v[(k + 1) % 3], *b = v[(k + 2) % 3];
+        int64_t dx = (int64_t)b->X - a->X, dy = (int64_t)b->Y - a->Y;
+        int64_t e = dx * (cy - a->Y) - dy * (cx - a->X); /* exact edge function at the anchor centre */
+        int topleft = dy < 0 || (dy == 0 && dx > 0);
+        t->c[k] = floor_div16(e - (topleft ? 0 : 1));
+        t->dx[k] = (int32_t)dx;
+        t->dy[k] = (int32_t)dy;
+        if (dx >= LT_RS_EDGE32 || dx <= -LT_RS_EDGE32 || dy >= LT_RS_EDGE32 || dy <= -LT_RS_EDGE32) t->flags |= LT_RS_BIG;
+        eo[k] = (double)e;
+    }
+    /* depth plane in units of 2^-30, through the canonical vertices, anchored at (ox, oy) */
+    const double zs = (double)LT_RASTER_DEPTH_ONE;
+    double u0 = ((double)v[0]->X - LT_RS_HALF) / 16.0, w0 = ((double)v[0]->Y - LT_RS_HALF) / 16.0;
+    double du1 = ((double)v[1]->X - v[0]->X) / 16.0, dv1 = ((double)v[1]->Y - v[0]->Y) / 16.0;
+    double du2 = ((double)v[2]->X - v[0]->X) / 16.0, dv2 = ((double)v[2]->Y - v[0]->Y) / 16.0;
+    double z0 = v[0]->z * zs, dz1 = v[1]->z * zs - z0, dz2 = v[2]->z * zs - z0;
+    double D = (double)a2 / 256.0;
+    double za = (dz1 * dv2 - dz2 * dv1) / D, zb = (du1 * dz2 - du2 * dz1) / D;
+    const double slim = 1099511627776.0; /* 2^40 */
+    za = clampd(za, -slim, slim);
+    zb = clampd(zb, -slim, slim);
+    double zo = clampd(z0 + za * ((double)t->ox - u0) + zb * ((double)t->oy - w0), -4.0e18, 4.0e18);
+    t->za = (int64_t)nearbyint(zo);
+    t->zx = (int64_t)nearbyint(za);
+    t->zy = (int64_t)nearbyint(zb);
+    /* barycentric planes: n = sum_k q_k * E_k / area, with q = (b1, b2, 1) / w of vertex k */
+    double inv = 1.0 / (double)a2;
+    double n[3][3] = {{0}};
+    for (int k = 0; k < 3; k++) {
+        double q[3] = {v[k]->b1 * v[k]->iw, v[k]->b2 * v[k]->iw, v[k]->iw};
+        for (int m = 0; m < 3; m++) {
+            n[m][0] += q[m] * eo[k];
+            n[m][1] += q[m] * (-16.0 * (double)t->dy[k]);
+            n[m][2] += q[m] * (16.0 * (double)t->dx[k]);
+        }
+    }
+    for (int j = 0; j < 3; j++) {
+        t->n1[j] = (float)(n[0][j] * inv);
+        t->n2[j] = (float)(n[1][j] * inv);
+        t->nw[j] = (float)(n[2][j] * inv);
+    }
+    ch->ntris++;
+    ch->st.setup_tris++;
+    bin_count(r, ch, t);
+    return 0;
+}
+
+typedef struct cv {
+    float c[4];
+    float b1, b2;
+} cv;
+
+static void cv_lerp(cv *o, const cv *in, const cv *out, float t)
+{
+    for (int k = 0; k < 4; k++) o->c[k] = in->c[k] + t * (out->c[k] - in->c[k]);
+    o->b1 = in->b1 + t * (out->b1 - in->b1);
+    o->b2 = in->b2 + t * (out->b2 - in->b2);
+}
+
+/* Sutherland-Hodgman in clip space against the planes in mask. An intersection is always
+ * computed from the inside vertex towards the outside one, so an edge shared by two triangles
+ * gives the same new vertex in both: clipping keeps meshes watertight. */
+static int clip_tri(const lt_raster *r, rs_chunk *ch, const rs_vert *const vin[3], uint32_t mask, int cull,
+                    uint32_t draw, uint32_t tri)
+{
+    cv buf[2][3 + NPLANES];
+    int n = 3;
+    static const float b1s[3] = {0, 1, 0}, b2s[3] = {0, 0, 1};
+    for (int k = 0; k < 3; k++) {
+        memcpy(buf[0][k].c, vin[k]->c, sizeof buf[0][k].c);
+        buf[0][k].b1 = b1s[k];
+        buf[0][k].b2 = b2s[k];
+    }
+    int cur = 0;
+    for (int p = 0; p < 7; p++) {
+        if (!(mask & (OC_NEAR << p))) continue;
+        cv *src = buf[cur], *dst = buf[cur ^ 1];
+        int m = 0;
+        for (int i = 0; i < n; i++) {
+            const cv *a = &src[(i + n - 1) % n], *b = &src[i];
+            float da = plane_dist(p, a->c, r->gx, r->gy), db = plane_dist(p, b->c, r->gx, r->gy);
+            int ina = da >= 0.0f, inb = db >= 0.0f;
+            if (ina != inb) {
+                if (ina) cv_lerp(&dst[m++], a, b, da / (da - db));
+                else cv_lerp(&dst[m++], b, a, db / (db - da));
+            }
+            if (inb) dst[m++] = *b;
+        }
+        n = m;
+        cur ^= 1;
+        if (n < 3) return 0;
+    }
+    sv s[3 + NPLANES];
+    for (int i = 0; i < n; i++) {
+        snap(r, buf[cur][i].c, &s[i].X, &s[i].Y, &s[i].z, &s[i].iw);
+        s[i].b1 = buf[cur][i].b1;
+        s[i].b2 = buf[cur][i].b2;
+    }
+    for (int i = 1; i + 1 < n; i++) {
+        sv t3[3] = {s[0], s[i], s[i + 1]};
+        if (setup_tri(r, ch, t3, cull, draw, tri) != 0) return -1;
+    }
+    return 0;
+}
+
+static void setup_task(void *ctx, int ci, int worker)
+{
+    (void)worker;
+    lt_raster *r = ctx;
+    rs_chunk *ch = &r->chunks[ci];
+    memset(&ch->st, 0, sizeof ch->st);
+    memset(ch->counts, 0, (size_t)(r->ntiles + 1) * sizeof *ch->counts);
+    ch->ntris = 0;
+    ch->nentries = 0;
+    ch->overflow = 0;
+    if (ch->t0 >= ch->t1) return;
+    int d = 0;
+    while (ch->t0 >= r->tbase[d + 1]) d++;
+    for (uint64_t g = ch->t0; g < ch->t1; g++) {
+        while (g >= r->tbase[d + 1]) d++;
+        const lt_raster_draw *dr = &r->draws[d];
+        uint32_t t = (uint32_t)(g - r->tbase[d]);
+        const uint32_t *ix = &dr->indices[3 * (size_t)t];
+        ch->st.tris_in++;
+        if (ix[0] >= dr->nv || ix[1] >= dr->nv || ix[2] >= dr->nv) {
+            ch->st.bad_index++;
+            continue;
+        }
+        const rs_vert *vv[3] = {&r->verts[r->vbase[d] + ix[0]], &r->verts[r->vbase[d] + ix[1]],
+                                &r->verts[r->vbase[d] + ix[2]]};
+        uint32_t o0 = vv[0]->oc, o1 = vv[1]->oc, o2 = vv[2]->oc;
+        if ((o0 | o1 | o2) & OC_NAN) {
+            ch->st.nonfinite++;
+            continue;
+        }
+        if (o0 & o1 & o2 & OC_REJECT) {
+            ch->st.outside++;
+            continue;
+        }
+        uint32_t clip = (o0 | o1 | o2) & OC_CLIP;
+        int rc;
+        if (clip) {
+            ch->st.clipped++;
+            rc = clip_tri(r, ch, vv, clip, dr->cull_back, (uint32_t)d, t);
+        } else {
+            sv s[3];
+            for (int k = 0; k < 3; k++) {
+                s[k].X = vv[k]->X;
+                s[k].Y = vv[k]->Y;
+                s[k].z = vv[k]->z;
+                s[k].iw = vv[k]->iw;
+                s[k].b1 = k == 1;
+                s[k].b2 = k == 2;
+            }
+            rc = setup_tri(r, ch, s, dr->cull_back, (uint32_t)d, t);
+        }
+        if (rc != 0) return; /* array full: the caller grows it and runs the chunk again */
+    }
+}
+
+static void bin_task(void *ctx, int ci, int worker)
+{
+    (void)worker;
+    lt_raster *r = ctx;
+    rs_chunk *ch = &r->chunks[ci];
+    uint32_t sum = 0;
+    for (int i = 0; i <= r->ntiles; i++) {
+        uint32_t c = ch->counts[i];
+        ch->counts[i] = sum;
+        sum += c;
+    }
+    /* counts[i] is now the start of tile i; filling advances it to the start of tile i + 1 */
+    for (size_t i = 0; i < ch->ntris; i++) {
+        const lt_rs_tri *t = &ch->tris[i];
+        int tx0 = t->minx / r->T, tx1 = t->maxx / r->T, ty0 = t->miny / r->T, ty1 = t->maxy / r->T;
+        for (int ty = ty0; ty <= ty1; ty++)
+            for (int tx = tx0; tx <= tx1; tx++) ch->entries[ch->counts[ty * r->tiles_x + tx]++] = (uint32_t)i;
+    }
+    for (int i = r->ntiles; i > 0; i--) ch->counts[i] = ch->counts[i - 1];
+    ch->counts[0] = 0;
+}
+
+static void run_pool(lt_pool *pool, int count, lt_pool_fn fn, void *ctx)
+{
+    if (pool) lt_pool_for(pool, count, fn, ctx);
+    else
+        for (int i = 0; i < count; i++) fn(ctx, i, 0);
+}
+
+int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_draw *draws, int ndraws,
+                    lt_pool *pool)
+{
+    uint64_t t0 = lt_clock_ns();
+    memset(&r->st, 0, sizeof r->st);
+    for (int i = 0; i < r->cfg.workers; i++) r->ws[i].fragments = 0;
+    r->draws = draws;
+    r->ndraws = ndraws < 0 ? 0 : ndraws;
+    if (r->ndraws + 1 > r->dcap) {
+        size_t n = (size_t)r->ndraws + 1;
+        uint64_t *vb = lt_realloc(r->vbase, n * sizeof *vb), *tb = vb ? lt_realloc(r->tbase, n * sizeof *tb) : NULL;
+        if (vb) r->vbase = vb;
+        if (tb) r->tbase = tb;
+        float *mv = tb ? lt_realloc(r->mvp, n * 16 * sizeof *mv) : NULL;
+        if (!mv) goto fail;
+        r->mvp = mv;
+        r->dcap = r->ndraws + 1;
+    }
+    double pv[16], P[16], V[16];
+    for (int i = 0; i < 16; i++) {
+        P[i] = cam->proj[i];
+        V[i] = cam->view[i];
+    }
+    mat_mul_d(pv, P, V);
+    uint64_t nv = 0, nt = 0;
+    for (int d = 0; d < r->ndraws; d++) {
+        r->vbase[d] = nv;
+        r->tbase[d] = nt;
+        nv += draws[d].nv;
+        nt += draws[d].nt;
+        double M[16], mvp[16];
+        for (int i = 0; i < 16; i++) M[i] = draws[d].model[i];
+        mat_mul_d(mvp, pv, M);
+        for (int i = 0; i < 16; i++) r->mvp[d * 16 + i] = (float)mvp[i];
+    }
+    r->vbase[r->ndraws] = nv;
+    r->tbase[r->ndraws] = nt;
+    r->nv_total = nv;
+    r->nt_total = nt;
+    if (grow((void **)&r->verts, &r->vcap, (size_t)nv, sizeof *r->verts) != 0) goto fail;
+    int threads = pool ? lt_pool_threads(pool) : 1;
+    r->vpieces = nv ? threads * 4 : 0;
+    run_pool(pool, r->vpieces, vertex_task, r);
+    uint64_t t1 = lt_clock_ns();
+    r->st.vertex_ms = (double)(t1 - t0) / 1e6;
+
+    /* setup and binning: chunks of the triangle sequence, each kept in submission order */
+    int nch = threads > 1 ? threads * 2 : 1;
+    while ((uint64_t)nch * CHUNK_MAX_TRIS < nt && nch < MAX_CHUNKS) nch++;
+    if ((uint64_t)nch * CHUNK_MAX_TRIS < nt) goto fail;
+    if (nch > MAX_CHUNKS) nch = MAX_CHUNKS;
+    r->nchunks = nch;
+    for (int c = 0; c < nch; c++) {
+        rs_chunk *ch = &r->chunks[c];
+        ch->t0 = nt * (uint64_t)c / (uint64_t)nch;
+        ch->t1 = nt * (uint64_t)(c + 1) / (uint64_t)nch;
+        if (!ch->counts) {
+            ch->counts = lt_malloc((size_t)(r->ntiles + 1) * sizeof *ch->counts);
+            if (!ch->counts) goto fail;
+        }
+        size_t want = (size_t)(ch->t1 - ch->t0) + 16;
+        if (grow((void **)&ch->tris, &ch->cap, want, sizeof *ch->tris) != 0) goto fail;
+    }
+    run_pool(pool, nch, setup_task, r);
+    for (;;) {
+        int again = 0;
+        for (int c = 0; c < nch; c++) {
+            rs_chunk *ch = &r->chunks[c];
+            if (!ch->overflow) continue;
+            if (grow((void **)&ch->tris, &ch->cap, ch->cap * 2, sizeof *ch->tris) != 0) goto fail;
+            setup_task(r, c, 0);
+            again |= ch->overflow;
+        }
+        if (!again) break;
+    }
+    for (int c = 0; c < nch; c++) {
+        rs_chunk *ch = &r->chunks[c];
+        if (ch->nentries > 0xffffffffu) goto fail;
+        if (grow((void **)&ch->entries, &ch->ecap, ch->nentries, sizeof *ch->entries) != 0) goto fail;
+    }
+    run_pool(pool, nch, bin_task, r);
+    size_t maxlist = 0;
+    for (int t = 0; t < r->ntiles; t++) {
+        size_t n = 0;
+        for (int c = 0; c < nch; c++) n += r->chunks[c].counts[t + 1] - r->chunks[c].counts[t];
+        if (n > maxlist) maxlist = n;
+    }
+    for (int i = 0; i < r->cfg.workers; i++) {
+        rs_worker *w = &r->ws[i];
+        size_t cap = w->lcap;
+        if (grow((void **)&w->list, &cap, maxlist, sizeof *w->list) != 0) goto fail;
+        cap = w->lcap;
+        if (grow((void **)&w->refs, &cap, maxlist, sizeof *w->refs) != 0) goto fail;
+        w->lcap = cap;
+    }
+    for (int c = 0; c < nch; c++) {
+        const lt_raster_stats *s = &r->chunks[c].st;
+        r->st.tris_in += s->tris_in;
+        r->st.bad_index += s->bad_index;
+        r->st.nonfinite += s->nonfinite;
+        r->st.outside += s->outside;
+        r->st.clipped += s->clipped;
+        r->st.culled += s->culled;
+        r->st.degenerate += s->degenerate;
+        r->st.no_pixel += s->no_pixel;
+        r->st.setup_tris += s->setup_tris;
+        r->st.bin_entries += r->chunks[c].nentries;
+    }
+    r->st.vertex_ms = (double)(t1 - t0) / 1e6;
+    r->st.bin_ms = (double)(lt_clock_ns() - t1) / 1e6;
+    return 0;
+fail:
+    r->nchunks = 0;
+    return -1;
+}
+
+/* ---- tiles ---- */
+
+static lt_rs_kernel_fn kernel_for(lt_simd_backend b)
+{
+    switch (b) {
+#ifdef LT_HAVE_SSE2
+    case LT_SIMD_SSE2: return lt_rs_kernel_sse2;
+#endif
+#ifdef LT_HAVE_AVX2
+    case LT_SIMD_AVX2: return lt_rs_kernel_avx2;
+#endif
+#ifdef LT_HAVE_NEON
+    case LT_SIMD_NEON: return lt_rs_kernel_neon;
+#endif
+    default: return lt_rs_kernel_scalar;
+    }
+}
+
+static float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+void lt_raster_tile(lt_raster *r, int tile, int worker)
+{
+    if (tile < 0 || tile >= r->ntiles || worker < 0 || worker >= r->cfg.workers) return;
+    rs_worker *w = &r->ws[worker];
+    const int T = r->T;
+    int x0, y0, x1, y1;
+    lt_raster_tile_rect(r, tile, &x0, &y0, &x1, &y1);
+    int n = 0;
+    for (int c = 0; c < r->nchunks; c++) {
+        const rs_chunk *ch = &r->chunks[c];
+        for (uint32_t e = ch->counts[tile]; e < ch->counts[tile + 1]; e++) {
+            uint32_t i = ch->entries[e];
+            w->list[n] = &ch->tris[i];
+            w->refs[n] = (uint32_t)c << LT_RS_REF_CHUNK_SHIFT | i;
+            n++;
+        }
+    }
+    const size_t tt = (size_t)T * (size_t)T;
+    for (size_t i = 0; i < tt; i++) {
+        w->depth[i] = INT32_MAX;
+        w->ref[i] = LT_RASTER_NONE;
+    }
+    if (w->overdraw) memset(w->overdraw, 0, tt * sizeof *w->overdraw);
+    lt_rs_job job = {T, x0, y0, w->list, w->refs, n, w->depth, w->ref, w->overdraw, 0};
+    if (n) kernel_for(lt_simd_active())(&job);
+    w->fragments += job.fragments;
+
+    /* resolve: ids, perspective-correct barycentrics and depth for each pixel, once */
+    lt_raster_vis *v = &r->vis;
+    uint32_t last = LT_RASTER_NONE;
+    const lt_rs_tri *t = NULL;
+    for (int y = y0; y < y1; y++) {
+        size_t o = (size_t)y * (size_t)v->width;
+        const uint32_t *lr = &w->ref[(size_t)(y - y0) * (size_t)T];
+        const int32_t *ld = &w->depth[(size_t)(y - y0) * (size_t)T];
+        for (int x = x0; x < x1; x++) {
+            uint32_t ref = lr[x - x0];
+            size_t p = o + (size_t)x;
+            if (ref == LT_RASTER_NONE) {
+                v->draw[p] = v->tri[p] = LT_RASTER_NONE;
+                v->b1[p] = v->b2[p] = 0.0f;
+                v->depth[p] = LT_RASTER_DEPTH_CLEAR;
+                continue;
+            }
+            if (ref != last) {
+                t = &r->chunks[ref >> LT_RS_REF_CHUNK_SHIFT].tris[ref & LT_RS_REF_INDEX_MASK];
+                last = ref;
+            }
+            float fu = (float)(x - t->ox), fv = (float)(y - t->oy);
+            float n1 = t->n1[0] + t->n1[1] * fu + t->n1[2] * fv;
+            float n2 = t->n2[0] + t->n2[1] * fu + t->n2[2] * fv;
+            float nw = t->nw[0] + t->nw[1] * fu + t->nw[2] * fv;
+            float b1 = 0.0f, b2 = 0.0f;
+            if (nw > 0.0f) {
+                float rw = 1.0f / nw;
+                b1 = clamp01(n1 * rw);
+                b2 = clamp01(n2 * rw);
+            }
+            v->draw[p] = t->draw;
+            v->tri[p] = t->tri;
+            v->b1[p] = b1;
+            v->b2[p] = b2;
+            int32_t z = ld[x - x0];
+            v->depth[p] = z < 0 ? 0u : z > (int32_t)LT_RASTER_DEPTH_ONE ? LT_RASTER_DEPTH_ONE : (uint32_t)z;
+        }
+        if (w->overdraw) memcpy(&v->overdraw[o + (size_t)x0], &w->overdraw[(size_t)(y - y0) * (size_t)T],
+                                (size_t)(x1 - x0) * sizeof *v->overdraw);
+    }
+}
+
+typedef struct { lt_raster *r; } run_ctx;
+
+static void tile_task(void *ctx, int tile, int worker) { lt_raster_tile(((run_ctx *)ctx)->r, tile, worker); }
+
+void lt_raster_run(lt_raster *r, lt_pool *pool)
+{
+    uint64_t t0 = lt_clock_ns();
+    run_ctx c = {r};
+    if (pool && lt_pool_threads(pool) > r->cfg.workers) pool = NULL; /* not enough scratch slots */
+    run_pool(pool, r->ntiles, tile_task, &c);
+    r->st.raster_ms = (double)(lt_clock_ns() - t0) / 1e6;
+}
+
+lt_raster_stats lt_raster_stats_get(const lt_raster *r)
+{
+    lt_raster_stats s = r->st;
+    s.fragments = 0;
+    for (int i = 0; i < r->cfg.workers; i++) s.fragments += r->ws[i].fragments;
+    return s;
+}
+
+/* ---- matrices ---- */
+
+void lt_raster_mat_identity(float m[16])
+{
+    for (int i = 0; i < 16; i++) m[i] = (i % 5 == 0) ? 1.0f : 0.0f;
+}
+
+void lt_raster_mat_mul(float out[16], const float a[16], const float b[16])
+{
+    double A[16], B[16], O[16];
+    for (int i = 0; i < 16; i++) {
+        A[i] = a[i];
+        B[i] = b[i];
+    }
+    mat_mul_d(O, A, B);
+    for (int i = 0; i < 16; i++) out[i] = (float)O[i];
+}
+
+void lt_raster_mat_perspective(float m[16], double fovy_deg, double aspect, double znear, double zfar)
+{
+    double f = 1.0 / tan(fovy_deg * 3.14159265358979323846 / 360.0);
+    for (int i = 0; i < 16; i++) m[i] = 0.0f;
+    m[0] = (float)(f / aspect);
+    m[5] = (float)f;
+    m[10] = (float)((zfar + znear) / (znear - zfar));
+    m[11] = -1.0f;
+    m[14] = (float)(2.0 * zfar * znear / (znear - zfar));
+}
+
+static void norm3(double v[3])
+{
+    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (l > 0) {
+        v[0] /= l;
+        v[1] /= l;
+        v[2] /= l;
+    }
+}
+
+void lt_raster_mat_look_at(float m[16], const float eye[3], const float target[3], const float up[3])
+{
+    double f[3] = {(double)target[0] - eye[0], (double)target[1] - eye[1], (double)target[2] - eye[2]};
+    norm3(f);
+    double s[3] = {f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0]};
+    norm3(s);
+    double u[3] = {s[1] * f[2] - s[2] * f[1], s[2] * f[0] - s[0] * f[2], s[0] * f[1] - s[1] * f[0]};
+    double e[3] = {eye[0], eye[1], eye[2]};
+    float out[16] = {(float)s[0], (float)u[0], (float)-f[0], 0, (float)s[1], (float)u[1], (float)-f[1], 0,
+                     (float)s[2], (float)u[2], (float)-f[2], 0,
+                     (float)-(s[0] * e[0] + s[1] * e[1] + s[2] * e[2]),
+                     (float)-(u[0] * e[0] + u[1] * e[1] + u[2] * e[2]),
+                     (float)(f[0] * e[0] + f[1] * e[1] + f[2] * e[2]), 1};
+    memcpy(m, out, sizeof out);
+}
+
+void lt_raster_mat_translate_scale(float m[16], float tx, float ty, float tz, float s)
+{
+    lt_raster_mat_identity(m);
+    m[0] = m[5] = m[10] = s;
+    m[12] = tx;
+    m[13] = ty;
+    m[14] = tz;
+}

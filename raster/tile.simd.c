@@ -1,0 +1,216 @@
+/* raster/tile.simd.c: the per-tile kernel, one source compiled per SIMD backend.
+ *
+ * In the manner of llvmpipe's lp_rast_tri_tmp.h: per triangle, the part of its bounding box in
+ * the tile is classified against each edge (rejected, trivially inside, or partial); the
+ * rectangle is then walked in 8x8 blocks, each again rejected, accepted whole, or tested pixel
+ * by pixel with the edge functions in SIMD lanes (LT_W consecutive pixels of a row). All of it is
+ * integer arithmetic, so every backend gives the same bits. Edges too long for 32-bit lanes
+ * (LT_RS_BIG, only for vertices hundreds of thousands of pixels away) use a scalar 64-bit loop. */
+#include "platform/simd.h"
+#include "raster/raster_internal.h"
+
+#if LT_RS_BLOCK % LT_W != 0
+#error "block width must be a multiple of the SIMD width"
+#endif
+
+static inline int32_t wrap32(int64_t v) { return (int32_t)(uint32_t)(uint64_t)v; }
+
+static inline int popcount4(int m)
+{
+    int n = 0;
+    while (m) {
+        m &= m - 1;
+        n++;
+    }
+    return n;
+}
+
+typedef struct edge32 {
+    int32_t e, sx, sy; /* value at the block origin, step per +x pixel, per +y pixel */
+} edge32;
+
+/* Depth test and write for the lanes in cov (all ones = candidate). */
+static inline int frag(lt_rs_job *job, int off, lt_vi cov, lt_vi z, lt_vi refv)
+{
+    int32_t *dp = job->depth + off;
+    int32_t *rp = (int32_t *)(void *)(job->ref + off);
+    lt_vi zb = lt_vi_load(dp);
+    lt_vi pass = lt_vi_and(cov, lt_vi_lt(z, zb));
+    lt_vi_store(dp, lt_vi_select(pass, z, zb));
+    lt_vi_store(rp, lt_vi_select(pass, refv, lt_vi_load(rp)));
+    if (job->overdraw) {
+        int32_t *op = (int32_t *)(void *)(job->overdraw + off);
+        lt_vi_store(op, lt_vi_sub(lt_vi_load(op), cov));
+    }
+    return popcount4(lt_vi_movemask(cov));
+}
+
+static void block_full(lt_rs_job *job, int bx, int by, int32_t z0, int32_t zx, int32_t zy, lt_vi refv)
+{
+    const int T = job->T;
+    lt_vi ones = lt_vi_set1(-1);
+    lt_vi zlane = lt_vi_mullo(lt_vi_iota(), lt_vi_set1(zx));
+    int n = 0;
+    for (int r = 0; r < LT_RS_BLOCK; r++) {
+        int32_t zr = (int32_t)((uint32_t)z0 + (uint32_t)zy * (uint32_t)r);
+        for (int v = 0; v < LT_RS_BLOCK; v += LT_W) {
+            int32_t zv = (int32_t)((uint32_t)zr + (uint32_t)zx * (uint32_t)v);
+            lt_vi z = lt_vi_add(lt_vi_set1(zv), zlane);
+            n += frag(job, (by + r) * T + bx + v, ones, z, refv);
+        }
+    }
+    job->fragments += (uint64_t)n;
+}
+
+static void block_partial(lt_rs_job *job, int bx, int by, const edge32 *ed, int32_t z0, int32_t zx, int32_t zy,
+                          lt_vi refv)
+{
+    const int T = job->T;
+    lt_vi iota = lt_vi_iota();
+    lt_vi zlane = lt_vi_mullo(iota, lt_vi_set1(zx));
+    lt_vi e0 = lt_vi_add(lt_vi_set1(ed[0].e), lt_vi_mullo(iota, lt_vi_set1(ed[0].sx)));
+    lt_vi e1 = lt_vi_add(lt_vi_set1(ed[1].e), lt_vi_mullo(iota, lt_vi_set1(ed[1].sx)));
+    lt_vi e2 = lt_vi_add(lt_vi_set1(ed[2].e), lt_vi_mullo(iota, lt_vi_set1(ed[2].sx)));
+    lt_vi s0 = lt_vi_set1(ed[0].sy), s1 = lt_vi_set1(ed[1].sy), s2 = lt_vi_set1(ed[2].sy);
+    lt_vi w0 = lt_vi_set1((int32_t)((uint32_t)ed[0].sx * LT_W));
+    lt_vi w1 = lt_vi_set1((int32_t)((uint32_t)ed[1].sx * LT_W));
+    lt_vi w2 = lt_vi_set1((int32_t)((uint32_t)ed[2].sx * LT_W));
+    lt_vi ones = lt_vi_set1(-1);
+    int n = 0;
+    for (int r = 0; r < LT_RS_BLOCK; r++) {
+        int32_t zr = (int32_t)((uint32_t)z0 + (uint32_t)zy * (uint32_t)r);
+        lt_vi a0 = e0, a1 = e1, a2 = e2;
+        for (int v = 0; v < LT_RS_BLOCK; v += LT_W) {
+            /* sign bit set where any edge function is negative: outside */
+            lt_vi out = lt_vi_sra(lt_vi_or(lt_vi_or(a0, a1), a2), 31);
+            if (lt_vi_movemask(out) != (1 << LT_W) - 1) {
+                int32_t zv = (int32_t)((uint32_t)zr + (uint32_t)zx * (uint32_t)v);
+                lt_vi z = lt_vi_add(lt_vi_set1(zv), zlane);
+                n += frag(job, (by + r) * T + bx + v, lt_vi_xor(out, ones), z, refv);
+            }
+            a0 = lt_vi_add(a0, w0);
+            a1 = lt_vi_add(a1, w1);
+            a2 = lt_vi_add(a2, w2);
+        }
+        e0 = lt_vi_add(e0, s0);
+        e1 = lt_vi_add(e1, s1);
+        e2 = lt_vi_add(e2, s2);
+    }
+    job->fragments += (uint64_t)n;
+}
+
+/* Exact 64-bit loop for triangles with very long edges: scalar, rare. */
+static void rect_big(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref, int x0, int y0, int x1, int y1)
+{
+    const int T = job->T;
+    uint64_t n = 0;
+    for (int y = y0; y <= y1; y++) {
+        int64_t py = job->ty + y - t->oy;
+        for (int x = x0; x <= x1; x++) {
+            int64_t px = job->tx + x - t->ox;
+            int in = 1;
+            for (int k = 0; k < 3; k++)
+                if (t->c[k] + (int64_t)t->dx[k] * py - (int64_t)t->dy[k] * px < 0) in = 0;
+            if (!in) continue;
+            n++;
+            int32_t z = wrap32((int64_t)((uint64_t)t->za + (uint64_t)t->zx * (uint64_t)px + (uint64_t)t->zy * (uint64_t)py));
+            int o = y * T + x;
+            if (job->overdraw) job->overdraw[o]++;
+            if (z < job->depth[o]) {
+                job->depth[o] = z;
+                job->ref[o] = ref;
+            }
+        }
+    }
+    job->fragments += n;
+}
+
+static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
+{
+    const int T = job->T;
+    int x0 = t->minx - job->tx, y0 = t->miny - job->ty;
+    int x1 = t->maxx - job->tx, y1 = t->maxy - job->ty;
+    if (x0 < 0) x0 = 0;
+    if (y0 < 0) y0 = 0;
+    if (x1 > T - 1) x1 = T - 1;
+    if (y1 > T - 1) y1 = T - 1;
+    if (x0 > x1 || y0 > y1) return;
+    /* Whole blocks: the block grid is aligned to the screen, so depth and coverage never depend
+     * on the tile size. */
+    x0 &= ~(LT_RS_BLOCK - 1);
+    y0 &= ~(LT_RS_BLOCK - 1);
+    x1 |= LT_RS_BLOCK - 1;
+    y1 |= LT_RS_BLOCK - 1;
+    const int64_t px0 = job->tx + x0 - t->ox, py0 = job->ty + y0 - t->oy;
+    const int64_t w = x1 - x0, h = y1 - y0;
+    edge32 ed[3];
+    int partial = 0, big = 0;
+    for (int k = 0; k < 3; k++) {
+        int64_t sx = -(int64_t)t->dy[k], sy = t->dx[k];
+        int64_t e = t->c[k] + sy * py0 + sx * px0;
+        int64_t emax = e + (sx > 0 ? sx * w : 0) + (sy > 0 ? sy * h : 0);
+        int64_t emin = e + (sx < 0 ? sx * w : 0) + (sy < 0 ? sy * h : 0);
+        if (emax < 0) return;
+        if (emin >= 0) {
+            ed[k].e = ed[k].sx = ed[k].sy = 0;
+            continue;
+        }
+        partial |= 1 << k;
+        if (t->flags & LT_RS_BIG) {
+            big = 1;
+            ed[k].e = ed[k].sx = ed[k].sy = 0;
+        } else {
+            ed[k].e = (int32_t)e;
+            ed[k].sx = (int32_t)sx;
+            ed[k].sy = (int32_t)sy;
+        }
+    }
+    if (big) {
+        rect_big(job, t, ref, x0, y0, x1, y1);
+        return;
+    }
+    const int32_t z0 = wrap32((int64_t)((uint64_t)t->za + (uint64_t)t->zx * (uint64_t)px0 + (uint64_t)t->zy * (uint64_t)py0));
+    const int32_t zx = wrap32(t->zx), zy = wrap32(t->zy);
+    const lt_vi refv = lt_vi_set1((int32_t)ref);
+    const int B = LT_RS_BLOCK;
+    for (int by = y0; by <= y1; by += B) {
+        for (int bx = x0; bx <= x1; bx += B) {
+            uint32_t ox = (uint32_t)(bx - x0), oy = (uint32_t)(by - y0);
+            int32_t zb = (int32_t)((uint32_t)z0 + (uint32_t)zx * ox + (uint32_t)zy * oy);
+            if (!partial) {
+                block_full(job, bx, by, zb, zx, zy, refv);
+                continue;
+            }
+            edge32 eb[3];
+            int reject = 0, part = 0;
+            for (int k = 0; k < 3; k++) {
+                eb[k] = ed[k];
+                if (!(partial >> k & 1)) continue;
+                int32_t e = (int32_t)((uint32_t)ed[k].e + (uint32_t)ed[k].sx * ox + (uint32_t)ed[k].sy * oy);
+                int32_t sx7 = ed[k].sx * (B - 1), sy7 = ed[k].sy * (B - 1);
+                int32_t emax = e + (sx7 > 0 ? sx7 : 0) + (sy7 > 0 ? sy7 : 0);
+                int32_t emin = e + (sx7 < 0 ? sx7 : 0) + (sy7 < 0 ? sy7 : 0);
+                if (emax < 0) {
+                    reject = 1;
+                    break;
+                }
+                if (emin >= 0) {
+                    eb[k].e = eb[k].sx = eb[k].sy = 0;
+                } else {
+                    eb[k].e = e;
+                    part = 1;
+                }
+            }
+            if (reject) continue;
+            if (!part)
+                block_full(job, bx, by, zb, zx, zy, refv);
+            else
+                block_partial(job, bx, by, eb, zb, zx, zy, refv);
+        }
+    }
+}
+
+void LT_SIMD_FN(lt_rs_kernel)(lt_rs_job *job)
+{
+    for (int i = 0; i < job->ntris; i++) raster_tri(job, job->tris[i], job->refs[i]);
+}
