@@ -18,6 +18,7 @@
  * alpha mu_o), down to 1e-9. */
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "shading/model.h"
 #include "shading/quad.h"
@@ -30,7 +31,21 @@ typedef struct ctx {
     double mu, so, alpha, a2, ao;
     const lt_nk *nk;
     lt_gl gp, gf;
+    double sum;          /* accumulated albedo */
+    double *nc, *nw;     /* optional node sink (lt_model_ss_nodes) */
+    size_t n, cap;
 } ctx;
+
+static void emit(ctx *c, double oh, double w)
+{
+    if (c->nc) {
+        if (c->n < c->cap) c->nc[c->n] = oh, c->nw[c->n] = w;
+        c->n++;
+        return;
+    }
+    if (c->nk) w *= lt_fresnel_conductor(*c->nk, oh);
+    c->sum += w;
+}
 
 static int depth(double len, double feature, double floor)
 {
@@ -48,36 +63,33 @@ static void panel(int J, int j, double *lo, double *hi)
     *hi = ldexp(1.0, j - J);
 }
 
-static double integrand(const ctx *c, double p, double cph)
+/* Adds the node (p, cos ph) with quadrature weight wq. */
+static void node(ctx *c, double p, double cph, double wq)
 {
     double m = sqrt(p * p + c->a2 * (1.0 - p * p));
     double ct = p / m, st = c->alpha * sqrt(1.0 - p * p) / m;
     double oh = c->so * st * cph + c->mu * ct;
     double mi = 2.0 * oh * ct - c->mu;
-    if (!(mi > 0.0) || !(oh > 0.0)) return 0.0;
+    if (!(mi > 0.0) || !(oh > 0.0)) return;
     if (mi > 1.0) mi = 1.0;
+    if (oh > 1.0) oh = 1.0;
     double ai = sqrt(mi * mi + c->a2 * (1.0 - mi * mi));
     double d = mi * c->ao + c->mu * ai;
-    double v = (4.0 / PI_D) * mi * oh * m / d;
-    if (c->nk) v *= lt_fresnel_conductor(*c->nk, oh);
-    return v;
+    emit(c, oh, wq * (4.0 / PI_D) * mi * oh * m / d);
 }
 
-/* Integral over ph in [0, phmax], graded towards phmax with feature size `feat`. */
-static double inner(const ctx *c, double p, double phmax, double feat)
+/* Integral over ph in [0, phmax] with outer weight wo, graded towards phmax with feature `feat`. */
+static void inner(ctx *c, double p, double phmax, double feat, double wo)
 {
     int J = depth(phmax, feat, 1e-9);
     if (J < 1) J = 1;
-    double sum = 0.0;
     for (int j = 0; j <= J; j++) {
         double lo, hi;
         panel(J, j, &lo, &hi);
         /* towards phmax: ph = phmax (1 - t) */
-        double a = phmax * (1.0 - hi), b = phmax * (1.0 - lo), s = 0.0;
-        for (int q = 0; q < c->gf.n; q++) s += c->gf.w[q] * integrand(c, p, cos(a + (b - a) * c->gf.x[q]));
-        sum += (b - a) * s;
+        double a = phmax * (1.0 - hi), b = phmax * (1.0 - lo);
+        for (int q = 0; q < c->gf.n; q++) node(c, p, cos(a + (b - a) * c->gf.x[q]), wo * (b - a) * c->gf.w[q]);
     }
-    return sum;
 }
 
 static double p_of(double alpha, double th)
@@ -93,75 +105,97 @@ static void th_of(const ctx *c, double p, double *ct, double *st)
     *st = c->alpha * sqrt(1.0 - p * p) / m;
 }
 
-static double ss_albedo(double mu, double s, const lt_nk *nk)
+/* Runs the quadrature for 0 < s <= 1 into c (sum or node sink). */
+static void ss_run(ctx *c, double mu, double s)
 {
-    if (!(mu > 0.0)) mu = 0.0;
-    if (mu > 1.0) mu = 1.0;
-    if (!(s > 0.0)) return nk ? lt_fresnel_conductor(*nk, mu) : 1.0; /* exact mirror */
-    if (s > 1.0) s = 1.0;
-    ctx c;
-    c.alpha = s * s;
-    if (c.alpha < LT_ALPHA_MIN) c.alpha = LT_ALPHA_MIN;
-    c.a2 = c.alpha * c.alpha;
-    c.mu = mu;
-    c.so = sqrt(1.0 - mu * mu);
-    c.ao = sqrt(mu * mu + c.a2 * (1.0 - mu * mu));
-    c.nk = nk;
-    lt_gl_init(&c.gp, NP);
-    lt_gl_init(&c.gf, NF);
+    c->alpha = s * s;
+    if (c->alpha < LT_ALPHA_MIN) c->alpha = LT_ALPHA_MIN;
+    c->a2 = c->alpha * c->alpha;
+    c->mu = mu;
+    c->so = sqrt(1.0 - mu * mu);
+    c->ao = sqrt(mu * mu + c->a2 * (1.0 - mu * mu));
+    lt_gl_init(&c->gp, NP);
+    lt_gl_init(&c->gf, NF);
     double tho = acos(mu);
     double th1 = PI_D / 4 - tho / 2, th2 = PI_D / 4 + tho / 2;
     if (th1 < 0.0) th1 = 0.0;
-    double p1 = th1 > 0.0 ? p_of(c.alpha, th1) : 1.0, p2 = p_of(c.alpha, th2);
+    double p1 = th1 > 0.0 ? p_of(c->alpha, th1) : 1.0, p2 = p_of(c->alpha, th2);
     if (th2 >= PI_D / 2) p2 = 0.0;
-    double hfeat = c.alpha * (mu > 1e-9 ? mu : 1e-9);
-    double total = 0.0;
+    /* The horizon feature: G2 ~ mu_i / (mu_i a_o + mu_o a_i) turns over at mu_i ~ alpha mu_o. At
+     * mu_o = 0 the integrand is smooth (no feature). */
+    double hfeat = mu > 0.0 ? c->alpha * mu : 1.0;
 
     /* Region A: p in [p1, 1], ph in [0, pi]; graded towards p1. */
     if (p1 < 1.0) {
-        int J = depth(1.0 - p1, c.alpha, 1e-7);
+        int J = depth(1.0 - p1, c->alpha, 1e-7);
         if (J < 1) J = 1;
         for (int j = 0; j <= J; j++) {
             double lo, hi;
             panel(J, j, &lo, &hi);
-            double a = p1 + (1.0 - p1) * lo, b = p1 + (1.0 - p1) * hi, sum = 0.0;
-            for (int q = 0; q < c.gp.n; q++) {
-                double p = a + (b - a) * c.gp.x[q], ct, st;
-                th_of(&c, p, &ct, &st);
+            double a = p1 + (1.0 - p1) * lo, b = p1 + (1.0 - p1) * hi;
+            for (int q = 0; q < c->gp.n; q++) {
+                double p = a + (b - a) * c->gp.x[q], ct, st;
+                th_of(c, p, &ct, &st);
                 /* lowest mu_i over ph (at ph = pi) is cos(th_o + 2 th) */
-                double mimin = mu * (2 * ct * ct - 1) - c.so * 2 * st * ct;
+                double mimin = mu * (2 * ct * ct - 1) - c->so * 2 * st * ct;
                 double feat = mimin > hfeat ? mimin : hfeat;
-                sum += c.gp.w[q] * inner(&c, p, PI_D, feat);
+                inner(c, p, PI_D, feat, (b - a) * c->gp.w[q]);
             }
-            total += (b - a) * sum;
         }
     }
     /* Region B: p in [p2, p1], ph in [0, ph_max(p)]. */
-    if (p1 > p2 && c.so > 0.0) {
+    if (p1 > p2 && c->so > 0.0) {
         int J = depth(1.0, hfeat / (p1 - p2 > 1e-300 ? p1 - p2 : 1e-300), 1e-9);
         if (J < 1) J = 1;
         for (int j = 0; j <= J; j++) {
             double lo, hi;
             panel(J, j, &lo, &hi);
-            double sum = 0.0;
-            for (int q = 0; q < c.gp.n; q++) {
-                double t = lo + (hi - lo) * c.gp.x[q];
+            for (int q = 0; q < c->gp.n; q++) {
+                double t = lo + (hi - lo) * c->gp.x[q];
                 double S = t * t * (3.0 - 2.0 * t), dS = 6.0 * t * (1.0 - t);
                 double p = p2 + (p1 - p2) * S, ct, st;
-                th_of(&c, p, &ct, &st);
+                th_of(c, p, &ct, &st);
                 double cs;
                 if (mu == 0.0) cs = 0.0;
                 else if (!(st > 0.0) || !(ct > 0.0)) continue;
-                else cs = (mu / (2.0 * ct) - mu * ct) / (c.so * st);
+                else cs = (mu / (2.0 * ct) - mu * ct) / (c->so * st);
                 if (cs >= 1.0) continue;
                 if (cs < -1.0) cs = -1.0;
-                double phmax = acos(cs);
-                sum += c.gp.w[q] * dS * inner(&c, p, phmax, hfeat);
+                inner(c, p, acos(cs), hfeat, (hi - lo) * (p1 - p2) * dS * c->gp.w[q]);
             }
-            total += (hi - lo) * (p1 - p2) * sum;
         }
     }
-    return total;
+}
+
+static double clampmu(double mu) { return !(mu > 0.0) ? 0.0 : (mu > 1.0 ? 1.0 : mu); }
+
+static double ss_albedo(double mu, double s, const lt_nk *nk)
+{
+    mu = clampmu(mu);
+    if (!(s > 0.0)) return nk ? lt_fresnel_conductor(*nk, mu) : 1.0; /* exact mirror */
+    if (s > 1.0) s = 1.0;
+    ctx c;
+    memset(&c, 0, sizeof c);
+    c.nk = nk;
+    ss_run(&c, mu, s);
+    return c.sum;
+}
+
+size_t lt_model_ss_nodes(double mu, double s, double *cos_oh, double *weight, size_t cap)
+{
+    mu = clampmu(mu);
+    if (!(s > 0.0)) {
+        if (cap >= 1) cos_oh[0] = mu, weight[0] = 1.0;
+        return 1;
+    }
+    if (s > 1.0) s = 1.0;
+    ctx c;
+    memset(&c, 0, sizeof c);
+    c.nc = cos_oh;
+    c.nw = weight;
+    c.cap = cap;
+    ss_run(&c, mu, s);
+    return c.n;
 }
 
 double lt_model_E(double mu, double s) { return ss_albedo(mu, s, NULL); }
@@ -172,27 +206,36 @@ double lt_model_Ess(double mu, double s, double r, double g)
     return ss_albedo(mu, s, &nk);
 }
 
-/* 2 int_0^1 f(mu) mu dmu over panels graded towards mu = 0 (features at mu ~ alpha). */
+/* 2 int_0^1 f(mu) mu dmu over panels graded towards mu = 0. E(mu) ~ 1 - mu ln(1/mu) near 0
+ * (alpha = 1); the weight mu leaves mu^2 ln mu, so grading to 2^-10 gives ~1e-11. */
+#define AVG_J 10
+#define AVG_N 8
+
+int lt_model_avg_nodes(double *mu, double *w, int cap)
+{
+    lt_gl g;
+    lt_gl_init(&g, AVG_N);
+    int n = 0;
+    for (int j = 0; j <= AVG_J; j++) {
+        double lo, hi;
+        panel(AVG_J, j, &lo, &hi);
+        for (int q = 0; q < g.n; q++, n++)
+            if (n < cap) {
+                mu[n] = lo + (hi - lo) * g.x[q];
+                w[n] = 2.0 * (hi - lo) * g.w[q] * mu[n];
+            }
+    }
+    return n;
+}
+
 typedef double (*mu_fn)(double mu, void *u);
 
 static double cosine_avg(mu_fn f, void *u)
 {
-    lt_gl g;
-    lt_gl_init(&g, 8);
-        /* E(mu) ~ 1 - mu ln(1/mu) near 0 (alpha = 1); the weight mu leaves mu^2 ln mu, so grading to 1e-3 gives 1e-11. */
-    int J = depth(1.0, 1e-3, 1e-3);
-    double sum = 0.0;
-    for (int j = 0; j <= J; j++) {
-        double lo, hi;
-        panel(J, j, &lo, &hi);
-        double ps = 0.0;
-        for (int q = 0; q < g.n; q++) {
-            double mu = lo + (hi - lo) * g.x[q];
-            ps += g.w[q] * f(mu, u) * mu;
-        }
-        sum += (hi - lo) * ps;
-    }
-    return 2.0 * sum;
+    double mu[LT_MODEL_AVG_NODES], w[LT_MODEL_AVG_NODES], sum = 0.0;
+    int n = lt_model_avg_nodes(mu, w, LT_MODEL_AVG_NODES);
+    for (int i = 0; i < n; i++) sum += w[i] * f(mu[i], u);
+    return sum;
 }
 
 typedef struct sp {

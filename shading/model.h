@@ -16,6 +16,8 @@
 #ifndef LT_SHADING_MODEL_H
 #define LT_SHADING_MODEL_H
 
+#include <stddef.h>
+
 #include "shading/fresnel.h"
 #include "shading/ggx.h"
 
@@ -27,6 +29,15 @@ double lt_model_E(double mu, double s);
 double lt_model_Eavg(double s);
 /* Albedo of f_ss with the AFF Fresnel F(w_o . h). */
 double lt_model_Ess(double mu, double s, double r, double g);
+/* The quadrature of E behind lt_model_E/Ess, as nodes: E = sum w_j and E_ss^F = sum w_j F(c_j),
+ * with c_j = w_o . h_j. Lets a baker evaluate many (r, g) per (mu, s) for the cost of the
+ * Fresnel alone. Writes at most cap nodes and returns how many there are (call again with a
+ * bigger buffer when the return exceeds cap). s = 0 gives the single node (mu, 1). */
+size_t lt_model_ss_nodes(double mu, double s, double *cos_oh, double *weight, size_t cap);
+/* The mu quadrature behind every _avg: 2 int_0^1 f(mu) mu dmu = sum w_i f(mu_i) (weights include
+ * the 2 mu). Returns the count, LT_MODEL_AVG_NODES; writes at most cap. */
+#define LT_MODEL_AVG_NODES 88
+int lt_model_avg_nodes(double *mu, double *w, int cap);
 /* F_avg(r, g) = 2 int F mu dmu (= lt_fresnel_avg). */
 double lt_model_Favg(double r, double g);
 /* F_ms = F_avg^2 E_avg / (1 - F_avg (1 - E_avg)). */
