@@ -8,7 +8,7 @@
 #include "platform/mem.h"
 #include "shading/model.h"
 
-#define S_FLOOR 1e-3 /* the s -> 0 limit of the kernels, see the header */
+#define S_FLOOR 0.05 /* K_ms below this s uses the s = 0.05 shape, see the header */
 
 typedef struct {
     double s, r, eavg;
@@ -25,7 +25,7 @@ static double kernel(double mu, void *ctx)
 
 static kparams params(double s, double r, int d)
 {
-    kparams p = {s < S_FLOOR ? S_FLOOR : s, r, 0, d};
+    kparams p = {(!d && s < S_FLOOR) ? S_FLOOR : s, r, 0, d};
     if (d) p.eavg = lt_model_Eavg(p.s);
     return p;
 }

@@ -9,8 +9,10 @@
  *    L_d), made by brute-force convolution of a reduced source: accurate, a few KB each.
  * The s -> level mapping is L_spec's: level = s (M - 1). r levels: r_j = LT_R_MAX j / (R - 1).
  *
- * At s = 0 the kernels vanish (E = 1: 1 - E = 0) and F_ms = 0, so L_ms is never used there; the
- * limit s -> 0 is taken as the s = 1e-3 kernel (documented, and every L stays a weighted mean). */
+ * K_ms vanishes as s -> 0 (E -> 1), and so does F_ms (1 - E): L_ms carries no energy there, and
+ * 1 - E below s ~ 0.05 is ~1e-5, down in the albedo quadrature's noise. So K_ms for s < 0.05 is
+ * the s = 0.05 kernel (every L stays a weighted mean of the environment). K_d needs no floor: at
+ * s = 0, E_spec0 = F(mu) and 1 - F is well defined. */
 #ifndef LT_TABLES_LMAP_DIFFUSE_H
 #define LT_TABLES_LMAP_DIFFUSE_H
 
@@ -34,7 +36,7 @@ void lt_zonal_lookup(const lt_zonal_table *t, float s, float r, float A[3]);
 void lt_sh9_eval_table(const lt_sh9 *sh, const lt_zonal_table *t, float s, float r, const float n[3], float rgb[3]);
 
 /* A normalised kernel tabulated at mu_i = i / LT_KTAB_N (mu < 0 gives 0), linear in between. */
-#define LT_KTAB_N 256
+#define LT_KTAB_N 64
 typedef struct lt_ktab {
     float k[LT_KTAB_N + 1];
 } lt_ktab;

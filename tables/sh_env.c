@@ -19,22 +19,43 @@ void lt_sh9_basis(const double d[3], double y[9])
     y[8] = 0.54627421529603959 * (x * x - yy * yy);
 }
 
+/* Exact integrals of the basis over each texel, so the projection is that of the piecewise-constant
+ * image itself (a constant map has exactly zero bands 1 and 2, up to rounding). With c = cos(theta)
+ * and q = sqrt(1 - c^2): x = q sin(phi), y = c, z = -q cos(phi), d(omega) = dc dphi. */
+static double f_q(double c) { return 0.5 * (c * sqrt(fmax(0.0, 1 - c * c)) + asin(c)); } /* int q dc */
+static double f_cq(double c) { double t = fmax(0.0, 1 - c * c); return -t * sqrt(t) / 3; } /* int c q dc */
+
 void lt_sh9_project(const lt_image *env, lt_sh9 *out)
 {
     double acc[9][3] = {{0}};
+    const double k0 = 0.28209479177387814, k1 = 0.48860251190291992, k2 = 1.0925484305920792,
+                 k3 = 0.31539156525252005, k4 = 0.54627421529603959;
     for (int y = 0; y < env->h; y++) {
-        double om = lt_env_texel_solid_angle(env->w, env->h, y), v = (y + 0.5) / env->h;
+        double ca = cos(PI * (y + 1) / env->h), cb = cos(PI * y / env->h); /* ca < cb */
+        double I1 = cb - ca, Ic = 0.5 * (cb * cb - ca * ca), Icc = (cb * cb * cb - ca * ca * ca) / 3;
+        double Iq = f_q(cb) - f_q(ca), Icq = f_cq(cb) - f_cq(ca), Iqq = I1 - Icc;
         double row[9][3] = {{0}};
         for (int x = 0; x < env->w; x++) {
-            double d[3], b[9];
-            lt_env_dir_from_uv((x + 0.5) / env->w, v, d);
-            lt_sh9_basis(d, b);
+            double pa = 2 * PI * ((double)x / env->w - 0.5), pb = 2 * PI * ((double)(x + 1) / env->w - 0.5);
+            double P1 = pb - pa, Ps = cos(pa) - cos(pb), Pc = sin(pb) - sin(pa);
+            double Pss = 0.5 * P1 - 0.25 * (sin(2 * pb) - sin(2 * pa)), Pcc = P1 - Pss;
+            double Psc = 0.5 * (sin(pb) * sin(pb) - sin(pa) * sin(pa));
+            double b[9];
+            b[0] = k0 * I1 * P1;
+            b[1] = k1 * Ic * P1;
+            b[2] = -k1 * Iq * Pc;
+            b[3] = k1 * Iq * Ps;
+            b[4] = k2 * Icq * Ps;
+            b[5] = -k2 * Icq * Pc;
+            b[6] = k3 * (3 * Iqq * Pcc - I1 * P1);
+            b[7] = -k2 * Iqq * Psc;
+            b[8] = k4 * (Iqq * Pss - Icc * P1);
             const float *p = env->rgb + ((size_t)y * env->w + x) * 3;
             for (int k = 0; k < 9; k++)
                 for (int c = 0; c < 3; c++) row[k][c] += b[k] * p[c];
         }
         for (int k = 0; k < 9; k++)
-            for (int c = 0; c < 3; c++) acc[k][c] += row[k][c] * om;
+            for (int c = 0; c < 3; c++) acc[k][c] += row[k][c];
     }
     for (int k = 0; k < 9; k++)
         for (int c = 0; c < 3; c++) {

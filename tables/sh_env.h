@@ -21,14 +21,14 @@ void lt_sh9_project(const lt_image *env, lt_sh9 *out);
 void lt_sh9_eval(const lt_sh9 *sh, const float A[3], const float n[3], float rgb[3]);
 
 typedef double (*lt_zonal_fn)(double mu, void *ctx);
-/* A_l of K (any positive scale: it is normalised here), by 64-point Gauss-Legendre on [0, 1].
+/* A_l of K (any positive scale: it is normalised here), by 32-point Gauss-Legendre on [0, 1].
  * Returns the unnormalised 2 pi Int K dmu (0 means K vanished; A is then the clamped cosine's). */
 double lt_zonal_coeffs(lt_zonal_fn K, void *ctx, double A[3]);
 /* The clamped-cosine kernel mu (for tests and irradiance). */
 double lt_zonal_clamped_cosine(double mu, void *ctx);
 
-/* Gauss-Legendre nodes and weights on [0, 1] (n = 64), for anyone integrating over mu. */
-#define LT_GL_N 64
+/* Gauss-Legendre nodes and weights on [0, 1] (n = 32), for anyone integrating over mu. */
+#define LT_GL_N 32
 void lt_gl_rule(double x[LT_GL_N], double w[LT_GL_N]);
 
 #endif
