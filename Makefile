@@ -202,4 +202,7 @@ sanitize: deps
 clean:
 	rm -rf $(BUILD)
 
+# Keep intermediate objects, so test binaries do not force recompiles.
+.SECONDARY:
+
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

@@ -5,6 +5,12 @@
 # CLI scripts print "PASS name" / "FAIL name" / "SKIP name". A program that dies without a
 # summary, or exits non-zero with no failure counted, counts as one failure.
 run=$1; shift
+# qemu-user 7.2 with the old cross libc under /usr/<triple> (-L /usr/...) hangs in
+# pthread_create; Debian multiarch's libc6:<arch> works, so drop such a -L.
+case "$run" in *qemu*"-L /usr/"*)
+  echo "run.sh: dropping '-L /usr/...' from '$run' (that cross libc hangs in pthread_create under qemu; multiarch libc is used)"
+  run=$(echo "$run" | sed 's# -L /usr/[^ ]*##') ;;
+esac
 pass=0; fail=0; skip=0; failed_names=""
 log=$(mktemp)
 for t in "$@"; do
@@ -14,9 +20,10 @@ for t in "$@"; do
     *.sh) sh "$t" >"$log" 2>&1; rc=$? ;;
     *) $run "$t" >"$log" 2>&1; rc=$? ;;
   esac
-  p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
-  f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
-  s=$(sed -n 's/^\[  SKIPPED \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
+  # cmocka's stdout and stderr interleave, so a summary may not start its line.
+  p=$(grep -o '\[  PASSED  \] [0-9]* test' "$log" | tail -1 | tr -dc 0-9)
+  f=$(grep -o '\[  FAILED  \] [0-9]* test' "$log" | tail -1 | tr -dc 0-9)
+  s=$(grep -o '\[  SKIPPED \] [0-9]* test' "$log" | tail -1 | tr -dc 0-9)
   case "$t" in *.sh)
     p=$(grep -c '^PASS ' "$log"); f=$(grep -c '^FAIL ' "$log"); s=$(grep -c '^SKIP ' "$log") ;;
   esac
