@@ -128,8 +128,7 @@ static size_t compress(double *c, double *w, size_t n)
     return m;
 }
 
-/* Quadrature nodes of (mu, s) into a growing buffer. Returns the count or 0 on failure. */
-static size_t get_nodes(double mu, double s, double **c, double **w, size_t *cap)
+size_t lt_tab_nodes(double mu, double s, double **c, double **w, size_t *cap)
 {
     for (;;) {
         size_t n = lt_model_ss_nodes(mu, s, *c, *w, *cap);
@@ -189,7 +188,7 @@ static void job_mus(void *ctx, int index, int worker)
     int im = index % b->nval[LT_P_MU], is = index / b->nval[LT_P_MU];
     size_t cap = 4096;
     double *c = lt_malloc(cap * sizeof *c), *w = lt_malloc(cap * sizeof *w);
-    size_t n = c && w ? get_nodes(b->val[LT_P_MU][im], b->val[LT_P_S][is], &c, &w, &cap) : 0;
+    size_t n = c && w ? lt_tab_nodes(b->val[LT_P_MU][im], b->val[LT_P_S][is], &c, &w, &cap) : 0;
     if (!n) {
         atomic_store(&b->fail, 1);
         lt_free(c), lt_free(w);
@@ -225,7 +224,7 @@ static void job_s(void *ctx, int is, int worker)
     double *c = lt_malloc(cap * sizeof *c), *w = lt_malloc(cap * sizeof *w), Eavg = 0.0, Eacc[LT_MODEL_AVG_NODES];
     if (!acc || !c || !w) goto fail;
     for (int i = 0; i < nm; i++) {
-        size_t n = get_nodes(mu[i], s, &c, &w, &cap);
+        size_t n = lt_tab_nodes(mu[i], s, &c, &w, &cap);
         if (!n) goto fail;
         Eacc[i] = wsum(w, n);
         Eavg += mw[i] * Eacc[i];

@@ -44,6 +44,11 @@ int lt_tab_bake_values(const lt_tab_spec *sp, double *values, lt_pool *pool, cha
  * out[] is freed and -1 returned with a message. */
 int lt_tab_bake(lt_tab *out, const lt_tab_spec *specs, int n, lt_pool *pool, char *err, size_t errlen);
 
+/* The compacted quadrature of E(mu, s) (lt_model_ss_nodes with nodes merged in 1% bins of
+ * c = w_o.h; error in sum w F(c) ~1e-6) into growing lt_malloc buffers *c, *w of *cap. Returns the
+ * node count, or 0 when out of memory. E = sum w, E_ss^F = sum w F(c). */
+size_t lt_tab_nodes(double mu, double s, double **c, double **w, size_t *cap);
+
 /* Double-precision value of a quantity at parameters p[LT_P_COUNT] (by lt_tab_param), straight
  * from shading/model.h. Slow for the averaged quantities (E_avg, D0, E_spec0,avg: ~20-150 ms). */
 double lt_tab_eval(int quantity, const double p[LT_P_COUNT]);
