@@ -73,7 +73,7 @@ CFLAGS_ALL   := -std=c11 $(OPT) -g -ffp-contract=off -fno-strict-aliasing $(WARN
                 $(ARCH_FLAGS_$(ARCH)) $(SAN) $(EXTRA_CFLAGS)
 LDFLAGS_ALL  := $(SAN) $(EXTRA_LDFLAGS)
 
-CORE_DIRS := platform fixedpoint shading tables raster
+CORE_DIRS := platform fixedpoint shading tables raster render
 CORE_ALL  := $(foreach d,$(CORE_DIRS),$(wildcard $(d)/*.c))
 CORE_SIMD := $(filter %.simd.c,$(CORE_ALL))
 CORE_NOFP := $(filter %.nofp.c,$(CORE_ALL))

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Lower layers never include upper ones. Order, lowest first:
-#   platform < fixedpoint < shading < tables < io < cli, with raster beside shading and tables
-#   (raster may use platform and fixedpoint only; shading and tables never see raster).
+#   platform < fixedpoint < shading < tables < render < io < cli, with raster beside shading and
+#   tables (raster may use platform and fixedpoint only; shading and tables never see raster).
+#   render/ is the core layer that joins raster and shading into frames.
 # The core folders include no host library header (OpenEXR, stb, cmocka).
 # Usage: scripts/check_layers.sh [ROOT]   Exits 1 and names each offending include.
 root=${1:-$(dirname "$0")/..}
@@ -14,18 +15,19 @@ allowed() {
     shading) echo "platform fixedpoint shading" ;;
     tables) echo "platform fixedpoint shading tables" ;;
     raster) echo "platform fixedpoint raster" ;;
-    io) echo "platform fixedpoint shading tables raster io" ;;
-    cli) echo "platform fixedpoint shading tables raster io cli bench" ;;
+    render) echo "platform fixedpoint shading tables raster render" ;;
+    io) echo "platform fixedpoint shading tables raster render io" ;;
+    cli) echo "platform fixedpoint shading tables raster render io cli bench" ;;
   esac
 }
-for dir in platform fixedpoint shading tables raster io cli; do
+for dir in platform fixedpoint shading tables raster render io cli; do
   [ -d "$dir" ] || continue
   ok=$(allowed $dir)
   for f in $(find "$dir" -name '*.[ch]'); do
     for inc in $(sed -n 's/^[ \t]*#[ \t]*include[ \t]*"\([a-z_]*\)\/[^"]*".*/\1/p' "$f"); do
       case " $ok " in *" $inc "*) ;; *) echo "layering: $f includes $inc/ (a $dir/ file may include only: $ok)"; bad=1 ;; esac
     done
-    case $dir in platform|fixedpoint|shading|tables|raster)
+    case $dir in platform|fixedpoint|shading|tables|raster|render)
       if grep -q -E '^[ \t]*#[ \t]*include[ \t]*<(openexr|Imf|stb_|cmocka|png|zlib)' "$f"; then
         echo "layering: core file $f includes a host library header"; bad=1
       fi ;;
