@@ -21,7 +21,7 @@ for t in $targets; do
   esac
   command -v "$cc" >/dev/null || { echo "cross-test: $cc not found (scripts/deps.sh cross installs it)" >&2; exit 1; }
   echo "== cross-test $t ($cc, $run)"
-  out=$(make --no-print-directory -j2 BUILD="build/cross-$t" CC="$cc" RUN="$run" WERROR="${WERROR:-0}" core-test 2>&1)
+  out=$(make --no-print-directory -j2 BUILD="build/cross-$t" CC="$cc" RUN="$run" WERROR="${CROSS_WERROR:-0}" core-test 2>&1)
   rc=$?
   echo "$out" | grep -v -E '^(cc|rm -f|ar|aarch64|arm-linux|i686)' | tail -n 30
   line=$(echo "$out" | grep -E '^[0-9]+ passed, [0-9]+ failed' | tail -1)
