@@ -211,7 +211,7 @@ int lt_cmd_tables_error(int argc, char **argv)
         "groups of 100 sharing (mu, s)), 256 for Eavg, samples/30 (<= 3200) for Espec0avg. Fixed\n"
         "seed: the same numbers every run.",
         "lutra tables error --csv tables-error.csv"};
-    const char *res_s = "8,16,32,64", *fmt_s = "all", *only_s = "all", *csv_path = NULL;
+    const char *res_s = "8,16,32,64", *fmt_s = "all", *only_s = "all", *csv_path = NULL, *mumap = "square";
     int samples = 100000, seed = 1;
     lt_cli_common c = {0};
     const lt_opt opts[] = {{"res-list", LT_OPT_STRING, &res_s, "N,...", "resolutions along mu and s (default 8,16,32,64)", .dst2 = NULL},
@@ -220,6 +220,7 @@ int lt_cmd_tables_error(int argc, char **argv)
                            {"samples", LT_OPT_INT, &samples, "N", "random off-grid points (default 100000)", .min = 10, .max = 10000000},
                            {"seed", LT_OPT_INT, &seed, "N", "random seed (default 1)", .min = 0, .max = 1 << 30},
                            {"csv", LT_OPT_STRING, &csv_path, "FILE", "also write the table as CSV (- for stdout)", .dst2 = NULL},
+                           {"mu-map", LT_OPT_CHOICE, &mumap, "M", "mu node map: square (default) or linear", .choices = "square|linear"},
                            LT_MODEL_COMMON_OPTS(&c),
                            {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
@@ -276,6 +277,8 @@ int lt_cmd_tables_error(int argc, char **argv)
             else res[LT_P_MU] = res[LT_P_S] = resl[ri];
             lt_tab_spec sp;
             lt_tab_spec_full(&sp, q, LT_TAB_F32, res);
+            for (int d = 0; d < sp.ndims; d++)
+                if (sp.axis[d].param == LT_P_MU) sp.axis[d].map = strcmp(mumap, "linear") == 0 ? LT_MAP_LINEAR : LT_MAP_SQUARE;
             size_t count = 1;
             char dims[64] = "", err[512];
             for (int d = 0; d < sp.ndims; d++) {

@@ -25,7 +25,7 @@ float lt_model_fms(float Fms, float E_o, float E_i, float Eavg)
     float a = 1.0f - E_o, b = 1.0f - E_i;
     if (a < 0.0f) a = 0.0f;
     if (b < 0.0f) b = 0.0f;
-    return Fms * a * b / (PI_F * d);
+    return Fms * (a * b) / (PI_F * d); /* a * b: symmetric in (o, i) bit for bit */
 }
 
 float lt_model_fd(float rho, float Es_o, float Es_i, float Es_avg) { return lt_model_fms(rho, Es_o, Es_i, Es_avg); }

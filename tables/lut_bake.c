@@ -45,7 +45,10 @@ void lt_tab_spec_full(lt_tab_spec *sp, int q, lt_tab_format format, const int re
     for (int d = 0; d < sp->ndims; d++) {
         lt_tab_axis *a = &sp->axis[d];
         a->param = ps[d];
-        a->map = LT_MAP_LINEAR;
+        /* mu: square map, nodes (i/(n-1))^2, because E(mu) dips to ~0.89 at mu ~ alpha (grazing
+         * shadowing of smooth surfaces) and linear nodes miss that for s < ~0.3: at 32 x 32 the
+         * square map cuts the off-grid error of E from 9.5e-2 to 2.9e-2 max, 3.3e-3 to 4.9e-4 rms. */
+        a->map = ps[d] == LT_P_MU ? LT_MAP_SQUARE : LT_MAP_LINEAR;
         a->res = res && res[ps[d]] > 0 ? res[ps[d]] : lt_tab_default_res(q, ps[d]);
         lt_tab_param_range(ps[d], &a->lo, &a->hi);
     }
@@ -107,12 +110,12 @@ typedef struct bake {
     atomic_int fail;
 } bake;
 
-/* Merges nodes whose c = w_o.h lie within 1% of each other (bins uniform in ln c above 1e-6),
+/* Merges nodes whose c = w_o.h lie within 0.5% of each other (bins uniform in ln c above 1e-6),
  * keeping each bin's weight and mean c. Both the albedo sum and the first moment are exact, so the
  * error in sum w F(c) is (1/2) F'' var(c) per bin: relative bins keep it ~1e-6 even across the
- * Brewster dip of a large-n dielectric (width ~1/n). Shrinks ~20000 nodes to <= 1400. */
-#define BIN_LOG_STEP 0.00995033085 /* ln 1.01 */
-#define BINS 1400
+ * Brewster dip of a large-n dielectric (width ~1/n). Shrinks ~5000-20000 nodes to <= 2800 (measured error <= 7e-7). */
+#define BIN_LOG_STEP 0.00498754151 /* ln 1.005 */
+#define BINS 2800
 static size_t compress(double *c, double *w, size_t n)
 {
     double W[BINS] = {0}, C[BINS] = {0};

@@ -30,7 +30,8 @@ void lt_tab_param_range(int param, float *lo, float *hi);
 /* Resolution of DESIGN.md section 2: mu 32, s 32, r 16 (32 for F_avg), g 16 (32 for F_avg). */
 int lt_tab_default_res(int quantity, int param);
 
-/* Fills a spec with the quantity's full axes. res[param] <= 0 means the default; map LINEAR. */
+/* Fills a spec with the quantity's full axes. res[param] <= 0 means the default. Node maps:
+ * LT_MAP_SQUARE for mu (mu_i = (i/(n-1))^2), LT_MAP_LINEAR for s, r and g. */
 void lt_tab_spec_full(lt_tab_spec *sp, int quantity, lt_tab_format format, const int res[LT_P_COUNT]);
 
 /* Checks a spec: known quantity and format, axes that are distinct parameters of the quantity,
@@ -44,8 +45,8 @@ int lt_tab_bake_values(const lt_tab_spec *sp, double *values, lt_pool *pool, cha
  * out[] is freed and -1 returned with a message. */
 int lt_tab_bake(lt_tab *out, const lt_tab_spec *specs, int n, lt_pool *pool, char *err, size_t errlen);
 
-/* The compacted quadrature of E(mu, s) (lt_model_ss_nodes with nodes merged in 1% bins of
- * c = w_o.h; error in sum w F(c) ~1e-6) into growing lt_malloc buffers *c, *w of *cap. Returns the
+/* The compacted quadrature of E(mu, s) (lt_model_ss_nodes with nodes merged in 0.5% bins of
+ * c = w_o.h; error in sum w F(c) < 1e-6) into growing lt_malloc buffers *c, *w of *cap. Returns the
  * node count, or 0 when out of memory. E = sum w, E_ss^F = sum w F(c). */
 size_t lt_tab_nodes(double mu, double s, double **c, double **w, size_t *cap);
 
