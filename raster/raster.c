@@ -733,10 +733,9 @@ void lt_raster_tile(lt_raster *r, int tile, int worker)
         }
     }
     const size_t tt = (size_t)T * (size_t)T;
-    for (size_t i = 0; i < tt; i++) {
-        w->depth[i] = INT32_MAX;
-        w->ref[i] = LT_RASTER_NONE;
-    }
+    /* 0x7f7f7f7f is beyond every depth (at most 2^30 plus rounding); 0xffffffff is LT_RASTER_NONE */
+    memset(w->depth, 0x7f, tt * sizeof *w->depth);
+    memset(w->ref, 0xff, tt * sizeof *w->ref);
     if (w->overdraw) memset(w->overdraw, 0, tt * sizeof *w->overdraw);
     lt_rs_job job = {T, x0, y0, w->list, w->refs, n, w->depth, w->ref, w->overdraw, 0};
     if (n) kernel_for(lt_simd_active())(&job);
@@ -746,24 +745,34 @@ void lt_raster_tile(lt_raster *r, int tile, int worker)
     lt_raster_vis *v = &r->vis;
     uint32_t last = LT_RASTER_NONE;
     const lt_rs_tri *t = NULL;
+    const size_t W = (size_t)v->width;
     for (int y = y0; y < y1; y++) {
-        size_t o = (size_t)y * (size_t)v->width;
+        size_t o = (size_t)y * W + (size_t)x0;
+        uint32_t *vd = v->draw + o, *vt = v->tri + o, *vz = v->depth + o;
+        float *vb1 = v->b1 + o, *vb2 = v->b2 + o;
         const uint32_t *lr = &w->ref[(size_t)(y - y0) * (size_t)T];
         const int32_t *ld = &w->depth[(size_t)(y - y0) * (size_t)T];
-        for (int x = x0; x < x1; x++) {
-            uint32_t ref = lr[x - x0];
-            size_t p = o + (size_t)x;
+        const int nx = x1 - x0;
+        for (int i = 0; i < nx; i++) {
+            uint32_t ref = lr[i];
             if (ref == LT_RASTER_NONE) {
-                v->draw[p] = v->tri[p] = LT_RASTER_NONE;
-                v->b1[p] = v->b2[p] = 0.0f;
-                v->depth[p] = LT_RASTER_DEPTH_CLEAR;
+                /* runs of empty pixels (most of a frame) as plain fills, which vectorize */
+                int j = i + 1;
+                while (j < nx && lr[j] == LT_RASTER_NONE) j++;
+                size_t bytes = (size_t)(j - i) * 4;
+                memset(vd + i, 0xff, bytes); /* LT_RASTER_NONE */
+                memset(vt + i, 0xff, bytes);
+                memset(vb1 + i, 0, bytes);   /* 0.0f */
+                memset(vb2 + i, 0, bytes);
+                memset(vz + i, 0xff, bytes); /* LT_RASTER_DEPTH_CLEAR */
+                i = j - 1;
                 continue;
             }
             if (ref != last) {
                 t = &r->chunks[ref >> LT_RS_REF_CHUNK_SHIFT].tris[ref & LT_RS_REF_INDEX_MASK];
                 last = ref;
             }
-            float fu = (float)(x - t->ox), fv = (float)(y - t->oy);
+            float fu = (float)(x0 + i - t->ox), fv = (float)(y - t->oy);
             float n1 = t->n1[0] + t->n1[1] * fu + t->n1[2] * fv;
             float n2 = t->n2[0] + t->n2[1] * fu + t->n2[2] * fv;
             float nw = t->nw[0] + t->nw[1] * fu + t->nw[2] * fv;
@@ -773,15 +782,14 @@ void lt_raster_tile(lt_raster *r, int tile, int worker)
                 b1 = clamp01(n1 * rw);
                 b2 = clamp01(n2 * rw);
             }
-            v->draw[p] = t->draw;
-            v->tri[p] = t->tri;
-            v->b1[p] = b1;
-            v->b2[p] = b2;
-            int32_t z = ld[x - x0];
-            v->depth[p] = z < 0 ? 0u : z > (int32_t)LT_RASTER_DEPTH_ONE ? LT_RASTER_DEPTH_ONE : (uint32_t)z;
+            vd[i] = t->draw;
+            vt[i] = t->tri;
+            vb1[i] = b1;
+            vb2[i] = b2;
+            int32_t z = ld[i];
+            vz[i] = z < 0 ? 0u : z > (int32_t)LT_RASTER_DEPTH_ONE ? LT_RASTER_DEPTH_ONE : (uint32_t)z;
         }
-        if (w->overdraw) memcpy(&v->overdraw[o + (size_t)x0], &w->overdraw[(size_t)(y - y0) * (size_t)T],
-                                (size_t)(x1 - x0) * sizeof *v->overdraw);
+        if (w->overdraw) memcpy(&v->overdraw[o], &w->overdraw[(size_t)(y - y0) * (size_t)T], (size_t)nx * sizeof *v->overdraw);
     }
 }
 

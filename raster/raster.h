@@ -31,7 +31,7 @@
 #define LT_RASTER_SUBPIXEL_BITS 4
 #define LT_RASTER_NONE 0xffffffffu           /* draw/tri of an empty pixel */
 #define LT_RASTER_DEPTH_ONE (1u << 30)       /* window depth 1.0 (far plane) */
-#define LT_RASTER_DEPTH_CLEAR 0x7fffffffu    /* depth of an empty pixel */
+#define LT_RASTER_DEPTH_CLEAR 0xffffffffu    /* depth of an empty pixel */
 #define LT_RASTER_MAX_SIZE 16384             /* largest viewport side */
 
 typedef struct lt_raster_config {

@@ -45,15 +45,19 @@ static inline int frag(lt_rs_job *job, int off, lt_vi cov, lt_vi z, lt_vi refv)
     return popcount4(lt_vi_movemask(cov));
 }
 
-static void block_full(lt_rs_job *job, int bx, int by, int32_t z0, int32_t zx, int32_t zy, lt_vi refv)
+/* The crop (rows r0..r1, lane groups from c0 to c1 inclusive, within the 8x8 block) skips pixels
+ * outside the triangle's bounding box; coverage there is zero either way. */
+typedef struct crop { int r0, r1, c0, c1; } crop;
+
+static void block_full(lt_rs_job *job, int bx, int by, int32_t z0, int32_t zx, int32_t zy, lt_vi refv, crop k)
 {
     const int T = job->T;
     lt_vi ones = lt_vi_set1(-1);
     lt_vi zlane = lt_vi_mullo(lt_vi_iota(), lt_vi_set1(zx));
     int n = 0;
-    for (int r = 0; r < LT_RS_BLOCK; r++) {
+    for (int r = k.r0; r <= k.r1; r++) {
         int32_t zr = (int32_t)((uint32_t)z0 + (uint32_t)zy * (uint32_t)r);
-        for (int v = 0; v < LT_RS_BLOCK; v += LT_W) {
+        for (int v = k.c0; v <= k.c1; v += LT_W) {
             int32_t zv = (int32_t)((uint32_t)zr + (uint32_t)zx * (uint32_t)v);
             lt_vi z = lt_vi_add(lt_vi_set1(zv), zlane);
             n += frag(job, (by + r) * T + bx + v, ones, z, refv);
@@ -62,25 +66,30 @@ static void block_full(lt_rs_job *job, int bx, int by, int32_t z0, int32_t zx, i
     job->fragments += (uint64_t)n;
 }
 
+static inline int32_t at(const edge32 *e, int c, int r)
+{
+    return (int32_t)((uint32_t)e->e + (uint32_t)e->sx * (uint32_t)c + (uint32_t)e->sy * (uint32_t)r);
+}
+
 static void block_partial(lt_rs_job *job, int bx, int by, const edge32 *ed, int32_t z0, int32_t zx, int32_t zy,
-                          lt_vi refv)
+                          lt_vi refv, crop k)
 {
     const int T = job->T;
     lt_vi iota = lt_vi_iota();
     lt_vi zlane = lt_vi_mullo(iota, lt_vi_set1(zx));
-    lt_vi e0 = lt_vi_add(lt_vi_set1(ed[0].e), lt_vi_mullo(iota, lt_vi_set1(ed[0].sx)));
-    lt_vi e1 = lt_vi_add(lt_vi_set1(ed[1].e), lt_vi_mullo(iota, lt_vi_set1(ed[1].sx)));
-    lt_vi e2 = lt_vi_add(lt_vi_set1(ed[2].e), lt_vi_mullo(iota, lt_vi_set1(ed[2].sx)));
+    lt_vi e0 = lt_vi_add(lt_vi_set1(at(&ed[0], k.c0, k.r0)), lt_vi_mullo(iota, lt_vi_set1(ed[0].sx)));
+    lt_vi e1 = lt_vi_add(lt_vi_set1(at(&ed[1], k.c0, k.r0)), lt_vi_mullo(iota, lt_vi_set1(ed[1].sx)));
+    lt_vi e2 = lt_vi_add(lt_vi_set1(at(&ed[2], k.c0, k.r0)), lt_vi_mullo(iota, lt_vi_set1(ed[2].sx)));
     lt_vi s0 = lt_vi_set1(ed[0].sy), s1 = lt_vi_set1(ed[1].sy), s2 = lt_vi_set1(ed[2].sy);
     lt_vi w0 = lt_vi_set1((int32_t)((uint32_t)ed[0].sx * LT_W));
     lt_vi w1 = lt_vi_set1((int32_t)((uint32_t)ed[1].sx * LT_W));
     lt_vi w2 = lt_vi_set1((int32_t)((uint32_t)ed[2].sx * LT_W));
     lt_vi ones = lt_vi_set1(-1);
     int n = 0;
-    for (int r = 0; r < LT_RS_BLOCK; r++) {
+    for (int r = k.r0; r <= k.r1; r++) {
         int32_t zr = (int32_t)((uint32_t)z0 + (uint32_t)zy * (uint32_t)r);
         lt_vi a0 = e0, a1 = e1, a2 = e2;
-        for (int v = 0; v < LT_RS_BLOCK; v += LT_W) {
+        for (int v = k.c0; v <= k.c1; v += LT_W) {
             /* sign bit set where any edge function is negative: outside */
             lt_vi out = lt_vi_sra(lt_vi_or(lt_vi_or(a0, a1), a2), 31);
             if (lt_vi_movemask(out) != (1 << LT_W) - 1) {
@@ -135,6 +144,7 @@ static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
     if (x1 > T - 1) x1 = T - 1;
     if (y1 > T - 1) y1 = T - 1;
     if (x0 > x1 || y0 > y1) return;
+    const int cx0 = x0 & ~(LT_W - 1), cy0 = y0, cx1 = x1, cy1 = y1; /* the box, lane-aligned */
     /* Whole blocks: the block grid is aligned to the screen, so depth and coverage never depend
      * on the tile size. */
     x0 &= ~(LT_RS_BLOCK - 1);
@@ -177,8 +187,10 @@ static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
         for (int bx = x0; bx <= x1; bx += B) {
             uint32_t ox = (uint32_t)(bx - x0), oy = (uint32_t)(by - y0);
             int32_t zb = (int32_t)((uint32_t)z0 + (uint32_t)zx * ox + (uint32_t)zy * oy);
+            crop ck = {cy0 > by ? cy0 - by : 0, cy1 < by + B - 1 ? cy1 - by : B - 1, cx0 > bx ? cx0 - bx : 0,
+                      cx1 < bx + B - 1 ? cx1 - bx : B - 1};
             if (!partial) {
-                block_full(job, bx, by, zb, zx, zy, refv);
+                block_full(job, bx, by, zb, zx, zy, refv, ck);
                 continue;
             }
             edge32 eb[3];
@@ -203,9 +215,9 @@ static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
             }
             if (reject) continue;
             if (!part)
-                block_full(job, bx, by, zb, zx, zy, refv);
+                block_full(job, bx, by, zb, zx, zy, refv, ck);
             else
-                block_partial(job, bx, by, eb, zb, zx, zy, refv);
+                block_partial(job, bx, by, eb, zb, zx, zy, refv, ck);
         }
     }
 }
