@@ -5,6 +5,7 @@
 #include <string.h>
 
 #define STBI_ONLY_HDR
+#define STBI_ONLY_PNG /* tests and `lutra dump convert` read back the PNGs lutra writes */
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_MALLOC(sz) lt_malloc(sz)
 #define STBI_REALLOC(p, newsz) lt_realloc(p, newsz)
