@@ -14,7 +14,7 @@
 
 static double px(double g) { return 70.0 + g * (W - 110); }
 
-static void svg(lt_text *o, const lt_fg_row *rows, int n, const double c[4], int res)
+static void svg(lt_text *o, const lt_fg_row *rows, int n, const double c[4], int res, double mu_min, double s_min)
 {
     double top = 50, h1 = 280, top2 = 400, h2 = 110; /* f(g) panel, margin panel */
     double mmax = 0.0;
@@ -81,9 +81,14 @@ static void svg(lt_text *o, const lt_fg_row *rows, int n, const double c[4], int
         lt_text_printf(o, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"2.5\" fill=\"#1f77b4\"/>\n", px(rows[i].g), Y2(rows[i].f - (1.0 - rows[i].g)));
     lt_text_printf(o, "<text x=\"%.1f\" y=\"%.1f\">margin f(g) - (1 - g): must stay >= 0 (the reduction conserves energy)</text>\n", px(0) + 8,
                    top2 - 6);
-    lt_text_printf(o, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#555\">lutra tables fg --res %d: mu, s, r on %d-point "
-                      "grids plus mu = 1e-7, s = 1e-6, r = 0.99 (the clamp); g step 0.05</text>\n",
-                   px(0.5), top2 + h2 + 22, res, res);
+    if (mu_min > 0.0 || s_min > 0.0)
+        lt_text_printf(o, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#555\">lutra tables fg --res %d --mu-min %g --s-min %g: "
+                          "mu, s, r on %d-point grids, mu &gt;= %g, s &gt;= %g, r up to 0.99; g step 0.05</text>\n",
+                       px(0.5), top2 + h2 + 22, res, mu_min, s_min, res, mu_min, s_min);
+    else
+        lt_text_printf(o, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#555\">lutra tables fg --res %d: mu, s, r on %d-point "
+                          "grids plus mu = 1e-7, s = 1e-6, r = 0.99 (the clamp); g step 0.05</text>\n",
+                       px(0.5), top2 + h2 + 22, res, res);
 #undef Y2
     lt_text_printf(o, "</svg>\n");
 }
@@ -99,10 +104,13 @@ int lt_cmd_tables_fg(int argc, char **argv)
         "1 - g > f(g) anywhere: the reduced diffuse would then create energy.",
         "lutra tables fg -o docs"};
     int res = 33;
+    double mu_min = 0.0, s_min = 0.0;
     const char *out = ".";
     lt_cli_common c = {0};
     const lt_opt opts[] = {{"res", LT_OPT_INT, &res, "N", "samples per mu, s and r axis (default 33)", .min = 2, .max = 257},
                            {"out", LT_OPT_STRING, &out, "DIR", "folder for fg.csv and fg.svg (default .)", .shortname = 'o'},
+                           {"mu-min", LT_OPT_DOUBLE, &mu_min, "X", "drop mu < X from the sweep (to look inside the corner)", .min = 0, .max = 1},
+                           {"s-min", LT_OPT_DOUBLE, &s_min, "X", "drop s < X from the sweep", .min = 0, .max = 1},
                            LT_MODEL_COMMON_OPTS(&c),
                            {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
@@ -114,6 +122,14 @@ int lt_cmd_tables_fg(int argc, char **argv)
     int sres[4] = {res, res, res, 21};
     lt_sweep sw;
     lt_sweep_default(&sw, stp, sres, 1);
+    for (int p = 0; p < 2; p++) { /* --mu-min, --s-min */
+        double lo = p == 0 ? mu_min : s_min;
+        int k = 0;
+        for (int i = 0; i < sw.n[p]; i++)
+            if (st[p][i] >= lo) st[p][k++] = st[p][i];
+        if (k == 0) return lt_cli_error("tables fg", "--%s leaves no samples", p ? "s-min" : "mu-min"), 2;
+        sw.n[p] = k;
+    }
     lt_pool *pool = lt_pool_create(lt_cli_threads(&c));
     if (!pool) return lt_cli_error("tables fg", "cannot start threads"), 1;
     lt_fg_row rows[21];
@@ -142,7 +158,7 @@ int lt_cmd_tables_fg(int argc, char **argv)
     snprintf(path, sizeof path, "%s/fg.csv", out);
     if (lt_text_write("tables fg", &csv, path) != 0) return 1;
     lt_text s = {0};
-    svg(&s, rows, n, cf, res);
+    svg(&s, rows, n, cf, res, mu_min, s_min);
     snprintf(path, sizeof path, "%s/fg.svg", out);
     if (lt_text_write("tables fg", &s, path) != 0) return 1;
     printf("wrote %s/fg.csv and %s/fg.svg\n", out, out);
