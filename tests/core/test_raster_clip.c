@@ -75,22 +75,52 @@ static int ideal_poly(const float proj[16], const float *p0, const float *p1, co
     return n;
 }
 
-static int ideal_classify(const dp *q, int n, double px, double py, double margin)
+/* The polygon as inward unit-normal lines and a bounding box, so classifying is cheap. */
+typedef struct ideal { int n; double a[8], b[8], c[8], x0, y0, x1, y1; } ideal;
+
+static void ideal_make(const dp *q, int n, ideal *o)
 {
-    if (n < 3) return -1;
+    o->n = 0;
+    o->x0 = o->y0 = 1e300;
+    o->x1 = o->y1 = -1e300;
+    if (n < 3) return;
     double area = 0;
     for (int i = 0; i < n; i++) area += q[i].x * q[(i + 1) % n].y - q[(i + 1) % n].x * q[i].y;
-    if (fabs(area) < 1e-9) return -1;
-    int sure = 1;
+    if (fabs(area) < 1e-9) return;
     for (int i = 0; i < n; i++) {
         const dp *a = &q[i], *b = &q[(i + 1) % n];
         double ex = b->x - a->x, ey = b->y - a->y, len = sqrt(ex * ex + ey * ey);
         if (len == 0) continue;
-        double d = (ex * (py - a->y) - ey * (px - a->x)) / len * (area > 0 ? 1 : -1);
+        double sgn = area > 0 ? 1.0 : -1.0;
+        /* d(p) = (ex * (py - ay) - ey * (px - ax)) / len * sgn */
+        o->a[o->n] = -ey / len * sgn;
+        o->b[o->n] = ex / len * sgn;
+        o->c[o->n] = (ey * a->x - ex * a->y) / len * sgn;
+        o->n++;
+        o->x0 = fmin(o->x0, a->x);
+        o->y0 = fmin(o->y0, a->y);
+        o->x1 = fmax(o->x1, a->x);
+        o->y1 = fmax(o->y1, a->y);
+    }
+}
+
+static int ideal_test(const ideal *o, double px, double py, double margin)
+{
+    if (o->n < 3 || px < o->x0 - margin || px > o->x1 + margin || py < o->y0 - margin || py > o->y1 + margin) return -1;
+    int sure = 1;
+    for (int i = 0; i < o->n; i++) {
+        double d = o->a[i] * px + o->b[i] * py + o->c[i];
         if (d < -margin) return -1;
         if (d <= margin) sure = 0;
     }
     return sure ? 1 : 0;
+}
+
+static int ideal_classify(const dp *q, int n, double px, double py, double margin)
+{
+    ideal o;
+    ideal_make(q, n, &o);
+    return ideal_test(&o, px, py, margin);
 }
 
 static lt_raster *mk(int W, int H, int T, int workers)
@@ -115,11 +145,13 @@ static int check_watertight(lt_raster *r, const float proj[16], const float *pos
     assert_int_equal(lt_raster_setup(r, &cam, &d, 1, NULL), 0);
     lt_raster_run(r, NULL);
     const lt_raster_vis *vis = lt_raster_vis_get(r);
-    static dp polys[4096][8];
-    static int pn[4096];
+    static ideal polys[4096];
     assert_true(nt <= 4096);
-    for (uint32_t t = 0; t < nt; t++)
-        pn[t] = ideal_poly(proj, &pos[3 * idx[3 * t]], &pos[3 * idx[3 * t + 1]], &pos[3 * idx[3 * t + 2]], W, H, polys[t]);
+    for (uint32_t t = 0; t < nt; t++) {
+        dp q[8];
+        int qn = ideal_poly(proj, &pos[3 * idx[3 * t]], &pos[3 * idx[3 * t + 1]], &pos[3 * idx[3 * t + 2]], W, H, q);
+        ideal_make(q, qn, &polys[t]);
+    }
     int covered = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
@@ -128,7 +160,7 @@ static int check_watertight(lt_raster *r, const float proj[16], const float *pos
             covered += (int)c;
             int any_in = 0, all_out = 1;
             for (uint32_t t = 0; t < nt; t++) {
-                int k = ideal_classify(polys[t], pn[t], x + 0.5, y + 0.5, margin);
+                int k = ideal_test(&polys[t], x + 0.5, y + 0.5, margin);
                 if (k > 0) any_in = 1;
                 if (k >= 0) all_out = 0;
             }
