@@ -1,0 +1,130 @@
+/* render/is_prep.c: preparing materials for is/fis: the model's albedo curves in mu, by the
+ * model's own quadratures (shading/model.h via tables/lut_bake.h's compacted E nodes), once per
+ * distinct roughness. */
+#include <math.h>
+#include <string.h>
+
+#include "platform/mem.h"
+#include "render/is.h"
+#include "tables/lut_bake.h"
+
+static float clamp01f(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; } /* NaN -> 0 */
+
+/* The constants of one material that need no E quadrature. */
+static void prep_consts(const lt_material *mi, lt_model_kind model, lt_is_mat *o)
+{
+    memset(o, 0, sizeof *o);
+    o->model = model == LT_MODEL_ORIGINAL ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED;
+    o->s = clamp01f(mi->s);
+    o->alpha = (double)o->s * (double)o->s;
+    for (int c = 0; c < 3; c++) {
+        o->rho[c] = clamp01f(mi->rho[c]);
+        o->r[c] = (float)lt_fresnel_clamp_r((double)mi->r[c]);
+        o->g[c] = clamp01f(mi->g[c]);
+        o->nk[c] = lt_fresnel_nk(o->r[c], o->g[c]);
+    }
+    double mu[LT_MODEL_AVG_NODES], w[LT_MODEL_AVG_NODES];
+    lt_model_avg_nodes(mu, w, LT_MODEL_AVG_NODES);
+    o->mu[0] = 0.0f;
+    for (int j = 0; j < LT_MODEL_AVG_NODES; j++) o->mu[j + 1] = (float)mu[j];
+    o->mu[LT_IS_MU_N - 1] = 1.0f;
+}
+
+/* Accumulates the node set (c, w) of mu node j into material o. */
+static void prep_node(lt_is_mat *o, int j, const double *c, const double *w, size_t n, const lt_nk *nkd)
+{
+    double E = 0.0, ess[3] = {0, 0, 0}, esd[3] = {0, 0, 0};
+    for (size_t q = 0; q < n; q++) {
+        E += w[q];
+        for (int ch = 0; ch < 3; ch++) {
+            ess[ch] += w[q] * lt_fresnel_conductor(o->nk[ch], c[q]);
+            esd[ch] += w[q] * lt_fresnel_conductor(nkd[ch], c[q]);
+        }
+    }
+    o->E[j] = (float)E;
+    for (int ch = 0; ch < 3; ch++) {
+        o->Ess[ch][j] = (float)ess[ch];
+        o->Esd[ch][j] = (float)esd[ch]; /* E_ss^F at g_d for now; finish() adds F_ms (1 - E) */
+    }
+}
+
+/* After all mu nodes: E_avg, F_ms, and the diffuse's E_spec and its average. The averages use the
+ * model's own rule (lt_model_avg_nodes), so they match lt_model_Eavg / lt_model_Especavg. */
+static void prep_finish(lt_is_mat *o)
+{
+    double mu[LT_MODEL_AVG_NODES], w[LT_MODEL_AVG_NODES];
+    lt_model_avg_nodes(mu, w, LT_MODEL_AVG_NODES);
+    double Eavg = 0.0;
+    if (o->s > 0.0f)
+        for (int j = 0; j < LT_MODEL_AVG_NODES; j++) Eavg += w[j] * (double)o->E[j + 1];
+    else
+        Eavg = 1.0; /* the mirror, exactly (lt_model_Eavg) */
+    o->Eavg = (float)Eavg;
+    for (int ch = 0; ch < 3; ch++) {
+        double gd = o->model == LT_MODEL_ORIGINAL ? (double)o->g[ch] : 0.0;
+        o->Fms[ch] = (float)lt_model_Fms_ex(lt_model_Favg(o->r[ch], o->g[ch]), Eavg);
+        double fmsd = lt_model_Fms_ex(lt_model_Favg(o->r[ch], gd), Eavg);
+        double avg = 0.0;
+        for (int j = 0; j < LT_IS_MU_N; j++) {
+            double es = (double)o->Esd[ch][j];
+            if (o->s > 0.0f) es += fmsd * (1.0 - (double)o->E[j]);
+            if (es > 1.0) es = 1.0;
+            o->Esd[ch][j] = (float)es;
+            if (j >= 1 && j <= LT_MODEL_AVG_NODES) avg += w[j - 1] * es;
+        }
+        o->Esd_avg[ch] = (float)avg;
+    }
+}
+
+static void nk_diffuse(const lt_is_mat *o, lt_nk nkd[3])
+{
+    for (int ch = 0; ch < 3; ch++)
+        nkd[ch] = o->model == LT_MODEL_ORIGINAL ? o->nk[ch] : lt_fresnel_nk(o->r[ch], 0.0);
+}
+
+int lt_is_mats_prepare(const lt_material *m, int n, lt_model_kind model, lt_is_mat *out)
+{
+    if (n <= 0) return 0;
+    unsigned char *done = lt_calloc((size_t)n, 1);
+    if (!done) return -1;
+    for (int i = 0; i < n; i++) prep_consts(&m[i], model, &out[i]);
+    size_t cap = 4096;
+    double *c = lt_malloc(cap * sizeof *c), *w = lt_malloc(cap * sizeof *w);
+    int rc = (c && w) ? 0 : -1;
+    for (int i = 0; i < n && rc == 0; i++) {
+        if (done[i]) continue;
+        float s = out[i].s;
+        for (int j = 0; j < LT_IS_MU_N && rc == 0; j++) {
+            size_t k = lt_tab_nodes((double)out[i].mu[j], (double)s, &c, &w, &cap);
+            if (!k) {
+                rc = -1;
+                break;
+            }
+            for (int q = i; q < n; q++) {
+                if (done[q] || out[q].s != s) continue;
+                lt_nk nkd[3];
+                nk_diffuse(&out[q], nkd);
+                prep_node(&out[q], j, c, w, k, nkd);
+            }
+        }
+        for (int q = i; q < n && rc == 0; q++) {
+            if (done[q] || out[q].s != s) continue;
+            prep_finish(&out[q]);
+            done[q] = 1;
+        }
+    }
+    lt_free(c);
+    lt_free(w);
+    lt_free(done);
+    return rc;
+}
+
+int lt_is_mat_prepare(const lt_material *m, lt_model_kind model, lt_is_mat *out)
+{
+    return lt_is_mats_prepare(m, 1, model, out);
+}
+
+void lt_is_mat_set_rho(lt_is_mat *m, const float rho[3])
+{
+    for (int c = 0; c < 3; c++) m->rho[c] = clamp01f(rho[c]);
+}
