@@ -8,14 +8,16 @@
 #include "shading/model.h"
 #include "tables/lut_check.h"
 
-/* Stated tolerance: 1e-3 covers multilinear interpolation of the default 32 x 32 (mu, s)
- * tables (measured by `lutra tables error`), plus 2 LSB of the storage format for the two
- * quantized tables summed into the total. */
+/* Stated tolerance: 2e-3 + 2 LSB of the format. The exact model never exceeds 1 (f(g) >= 1 - g,
+ * `lutra tables fg`), so any excess here is table error: the D0 table and the specular tables
+ * (E_ss^F, F_avg, E_avg, E) interpolate 1 - E_spec and E_spec independently. At g = 0, where the
+ * reduced model is exact, that inconsistency measures 1.0e-3 at the default resolution (f32);
+ * the tolerance is twice that, plus 2 LSB for the quantized tables summed into the total. */
 double lt_furnace_default_tol(lt_tab_format f);
 double lt_furnace_default_tol(lt_tab_format f)
 {
     static const double lsb[LT_TAB_FORMATS] = {5.96e-8, 4.88e-4, 1.53e-5, 3.92e-3};
-    return 1e-3 + 2.0 * lsb[f];
+    return 2e-3 + 2.0 * lsb[f];
 }
 
 static void row(const char *name, const lt_furnace_stat *s)
@@ -42,7 +44,7 @@ int lt_cmd_furnace(int argc, char **argv)
     const lt_opt opts[] = {{"format", LT_OPT_CHOICE, &fmt_s, "F", "table format f32|f16|u16|u8 (default f32)", .choices = "f32|f16|u16|u8"},
                            {"res", LT_OPT_STRING, &res_s, "RES", "table resolution: N, MUxS or mu=32,s=32,r=16,g=16", .dst2 = NULL},
                            {"grid", LT_OPT_INT, &grid, "N", "sweep values per parameter (default 41)", .min = 2, .max = 257},
-                           {"tol", LT_OPT_DOUBLE, &tol, "X", "tolerance on total albedo - 1 (default 1e-3 + 2 LSB)", .min = 0, .max = 1},
+                           {"tol", LT_OPT_DOUBLE, &tol, "X", "tolerance on total albedo - 1 (default 2e-3 + 2 LSB)", .min = 0, .max = 1},
                            LT_MODEL_COMMON_OPTS(&c),
                            {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);

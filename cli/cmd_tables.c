@@ -186,9 +186,13 @@ int lt_cmd_tables_info(int argc, char **argv)
     printf("dims:       %d\n", t.ndims);
     for (int d = 0; d < t.ndims; d++) {
         const lt_tab_axis *a = &t.axis[d];
-        printf("axis %d:     %-2s %4d samples, %s: x_i = %g + %g * %s, i = 0..%d\n", d, lt_tab_param_name(a->param), a->res,
-               a->map == LT_MAP_SQUARE ? "square" : "linear", (double)a->lo, (double)a->hi - a->lo,
-               a->map == LT_MAP_SQUARE ? "(i/(n-1))^2" : "i/(n-1)", a->res - 1);
+        if (a->map == LT_MAP_SQUARE_HI)
+            printf("axis %d:     %-2s %4d samples, square-hi: x_i = %g - %g * (1 - i/(n-1))^2, i = 0..%d\n", d, lt_tab_param_name(a->param),
+                   a->res, (double)a->hi, (double)a->hi - a->lo, a->res - 1);
+        else
+            printf("axis %d:     %-2s %4d samples, %s: x_i = %g + %g * %s, i = 0..%d\n", d, lt_tab_param_name(a->param), a->res,
+                   a->map == LT_MAP_SQUARE ? "square" : "linear", (double)a->lo, (double)a->hi - a->lo,
+                   a->map == LT_MAP_SQUARE ? "(i/(n-1))^2" : "i/(n-1)", a->res - 1);
     }
     int pset[4], np = lt_tab_quantity_params(t.quantity, pset);
     for (int i = 0; i < np; i++) {

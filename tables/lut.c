@@ -62,7 +62,7 @@ int lt_tab_alloc(lt_tab *t, int quantity, lt_tab_format format, int ndims, const
     size_t count = 1;
     for (int d = 0; d < ndims; d++) {
         if (axes[d].res < 2 || axes[d].res > 65535 || (unsigned)axes[d].param >= LT_P_COUNT ||
-            (unsigned)axes[d].map > LT_MAP_SQUARE || !(axes[d].hi > axes[d].lo))
+            (unsigned)axes[d].map > LT_MAP_SQUARE_HI || !(axes[d].hi > axes[d].lo))
             return -1;
         if (lt_size_mul(count, (size_t)axes[d].res, &count) != 0) return -1;
     }
@@ -96,9 +96,10 @@ void lt_tab_free(lt_tab *t)
 double lt_tab_node(const lt_tab_axis *a, int i)
 {
     double u = (double)i / (double)(a->res - 1);
-    if (a->map == LT_MAP_SQUARE) u *= u;
     if (i >= a->res - 1) return a->hi; /* exact end points */
     if (i <= 0) return a->lo;
+    if (a->map == LT_MAP_SQUARE_HI) return a->hi - ((double)a->hi - a->lo) * (1.0 - u) * (1.0 - u);
+    if (a->map == LT_MAP_SQUARE) u *= u;
     return a->lo + ((double)a->hi - a->lo) * u;
 }
 
@@ -108,6 +109,7 @@ float lt_tab_coord(const lt_tab_axis *a, float x)
     if (!(u > 0.0f)) u = 0.0f; /* NaN too */
     if (u > 1.0f) u = 1.0f;
     if (a->map == LT_MAP_SQUARE) u = sqrtf(u);
+    else if (a->map == LT_MAP_SQUARE_HI) u = 1.0f - sqrtf(1.0f - u);
     return u * (float)(a->res - 1);
 }
 

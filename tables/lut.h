@@ -7,6 +7,7 @@
  * (stride[0] = 1). Node i of an axis sits at lt_tab_node(axis, i):
  *   LT_MAP_LINEAR: x_i = lo + (hi - lo) * i / (res - 1)
  *   LT_MAP_SQUARE: x_i = lo + (hi - lo) * (i / (res - 1))^2       (denser towards lo)
+ *   LT_MAP_SQUARE_HI: x_i = hi - (hi - lo) * (1 - i / (res - 1))^2 (denser towards hi)
  * so both ends are samples (mu = 0 and s = 0 are stored, not extrapolated). A stored value q
  * decodes to  offset + scale * d(q),  d(q) = q for f32/f16, q / 65535 for unorm16, q / 255 for
  * unorm8. The quantizer rounds to nearest (ties away from 0 for unorm, to even for f16) and clamps.
@@ -24,7 +25,7 @@ typedef enum lt_tab_format { LT_TAB_F32 = 0, LT_TAB_F16 = 1, LT_TAB_U16 = 2, LT_
 /* The model parameters a table axis (or a fixed value) can be. */
 typedef enum lt_tab_param { LT_P_MU = 0, LT_P_S = 1, LT_P_R = 2, LT_P_G = 3, LT_P_COUNT } lt_tab_param;
 
-typedef enum lt_tab_map { LT_MAP_LINEAR = 0, LT_MAP_SQUARE = 1 } lt_tab_map;
+typedef enum lt_tab_map { LT_MAP_LINEAR = 0, LT_MAP_SQUARE = 1, LT_MAP_SQUARE_HI = 2 } lt_tab_map;
 
 /* The tabulated quantities (DESIGN.md section 2) and their natural axes:
  *   E(mu, s)  E_avg(s)  F_avg(r, g)  E_ss^F(mu, s, r, g)  D0(mu, s, r)  E_spec0,avg(s, r) */

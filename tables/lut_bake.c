@@ -48,7 +48,10 @@ void lt_tab_spec_full(lt_tab_spec *sp, int q, lt_tab_format format, const int re
         /* mu: square map, nodes (i/(n-1))^2, because E(mu) dips to ~0.89 at mu ~ alpha (grazing
          * shadowing of smooth surfaces) and linear nodes miss that for s < ~0.3: at 32 x 32 the
          * square map cuts the off-grid error of E from 9.5e-2 to 2.9e-2 max, 3.3e-3 to 4.9e-4 rms. */
-        a->map = ps[d] == LT_P_MU ? LT_MAP_SQUARE : LT_MAP_LINEAR;
+        /* r: denser towards the clamp (nodes 0.99 (1 - (1 - i/(n-1))^2)), where n_max = (1+sqrt r)/(1-sqrt r)
+         * runs from 20 to 398 and moves the grazing Fresnel dip: E_ss^F 32x32x16x16 off-grid error
+         * 2.6e-3 -> 1.7e-3 rms, 7.1e-2 -> 5.0e-2 max. */
+        a->map = ps[d] == LT_P_MU ? LT_MAP_SQUARE : ps[d] == LT_P_R ? LT_MAP_SQUARE_HI : LT_MAP_LINEAR;
         a->res = res && res[ps[d]] > 0 ? res[ps[d]] : lt_tab_default_res(q, ps[d]);
         lt_tab_param_range(ps[d], &a->lo, &a->hi);
     }
@@ -76,7 +79,7 @@ int lt_tab_spec_check(const lt_tab_spec *sp, char *err, size_t errlen)
         if (a->res < 2 || a->res > 4096)
             return snprintf(err, errlen, "%s: axis %s resolution %d is outside 2..4096", lt_tab_quantity_name(sp->quantity),
                             lt_tab_param_name(a->param), a->res), -1;
-        if (!(a->lo >= lo) || !(a->hi <= hi) || !(a->hi > a->lo) || (unsigned)a->map > LT_MAP_SQUARE)
+        if (!(a->lo >= lo) || !(a->hi <= hi) || !(a->hi > a->lo) || (unsigned)a->map > LT_MAP_SQUARE_HI)
             return snprintf(err, errlen, "%s: axis %s range [%g, %g] is outside [%g, %g] or empty", lt_tab_quantity_name(sp->quantity),
                             lt_tab_param_name(a->param), (double)a->lo, (double)a->hi, (double)lo, (double)hi), -1;
     }

@@ -31,7 +31,8 @@ void lt_tab_param_range(int param, float *lo, float *hi);
 int lt_tab_default_res(int quantity, int param);
 
 /* Fills a spec with the quantity's full axes. res[param] <= 0 means the default. Node maps:
- * LT_MAP_SQUARE for mu (mu_i = (i/(n-1))^2), LT_MAP_LINEAR for s, r and g. */
+ * LT_MAP_SQUARE for mu (mu_i = (i/(n-1))^2), LT_MAP_SQUARE_HI for r (denser towards the clamp),
+ * LT_MAP_LINEAR for s and g. */
 void lt_tab_spec_full(lt_tab_spec *sp, int quantity, lt_tab_format format, const int res[LT_P_COUNT]);
 
 /* Checks a spec: known quantity and format, axes that are distinct parameters of the quantity,

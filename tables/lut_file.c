@@ -134,7 +134,7 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
         const unsigned char *a = p + 32 + 20 * d;
         ax[d].param = (int)get32(a), ax[d].map = (int)get32(a + 4), ax[d].res = (int)get32(a + 8);
         ax[d].lo = getf(a + 12), ax[d].hi = getf(a + 16);
-        if (get32(a) >= LT_P_COUNT || get32(a + 4) > LT_MAP_SQUARE || get32(a + 8) < 2 || get32(a + 8) > 65535 || !(ax[d].hi > ax[d].lo))
+        if (get32(a) >= LT_P_COUNT || get32(a + 4) > LT_MAP_SQUARE_HI || get32(a + 8) < 2 || get32(a + 8) > 65535 || !(ax[d].hi > ax[d].lo))
             return snprintf(err, errlen, "axis %u is invalid (param %u, map %u, res %u)", d, get32(a), get32(a + 4), get32(a + 8)), -1;
     }
     uint64_t count = get64(p + 136), bytes = get64(p + 144);

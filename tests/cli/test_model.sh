@@ -38,7 +38,7 @@ expect_fail "tables unknown subverb" "unknown subverb 'bild'" "$LUTRA" tables bi
 expect_ok "tables fg: 1 - g <= f(g)" "$LUTRA" tables fg --res 5 -o "$T/fg"
 [ -s "$T/fg/fg.csv" ] && grep -q '<svg' "$T/fg/fg.svg" && [ "$(wc -l < "$T/fg/fg.csv")" -eq 22 ] && pass "tables fg writes fg.csv and fg.svg" \
   || fail "tables fg writes fg.csv and fg.svg"
-expect_out "furnace passes and states its tolerance" 'tolerance: total albedo <= 1 \+ 0\.001' "$LUTRA" furnace --res 16 --grid 7
+expect_out "furnace passes and states its tolerance" 'tolerance: total albedo <= 1 \+ 0\.002' "$LUTRA" furnace --res 16 --grid 7
 expect_fail "furnace fails when the tolerance is exceeded" "exceeds 1 \+" "$LUTRA" furnace --format u8 --res 4 --grid 9 --tol 0.00001
 expect_out "tables error prints LSB columns" '^E +u8 +8x8 ' "$LUTRA" tables error --res-list 8 --format u8 --only E,Favg --samples 200
 expect_fail "tables error bad --res-list" "bad value '8,x' for --res-list" "$LUTRA" tables error --res-list 8,x

@@ -1,5 +1,5 @@
 /* The model's energy checks and the table files end to end: f(g) >= 1 - g on a dense sweep with
- * the extremes, the white furnace from baked tables (tolerance 1e-3 + 2 LSB, as `lutra furnace`),
+ * the extremes, the white furnace from baked tables (tolerance 2e-3 + 2 LSB, as `lutra furnace`),
  * the averaged tables against direct quadrature, baked-table quantization <= 0.5 LSB, and table
  * files on disk: round trip, truncated, corrupt, missing. */
 #include <stdarg.h>
@@ -75,7 +75,7 @@ static void test_furnace(void **state)
     lt_sweep_default(&sw, stp, sres, 0);
     lt_furnace f;
     assert_int_equal(lt_furnace_run(&sw, t, &f, pool), 0);
-    double tol = 1e-3 + 2 * 5.96e-8;
+    double tol = 2e-3 + 2 * 5.96e-8; /* as lutra furnace */
     assert_true(f.orig.max_total <= 1.0 + tol);
     assert_true(f.reduced.max_total <= 1.0 + tol);
     assert_true(fabs(f.reduced.min_total_g0 - 1.0) <= 5e-3); /* 1 within the table error */
