@@ -1,0 +1,89 @@
+/* io/tonemap.c: exposure, the filmic curve, sRGB, 8-bit (see io/tonemap.h). */
+#include "io/tonemap.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "io/png.h"
+#include "platform/mem.h"
+
+#define HA 0.15
+#define HB 0.50
+#define HC 0.10
+#define HD 0.20
+#define HE 0.02
+#define HF 0.30
+
+static double hable(double x) { return (x * (HA * x + HC * HB) + HD * HE) / (x * (HA * x + HB) + HD * HF) - HE / HF; }
+
+double lt_tonemap_filmic(double x)
+{
+    if (!(x > 0)) return 0; /* NaN, negative, zero */
+    if (isinf(x)) return 1;
+    /* beyond 1e150 the quadratic terms would overflow; the curve is 1 to double precision there */
+    if (x > 1e150) return 1;
+    double v = hable(2.0 * x) / (1.0 - HE / HF);
+    if (v < 0) v = 0; /* rounding near 0: h(0) cancels to about 1e-17 */
+    if (v > 1) v = 1;
+    return v;
+}
+
+double lt_tonemap_srgb_oetf(double v)
+{
+    if (!(v > 0)) return 0;
+    if (v >= 1) return 1;
+    return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+}
+
+double lt_tonemap_srgb_eotf(double v)
+{
+    if (!(v > 0)) return 0;
+    if (v >= 1) return 1;
+    return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+}
+
+static double scale_of(double exposure) { return isfinite(exposure) ? exp2(exposure) : 1.0; }
+
+static uint8_t to8(double x, double scale)
+{
+    double v = lt_tonemap_srgb_oetf(lt_tonemap_filmic(x * scale));
+    int q = (int)(v * 255.0 + 0.5);
+    return (uint8_t)(q < 0 ? 0 : q > 255 ? 255 : q);
+}
+
+uint8_t lt_tonemap_to_srgb8(double x, double exposure) { return to8(x, scale_of(exposure)); }
+
+void lt_tonemap_rgba_to_srgb8(const float *rgba, int w, int h, size_t stride, double exposure, uint8_t *out,
+                              size_t out_stride)
+{
+    if (!stride) stride = 16 * (size_t)w;
+    if (!out_stride) out_stride = 4 * (size_t)w;
+    double e = scale_of(exposure);
+    for (int y = 0; y < h; y++) {
+        const float *src = (const float *)((const unsigned char *)rgba + (size_t)y * stride);
+        uint8_t *dst = out + (size_t)y * out_stride;
+        for (int x = 0; x < w; x++) {
+            for (int k = 0; k < 3; k++) dst[4 * x + k] = to8(src[4 * x + k], e);
+            dst[4 * x + 3] = 255;
+        }
+    }
+}
+
+int lt_tonemap_write_png(const char *path, const float *rgba, int w, int h, size_t stride, double exposure,
+                         char *err, size_t errn)
+{
+    size_t n;
+    if (w <= 0 || h <= 0 || lt_size_mul((size_t)w * 4, (size_t)h, &n) != 0) {
+        snprintf(err, errn, "%s: bad image size %dx%d", path, w, h);
+        return -1;
+    }
+    uint8_t *px = lt_malloc(n);
+    if (!px) {
+        snprintf(err, errn, "%s: out of memory for a %dx%d PNG", path, w, h);
+        return -1;
+    }
+    lt_tonemap_rgba_to_srgb8(rgba, w, h, stride, exposure, px, 0);
+    int rc = lt_io_write_png_rgba8(path, w, h, px, 0, err, errn);
+    lt_free(px);
+    return rc;
+}

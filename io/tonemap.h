@@ -1,0 +1,41 @@
+/* io/tonemap.h: linear HDR -> display 8-bit, for PNG output and the rgb565/rgba8888 dumps.
+ *
+ *   v = exposure scale 2^E * x  ->  filmic(v)  ->  sRGB OETF  ->  round(255 * .)
+ *
+ * The filmic curve is Hable's "Uncharted 2" rational curve h(x) with an exposure bias of 2,
+ * normalised by its asymptote h(inf) = 1 - E/F instead of by a white point:
+ *   filmic(x) = h(2x) / (1 - E/F),  h(x) = (x(Ax + CB) + DE) / (x(Ax + B) + DF) - E/F,
+ *   A = 0.15, B = 0.50, C = 0.10, D = 0.20, E = 0.02, F = 0.30.
+ * Why this one: it maps 0 to 0 exactly, is strictly increasing on [0, inf) and stays below 1 for
+ * every finite input, so it never clips and highlights keep their ordering (ACES-fitted curves
+ * overshoot 1 near x = 7 and need a clamp, which flattens them). docs/outputs.md has the numbers.
+ * NaN and negative inputs give 0; +Inf gives 1. Everything is evaluated in double. */
+#ifndef LT_IO_TONEMAP_H
+#define LT_IO_TONEMAP_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct lt_tonemap {
+    double exposure; /* stops: the input is multiplied by 2^exposure */
+} lt_tonemap;
+
+/* The curve alone: [0, inf] -> [0, 1]; NaN and x <= 0 -> 0. */
+double lt_tonemap_filmic(double x);
+/* sRGB OETF (IEC 61966-2-1) of v clamped to [0, 1]; NaN -> 0. */
+double lt_tonemap_srgb_oetf(double v);
+/* Inverse of the OETF (sRGB-encoded [0,1] -> linear [0,1]). */
+double lt_tonemap_srgb_eotf(double v);
+/* The whole chain for one linear value: exposure, filmic, sRGB, round to 0..255. */
+uint8_t lt_tonemap_to_srgb8(double x, double exposure);
+
+/* An RGBA float framebuffer (row 0 at the top; stride in bytes, 0: 16 * w) to 8-bit sRGB RGBA
+ * (out_stride in bytes, 0: 4 * w); alpha is 255. Exact per value (no lookup table). */
+void lt_tonemap_rgba_to_srgb8(const float *rgba, int w, int h, size_t stride, double exposure, uint8_t *out,
+                              size_t out_stride);
+
+/* Tone-maps and writes a PNG atomically (io/png.h). Returns 0 or -1 with why in err. */
+int lt_tonemap_write_png(const char *path, const float *rgba, int w, int h, size_t stride, double exposure,
+                         char *err, size_t errn);
+
+#endif
