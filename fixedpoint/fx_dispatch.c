@@ -1,0 +1,46 @@
+/* fixedpoint/fx_dispatch.c: picks the backend's array entry point (fixedpoint/fx_simd.h). */
+#include "fixedpoint/fx_simd.h"
+
+#define LT_FX_PICK(fn, b, ...)                                                     \
+    do {                                                                           \
+        switch (b) {                                                               \
+        LT_FX_CASE_SSE2(fn, __VA_ARGS__)                                           \
+        LT_FX_CASE_AVX2(fn, __VA_ARGS__)                                           \
+        LT_FX_CASE_NEON(fn, __VA_ARGS__)                                           \
+        default: fn##_scalar(__VA_ARGS__); break;                                  \
+        }                                                                          \
+    } while (0)
+#ifdef LT_HAVE_SSE2
+#define LT_FX_CASE_SSE2(fn, ...) case LT_SIMD_SSE2: fn##_sse2(__VA_ARGS__); break;
+#else
+#define LT_FX_CASE_SSE2(fn, ...)
+#endif
+#ifdef LT_HAVE_AVX2
+#define LT_FX_CASE_AVX2(fn, ...) case LT_SIMD_AVX2: fn##_avx2(__VA_ARGS__); break;
+#else
+#define LT_FX_CASE_AVX2(fn, ...)
+#endif
+#ifdef LT_HAVE_NEON
+#define LT_FX_CASE_NEON(fn, ...) case LT_SIMD_NEON: fn##_neon(__VA_ARGS__); break;
+#else
+#define LT_FX_CASE_NEON(fn, ...)
+#endif
+
+void lt_fx_lut_fetch_n_b(lt_simd_backend b, const lt_fx_lut *t, int n, const int32_t *const *c, int32_t *out)
+{ LT_FX_PICK(lt_fx_lut_fetch_n, b, t, n, c, out); }
+void lt_fx_hdr_bilinear_n_b(lt_simd_backend b, const lt_fx_hdrmap *m, int n, const int32_t *x,
+                            const int32_t *y, int32_t *const *out)
+{ LT_FX_PICK(lt_fx_hdr_bilinear_n, b, m, n, x, y, out); }
+void lt_fx_rsqrt_m_n_b(lt_simd_backend b, int n, const uint32_t *m, int32_t *out)
+{ LT_FX_PICK(lt_fx_rsqrt_m_n, b, n, m, out); }
+void lt_fx_rcp_m_n_b(lt_simd_backend b, int n, const uint32_t *m, int32_t *out)
+{ LT_FX_PICK(lt_fx_rcp_m_n, b, n, m, out); }
+void lt_fx_normalize3_n_b(lt_simd_backend b, int n, const int32_t *const *v, int32_t *const *out)
+{ LT_FX_PICK(lt_fx_normalize3_n, b, n, v, out); }
+void lt_fx_octa_uv_n_b(lt_simd_backend b, int n, const int32_t *const *d, int32_t *u, int32_t *v)
+{ LT_FX_PICK(lt_fx_octa_uv_n, b, n, d, u, v); }
+
+void lt_fx_lut_fetch_n(const lt_fx_lut *t, int n, const int32_t *const *c, int32_t *out)
+{ lt_fx_lut_fetch_n_b(lt_simd_active(), t, n, c, out); }
+void lt_fx_hdr_bilinear_n(const lt_fx_hdrmap *m, int n, const int32_t *x, const int32_t *y, int32_t *const *out)
+{ lt_fx_hdr_bilinear_n_b(lt_simd_active(), m, n, x, y, out); }
