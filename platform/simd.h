@@ -6,23 +6,39 @@
  * _avx2, _neon), and pick the right one at run time with lt_simd_active() (simd_backend.h).
  *
  * Semantics every backend must give bit for bit (tests/core/test_simd.c checks them op by op):
- *  - masks are lt_vi lanes of all ones (true) or zero (false); float compares are IEEE (any
- *    compare with NaN is false, except ne which is true).
+ *  - masks are lt_vi lanes of all ones (true) or zero (false); select, masked load/store and
+ *    gather_mask take only such masks (backends test the sign bit or all bits). Float compares
+ *    are IEEE (any compare with NaN is false, except ne which is true).
  *  - min(a,b) = a < b ? a : b and max(a,b) = a > b ? a : b, lane by lane (x86 semantics: when
  *    either is NaN the result is b).
  *  - float->int conversion truncates (lt_vf_to_vi) or rounds to nearest even (lt_vf_round_vi);
  *    NaN and out-of-range give INT32_MIN (x86 "integer indefinite").
- *  - int add/sub/mul wrap modulo 2^32; shifts by an immediate count 0..31.
+ *  - int add/sub/mul wrap modulo 2^32; shifts take a count 0..31, constant or run-time.
  *  - fma(a,b,c) = a*b + c, fused where the ISA has it (avx2, neon on aarch64): results may differ
  *    from an unfused backend by the rounding of a*b.
- *  - rcp and rsqrt are the hardware estimate plus one Newton step (relative error < 2^-22
- *    on normal inputs); rcp(±0) = ±Inf, rcp(±Inf) = ±0, rsqrt(0) = +Inf, rsqrt(+Inf) = 0.
- *  - sqrt and div are IEEE.
+ *  - rcp and rsqrt are the hardware estimate refined by Newton steps (one on x86 from its 12-bit
+ *    estimate, two on NEON from its 8-bit one): relative error < 2^-21 (measured about 2^-22.5)
+ *    on normal inputs with normal results, so rcp(2) need not be exactly 0.5. The edges are
+ *    exact: rcp(±0) = ±Inf, rcp(±Inf) = ±0, rsqrt(+0) = +Inf, rsqrt(-0) = -Inf,
+ *    rsqrt(+Inf) = 0, rsqrt(x < 0) = NaN, NaN -> NaN. The estimates may read a denormal input
+ *    as a zero of its sign and flush a denormal result to zero; the scalar backend computes
+ *    1/x and 1/sqrt(x) exactly rounded.
+ *  - sqrt and div are IEEE (on armv7 through VFP lane by lane, so they keep denormals).
+ *  - floor is IEEE floorf (floor(-0) = -0); round_vi rounds to nearest even (x86 reads MXCSR,
+ *    which lutra leaves at its default).
+ *  - min, max, clamp, abs, neg, select, as_vi/as_vf, loads, stores and gathers are exact to the
+ *    bit, NaN payloads included; arithmetic that yields NaN may yield any NaN.
  *  - armv7 NEON flushes denormals to zero in vector arithmetic (the ISA does), so on armv7 the
- *    neon backend may differ from scalar on denormal inputs; aarch64 does not.
+ *    neon backend may differ from scalar when an input or the result is denormal (or rounds up
+ *    to ±FLT_MIN from below); aarch64 does not.
+ *  - hsum adds lane i to lane i + n/2, halving n, so 4-lane and 8-lane backends sum in a
+ *    different order; everything else is lane by lane and independent of the width.
  *  - masked load reads only the lanes whose mask is set (others become 0); masked store writes
- *    only those lanes.
- *  - gather reads base[idx[i]] per lane; lt_vf_gather_mask reads only masked lanes (others 0).
+ *    only those lanes. Lanes that are off are never touched, so a vector may run past the end
+ *    of a buffer (or start before it) into unmapped memory.
+ *  - gather reads base[idx[i]] per lane; lt_vf_gather_mask reads only masked lanes (others 0),
+ *    so off lanes may hold any index.
+ * docs/simd.md has the whole story, with an example kernel.
  */
 #ifndef LT_PLATFORM_SIMD_H
 #define LT_PLATFORM_SIMD_H
