@@ -363,10 +363,10 @@ static int build_extremes(lt_scene *sc, const lt_scene_opts *o, char *err, size_
     }
     /* floors just below the wall: left half a sharp conductor mirror, right half rough white */
     if (!mat(sc, "floor_mirror", 0.0f, 0.0f, (float)LT_SCENE_R_CLAMP, 1.0f)) goto oom;
-    lt_scene_instance *in = inst(sc, plane, sc->nmaterials - 1, -50, -8.5f, 0, 50);
+    lt_scene_instance *in = inst(sc, plane, sc->nmaterials - 1, -100, -8.5f, 0, 100);
     if (!in) goto oom;
     if (!mat(sc, "floor_rough", 1.0f, 1.0f, 0.0f, 0.0f)) goto oom;
-    if (!(in = inst(sc, plane, sc->nmaterials - 1, 50, -8.5f, 0, 50))) goto oom;
+    if (!(in = inst(sc, plane, sc->nmaterials - 1, 100, -8.5f, 0, 100))) goto oom;
     lt_scene_camera *c = &sc->camera;
     c->automatic = 0;
     /* 1.5 above the floor: the floor recedes to the horizon, mu -> 0 */
@@ -375,7 +375,7 @@ static int build_extremes(lt_scene *sc, const lt_scene_opts *o, char *err, size_
     set3(c->up, 0, 1, 0);
     c->fov_deg = 45;
     c->znear = 0.1f;
-    c->zfar = 200;
+    c->zfar = 300;
     return 0;
 oom:
     snprintf(err, errn, "out of memory building extremes");
