@@ -56,10 +56,11 @@ uint32_t lt_fx_isqrt32(uint32_t x);
 int32_t lt_fx_sqrt_unit(int32_t x);
 
 /* v / |v| in Q1.15 for any int32 components; the zero vector gives (0, 0, 0).
- * Algorithm (the SIMD version repeats it bit for bit): scale so max |c| is in [2^14, 2^15]
- * (right shifts round half up), L = sum c^2 (< 2^32), r = lt_fx_rsqrt_m of L normalised to
- * [2^30, 2^32), r15 = round(r / 2^15), out = round(|c| r15 / 2^(16 - k)) with v's sign.
- * Measured error <= 1.4 LSB (Q1.15) per component against the double normalize of v. */
+ * Algorithm (the SIMD version repeats it bit for bit): scale so max |c| is in [2^15, 2^16)
+ * (right shifts round half up, |c| <= 65535), L = sum (c^2 >> 2) (< 2^32), r = lt_fx_rsqrt_m of
+ * L normalised to [2^30, 2^32) by a shift of 2k (k = 0 or 1), p = floor(|c| r / 2^16) by the
+ * 16-bit split, out = round(p / 2^(16 - k)) with c's sign.
+ * Measured error <= 1.06 LSB (Q1.15) per component against the double normalize of v. */
 void lt_fx_normalize3(const int32_t v[3], int32_t out[3]);
 /* Dot product of Q1.15 vectors with |a|, |b| <= ~1: round(sum / 2^15) in Q1.15. */
 static inline int32_t lt_fx_dot3(const int32_t a[3], const int32_t b[3])

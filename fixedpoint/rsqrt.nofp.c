@@ -58,23 +58,25 @@ void lt_fx_normalize3(const int32_t v[3], int32_t out[3])
         out[0] = out[1] = out[2] = 0;
         return;
     }
-    int s = (31 - lt_fx_clz32(a)) - 14; /* -14..17 */
-    uint32_t c[3], L = 0;
+    int s = (31 - lt_fx_clz32(a)) - 15; /* -15..16 */
+    int32_t c[3];
+    uint32_t L = 0;
     for (int i = 0; i < 3; i++) {
         int32_t t;
-        if (s > 0) t = lt_fx_sra(lt_fx_sra(v[i], s - 1) + 1, 1); /* round half up */
+        if (s > 0) t = lt_fx_clamp(lt_fx_sra(lt_fx_sra(v[i], s - 1) + 1, 1), -65535, 65535); /* round half up */
         else t = (int32_t)((uint32_t)v[i] << -s);
-        c[i] = (uint32_t)t;
-        L += (uint32_t)(t * t);
+        c[i] = t;
+        uint32_t at = lt_fx_abs(t);
+        L += (at * at) >> 2;
     }
     int k = L < (1u << 30);
     uint32_t r = (uint32_t)lt_fx_rsqrt_m(k ? L << 2 : L);
-    uint32_t r15 = (r + 0x4000u) >> 15;
-    int sh = 16 - k;
+    uint32_t rh = r >> 16, rl = r & 0xffffu;
     for (int i = 0; i < 3; i++) {
-        int32_t ci = (int32_t)c[i];
-        uint32_t q = (lt_fx_abs(ci) * r15 + (1u << (sh - 1))) >> sh;
-        out[i] = ci < 0 ? -(int32_t)q : (int32_t)q;
+        uint32_t ac = lt_fx_abs(c[i]);
+        uint32_t p = ac * rh + ((ac * rl) >> 16); /* floor(|c| r / 2^16) */
+        uint32_t q = ((p >> (15 - k)) + 1u) >> 1;
+        out[i] = c[i] < 0 ? -(int32_t)q : (int32_t)q;
     }
 }
 

@@ -179,24 +179,28 @@ static inline lt_vi lt_fx_v_maxu(lt_vi a, lt_vi b)
 static inline void lt_fx_v_normalize3(const lt_vi v[3], lt_vi out[3])
 {
     lt_vi a = lt_fx_v_maxu(lt_fx_v_maxu(lt_fx_v_absi(v[0]), lt_fx_v_absi(v[1])), lt_fx_v_absi(v[2]));
-    lt_vi s = lt_vi_sub(lt_fx_v_log2(a), lt_fx_v_c(14));
+    lt_vi s = lt_vi_sub(lt_fx_v_log2(a), lt_fx_v_c(15));
     lt_vi pos = lt_vi_gt(s, lt_vi_zero());
     lt_vi nr = lt_vi_max(lt_vi_sub(s, lt_fx_v_c(1)), lt_vi_zero());
     lt_vi nl = lt_vi_max(lt_vi_sub(lt_vi_zero(), s), lt_vi_zero());
     lt_vi c[3], L = lt_vi_zero();
     for (int i = 0; i < 3; i++) {
         lt_vi down = lt_vi_sra(lt_vi_add(lt_fx_v_sra_var(v[i], nr), lt_fx_v_c(1)), 1);
+        down = lt_fx_v_clamp(down, lt_fx_v_c(-65535), lt_fx_v_c(65535));
         c[i] = lt_vi_select(pos, down, lt_fx_v_sll_var(v[i], nl));
-        L = lt_vi_add(L, lt_vi_mullo(c[i], c[i]));
+        lt_vi ac = lt_fx_v_absi(c[i]);
+        L = lt_vi_add(L, lt_vi_srl(lt_vi_mullo(ac, ac), 2));
     }
     lt_vi k = lt_vi_eq(lt_vi_srl(L, 30), lt_vi_zero());
     lt_vi m = lt_vi_select(k, lt_vi_sll(L, 2), L);
     m = lt_vi_select(lt_vi_eq(L, lt_vi_zero()), lt_fx_v_c(1 << 30), m); /* zero vector: any valid index */
-    lt_vi r15 = lt_vi_srl(lt_vi_add(lt_fx_v_rsqrt_m(m), lt_fx_v_c(0x4000)), 15);
+    lt_vi r = lt_fx_v_rsqrt_m(m);
+    lt_vi rh = lt_vi_srl(r, 16), rl = lt_vi_and(r, lt_fx_v_c(0xffff));
     for (int i = 0; i < 3; i++) {
-        lt_vi p = lt_vi_mullo(lt_fx_v_absi(c[i]), r15);
-        lt_vi q = lt_vi_select(k, lt_vi_srl(lt_vi_add(p, lt_fx_v_c(1 << 14)), 15),
-                               lt_vi_srl(lt_vi_add(p, lt_fx_v_c(1 << 15)), 16));
+        lt_vi ac = lt_fx_v_absi(c[i]);
+        lt_vi p = lt_vi_add(lt_vi_mullo(ac, rh), lt_vi_srl(lt_vi_mullo(ac, rl), 16));
+        lt_vi q = lt_vi_select(k, lt_vi_srl(p, 14), lt_vi_srl(p, 15));
+        q = lt_vi_srl(lt_vi_add(q, lt_fx_v_c(1)), 1);
         out[i] = lt_vi_select(lt_vi_lt(c[i], lt_vi_zero()), lt_vi_sub(lt_vi_zero(), q), q);
     }
 }
