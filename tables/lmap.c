@@ -127,6 +127,16 @@ static void bilinear(const lt_lmap *m, int k, float u, float v, float rgb[3])
     if (x0 > n) { x0 = n; tx = 1; }
     if (y0 < 0) { y0 = 0; ty = 0; }
     if (y0 > n) { y0 = n; ty = 1; }
+    if (m->fmt == LT_LFMT_F32) { /* the common case, without per-texel decode dispatch */
+        const float *base = (const float *)m->data + m->offset[k] * 3;
+        size_t st = (size_t)(n + 2) * 3;
+        const float *a = base + (size_t)y0 * st + (size_t)x0 * 3, *c = a + st;
+        for (int i = 0; i < 3; i++) {
+            float top = a[i] + (a[i + 3] - a[i]) * tx, bot = c[i] + (c[i + 3] - c[i]) * tx;
+            rgb[i] = top + (bot - top) * ty;
+        }
+        return;
+    }
     float a[3], b[3], c[3], d[3];
     lt_lmap_get(m, k, x0, y0, a);
     lt_lmap_get(m, k, x0 + 1, y0, b);
@@ -158,4 +168,39 @@ void lt_lmap_sample_level(const lt_lmap *m, const float dir[3], float level, flo
 void lt_lmap_sample(const lt_lmap *m, const float dir[3], float s, float rgb[3])
 {
     lt_lmap_sample_level(m, dir, s * (float)(m->levels - 1), rgb);
+}
+
+int lt_lmap_compare(const lt_lmap *a, const lt_lmap *ref, double *rel_rms, double *max_rel)
+{
+    if (a->levels != ref->levels) return -1;
+    for (int k = 0; k < a->levels; k++)
+        if (a->size[k] != ref->size[k]) return -1;
+    double se = 0, sr = 0, sum = 0, mx = 0;
+    size_t cnt = 0;
+    for (int k = 0; k < a->levels; k++)
+        for (int y = 1; y <= a->size[k]; y++)
+            for (int x = 1; x <= a->size[k]; x++) {
+                float r[3];
+                lt_lmap_get(ref, k, x, y, r);
+                for (int c = 0; c < 3; c++) sum += r[c];
+                cnt += 3;
+            }
+    double floor_ = 1e-3 * (cnt ? sum / (double)cnt : 1.0) + 1e-30;
+    for (int k = 0; k < a->levels; k++)
+        for (int y = 1; y <= a->size[k]; y++)
+            for (int x = 1; x <= a->size[k]; x++) {
+                float p[3], r[3];
+                lt_lmap_get(a, k, x, y, p);
+                lt_lmap_get(ref, k, x, y, r);
+                for (int c = 0; c < 3; c++) {
+                    double d = (double)p[c] - r[c];
+                    se += d * d;
+                    sr += (double)r[c] * r[c];
+                    double e = fabs(d) / (r[c] + floor_);
+                    if (e > mx) mx = e;
+                }
+            }
+    *rel_rms = sr > 0 ? sqrt(se / sr) : 0;
+    *max_rel = mx;
+    return 0;
 }

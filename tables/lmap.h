@@ -71,4 +71,8 @@ void lt_octa_to_dir(float u, float v, float d[3]); /* unit */
 void lt_lmap_sample_level(const lt_lmap *m, const float dir[3], float level, float rgb[3]);
 void lt_lmap_sample(const lt_lmap *m, const float dir[3], float s, float rgb[3]);
 
+/* Error of map a against ref (same levels and sizes), over interior texels and channels:
+ * rel_rms = sqrt(sum (a - ref)^2 / sum ref^2); max_rel = max |a - ref| / (ref + 1e-3 * mean(ref)). */
+int lt_lmap_compare(const lt_lmap *a, const lt_lmap *ref, double *rel_rms, double *max_rel);
+
 #endif

@@ -203,6 +203,35 @@ void lt_conv_brute(const lt_conv_src *c, const lt_ktab *k, const float n[3], flo
 }
 
 typedef struct {
+    lt_ktab *k;
+    int m, nmaps, d;
+    const double *eavg; /* per level, for K_d */
+} ktask;
+
+static void ktab_task(void *ctx, int index, int worker)
+{
+    (void)worker;
+    ktask *t = ctx;
+    int j = index / t->m, l = index % t->m;
+    double s = t->m > 1 ? (double)l / (t->m - 1) : 0.0, r = t->nmaps > 1 ? LT_R_MAX * (double)j / (t->nmaps - 1) : 0.0;
+    kparams p = params(s, r, 0);
+    if (t->d) {
+        p = (kparams){s, r, t->eavg[l], 1};
+        ktab_fill(&t->k[index], kernel, &p);
+    } else {
+        ktab_fill(&t->k[index], kernel, &p);
+    }
+}
+
+static void eavg_task(void *ctx, int l, int worker)
+{
+    (void)worker;
+    ktask *t = ctx;
+    double s = t->m > 1 ? (double)l / (t->m - 1) : 0.0;
+    ((double *)t->eavg)[l] = lt_model_Eavg(s);
+}
+
+typedef struct {
     lt_lmap *maps;
     int nmaps, m, n;
     const lt_conv_src *c;
@@ -235,13 +264,17 @@ static int build_maps(lt_lmap *out, int nmaps, const lt_conv_src *c, int n, int 
             lt_free(k);
             return -1;
         }
-        double r = nmaps > 1 ? LT_R_MAX * (double)j / (nmaps - 1) : 0.0;
-        for (int l = 0; l < m; l++) {
-            double s = m > 1 ? (double)l / (m - 1) : 0.0;
-            if (d) lt_ktab_d(&k[j * m + l], s, r);
-            else lt_ktab_ms(&k[j * m + l], s);
-        }
     }
+    double eavg[LT_LMAP_MAX_LEVELS];
+    ktask kt = {k, m, nmaps, d, eavg};
+    if (d) {
+        if (pool) lt_pool_for(pool, m, eavg_task, &kt);
+        else
+            for (int l = 0; l < m; l++) eavg_task(&kt, l, 0);
+    }
+    if (pool) lt_pool_for(pool, nmaps * m, ktab_task, &kt);
+    else
+        for (int i = 0; i < nmaps * m; i++) ktab_task(&kt, i, 0);
     mtask t = {out, nmaps, m, n, c, k};
     int count = nmaps * m * n;
     if (pool) lt_pool_for(pool, count, map_row, &t);
