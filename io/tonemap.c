@@ -22,7 +22,16 @@ double lt_tonemap_filmic(double x)
     if (isinf(x)) return 1;
     /* beyond 1e150 the quadratic terms would overflow; the curve is 1 to double precision there */
     if (x > 1e150) return 1;
-    double v = hable(2.0 * x) / (1.0 - HE / HF);
+    double t = 2.0 * x, v;
+    if (t < 2.0) {
+        v = hable(t) / (1.0 - HE / HF);
+    } else {
+        /* 1 - v directly: h = 1 - E/F - u with u = (B(1-C) t + D(F-E)) / (t(At + B) + DF), so the
+         * result is 1 - u / (1 - E/F), which stays monotonic in double where v -> 1 (the direct
+         * quotient wobbles by an ulp there) */
+        double u = (HB * (1.0 - HC) * t + HD * (HF - HE)) / (t * (HA * t + HB) + HD * HF);
+        v = 1.0 - u / (1.0 - HE / HF);
+    }
     if (v < 0) v = 0; /* rounding near 0: h(0) cancels to about 1e-17 */
     if (v > 1) v = 1;
     return v;
