@@ -1,0 +1,47 @@
+# Float-freedom of the integer kernels by disassembly (scripts/check_nofp.sh): the SIMD objects
+# of fixedpoint/ (one per backend built) and the *.nofp.o units of the build under test hold no
+# floating-point instruction; the same kernels cross-compiled for NEON (aarch64, armv7) when
+# those compilers are present; and the checker does reject float code on every architecture
+# (negative controls, so a broken checker cannot pass silently).
+# To cover more objects (e.g. the renderer's si-fixed kernels), add their paths or globs to
+# NOFP_OBJS below: scripts/check_nofp.sh takes objects, globs and directories.
+. "$(dirname "$0")/lib.sh"
+SRC=$(cd "$(dirname "$0")/../.." && pwd)
+CHECK="$SRC/scripts/check_nofp.sh"
+OBJ=$(dirname "$LUTRA")/obj
+NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o"
+
+n=0
+for f in $NOFP_OBJS; do [ -e "$f" ] && n=$((n + 1)); done
+if [ "$n" -lt 2 ]; then fail "nofp: kernel objects exist" "none under $OBJ/fixedpoint"
+else expect_out "nofp: fixedpoint SIMD and nofp objects ($n)" "free of floating-point" sh "$CHECK" $NOFP_OBJS
+fi
+
+# negative control, native
+printf 'float lt_nofp_probe(float a, float b) { return a * b + 1.0f; }\nint lt_nofp_int(int a) { return a * 3; }\n' > "$T/probe.c"
+printf 'int lt_nofp_int(int a, int b) { return a * b + (a >> 3); }\n' > "$T/int.c"
+if cc -O2 -c "$T/probe.c" -o "$T/probe.o" 2>"$T/cc.err"; then
+  expect_fail "nofp: checker rejects native float code" "floating-point instructions in 1" sh "$CHECK" "$T/probe.o"
+  sh "$CHECK" "$T/probe.o" 2>/dev/null | grep -q 'lt_nofp_probe: .*mulss' && pass "nofp: checker names the function and instruction" \
+    || fail "nofp: checker names the function and instruction"
+  sh "$CHECK" "$T/probe.o" 2>/dev/null | grep -q 'lt_nofp_int' && fail "nofp: integer function not flagged" || pass "nofp: integer function not flagged"
+else skip "nofp: native negative control" "cc failed"; fi
+cc -O2 -c "$T/int.c" -o "$T/int.o" 2>/dev/null && expect_out "nofp: checker accepts integer code" "1 object" sh "$CHECK" "$T/int.o"
+expect_fail "nofp: checker fails on a missing object" "cannot read" sh "$CHECK" "$T/nothere.o"
+
+# cross: the NEON kernels and a negative control per architecture
+cross() { # name compiler flags...
+  name=$1; ccx=$2; shift 2
+  if ! command -v "$ccx" >/dev/null 2>&1; then skip "nofp: $name" "$ccx not installed"; return; fi
+  if "$ccx" "$@" -O2 -c "$T/probe.c" -o "$T/probe-$name.o" 2>/dev/null; then
+    expect_fail "nofp: checker rejects $name float code" "floating-point instructions" sh "$CHECK" "$T/probe-$name.o"
+  else skip "nofp: $name negative control" "$ccx failed"; fi
+  case "$name" in i386) return ;; esac
+  if "$ccx" "$@" -I"$SRC" -std=c11 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -DLT_HAVE_NEON=1 \
+       -DLT_SIMD_BACKEND=neon -DLT_SIMD_BACKEND_NEON=1 -c "$SRC/fixedpoint/fx.simd.c" -o "$T/fx-$name.o" 2>"$T/cc.err"; then
+    expect_out "nofp: fixedpoint NEON kernels ($name)" "free of floating-point" sh "$CHECK" "$T/fx-$name.o"
+  else fail "nofp: compile fixedpoint/fx.simd.c for $name"; sed 's/^/  | /' "$T/cc.err" | head -5; fi
+}
+cross aarch64 aarch64-linux-gnu-gcc -mcpu=cortex-a53
+cross armv7 arm-linux-gnueabihf-gcc -mcpu=cortex-a7 -mfpu=neon-vfpv4 -mfloat-abi=hard
+cross i386 i686-linux-gnu-gcc -mfpmath=387
