@@ -370,10 +370,10 @@ static int build_extremes(lt_scene *sc, const lt_scene_opts *o, char *err, size_
     lt_scene_camera *c = &sc->camera;
     c->automatic = 0;
     /* 1.5 above the floor: the floor recedes to the horizon, mu -> 0 */
-    set3(c->eye, 0, -7.0f, 26);
-    set3(c->target, 0, -2.0f, 0);
+    set3(c->eye, 0, -7.0f, 20);
+    set3(c->target, 0, -0.5f, 0);
     set3(c->up, 0, 1, 0);
-    c->fov_deg = 45;
+    c->fov_deg = 50;
     c->znear = 0.1f;
     c->zfar = 300;
     return 0;

@@ -80,31 +80,42 @@ void lt_scene_meshes_free(lt_mesh *meshes, int n)
 void lt_scene_frame(lt_scene *sc, const float lo[3], const float hi[3])
 {
     lt_scene_camera *c = &sc->camera;
-    double ctr[3], r2 = 0, d[3], dl = 0;
+    double ctr[3], h[3], f[3], dl = 0;
     for (int k = 0; k < 3; k++) {
         ctr[k] = 0.5 * ((double)lo[k] + hi[k]);
-        double h = 0.5 * ((double)hi[k] - lo[k]);
-        r2 += h * h;
+        h[k] = 0.5 * ((double)hi[k] - lo[k]);
+        if (!(h[k] >= 0)) h[k] = 0;
         dl += (double)c->dir[k] * c->dir[k];
     }
-    double R = sqrt(r2);
-    if (!(R > 0)) R = 1;
     dl = sqrt(dl);
     if (!(dl > 0)) {
         c->dir[0] = 0, c->dir[1] = 0, c->dir[2] = 1;
         dl = 1;
     }
-    for (int k = 0; k < 3; k++) d[k] = c->dir[k] / dl;
+    for (int k = 0; k < 3; k++) f[k] = -c->dir[k] / dl; /* view direction, eye -> target */
+    /* camera right = f x up, true up = right x f (as the look-at builds them) */
+    double r[3] = {f[1] * c->up[2] - f[2] * c->up[1], f[2] * c->up[0] - f[0] * c->up[2], f[0] * c->up[1] - f[1] * c->up[0]};
+    double rl = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    if (!(rl > 0)) rl = 1;
+    for (int k = 0; k < 3; k++) r[k] /= rl;
+    double u[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
+    /* the box's half extents along the camera axes */
+    double ex = 0, ey = 0, ez = 0;
+    for (int k = 0; k < 3; k++) {
+        ex += fabs(r[k]) * h[k];
+        ey += fabs(u[k]) * h[k];
+        ez += fabs(f[k]) * h[k];
+    }
+    if (!(ex > 0 || ey > 0 || ez > 0)) ex = ey = ez = 1;
     const double PI = 3.14159265358979323846;
-    double half_v = c->fov_deg * PI / 360.0;
-    double half_h = atan(tan(half_v) * sc->width / sc->height);
-    double half = half_v < half_h ? half_v : half_h;
-    /* the bounding sphere fills the narrower field of view, with 5% margin */
-    double dist = 1.05 * R / sin(half);
+    double tv = tan(c->fov_deg * PI / 360.0), th = tv * sc->width / sc->height;
+    /* the front face of the box (at distance dist - ez) fits both fields of view, 8% margin */
+    double dist = 1.08 * (ex / th > ey / tv ? ex / th : ey / tv) + ez;
     for (int k = 0; k < 3; k++) {
         c->target[k] = (float)ctr[k];
-        c->eye[k] = (float)(ctr[k] + d[k] * dist);
+        c->eye[k] = (float)(ctr[k] - f[k] * dist);
     }
+    double R = sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
     double nearv = 0.5 * (dist - R), farv = 2.0 * (dist + R);
     if (nearv < dist * 1e-3) nearv = dist * 1e-3;
     c->znear = (float)nearv;
