@@ -102,9 +102,10 @@ typedef struct {
     double rms, max, rms_seam, max_seam, ns;
 } mres;
 
+static int n_dirs = 1000000;
+
 static void measure_types_at(int ew, int eh, int cn, int on, int header)
 {
-    enum { NS = 1000000 };
     lt_image eq;
     lt_image_alloc(&eq, ew, eh);
     for (int y = 0; y < eh; y++)
@@ -133,14 +134,14 @@ static void measure_types_at(int ew, int eh, int cn, int on, int header)
             lt_lmap_set(&oc, 0, x + 1, y + 1, rgb);
         }
     lt_lmap_fill_border(&oc, 0);
-    float *dirs = lt_malloc((size_t)NS * 3 * sizeof(float));
-    for (int i = 0; i < NS; i++) rnd_dir(dirs + 3 * i);
+    float *dirs = lt_malloc((size_t)n_dirs * 3 * sizeof(float));
+    for (int i = 0; i < n_dirs; i++) rnd_dir(dirs + 3 * i);
     const char *names[3] = {"equirect", "cube", "octahedral"};
     size_t texels[3] = {(size_t)ew * eh, (size_t)6 * cn * cn, (size_t)(on + 2) * (on + 2)};
     if (header) {
         printf("1. map type (smooth signal, %d random directions; seam = within 1.5 texels of a pole (equirect), a face\n"
                "   edge (cube) or the fold edge (octahedral); jump = largest change between two lookups 1e-4 rad apart,\n"
-               "   i.e. a visible discontinuity; ns = best of 3 passes)\n", NS);
+               "   i.e. a visible discontinuity; ns = best of 3 passes)\n", n_dirs);
         printf("   %-11s %7s %9s %10s %10s %10s %10s %10s\n", "type", "texels", "ns/sample", "RMS err", "max err", "seam RMS",
                "seam max", "jump");
     }
@@ -149,7 +150,7 @@ static void measure_types_at(int ew, int eh, int cn, int on, int header)
         double ns = 1e30;
         for (int rep = 0; rep < 3; rep++) {
             uint64_t t0 = lt_clock_ns();
-            for (int i = 0; i < NS; i++) {
+            for (int i = 0; i < n_dirs; i++) {
                 float rgb[3], u, v;
                 const float *d = dirs + 3 * i;
                 if (t == 0) { lt_env_uv_from_dirf(d, &u, &v); lt_env_bilinear(&eq, u, v, rgb); }
@@ -157,11 +158,11 @@ static void measure_types_at(int ew, int eh, int cn, int on, int header)
                 else lt_lmap_sample_level(&oc, d, 0, rgb);
                 sink += rgb[0];
             }
-            double x = (double)(lt_clock_ns() - t0) / NS;
+            double x = (double)(lt_clock_ns() - t0) / n_dirs;
             if (x < ns) ns = x;
         }
         double jump = 0;
-        for (int i = 0; i < NS; i++) {
+        for (int i = 0; i < n_dirs; i++) {
             const float *d = dirs + 3 * i;
             float e[3] = {d[0] + 1e-4f * d[1], d[1] - 1e-4f * d[0], d[2] + 0.7e-4f}, a[3], b[3], u, v;
             if (t == 0) {
@@ -173,7 +174,7 @@ static void measure_types_at(int ew, int eh, int cn, int on, int header)
         }
         double se = 0, mx = 0, ses = 0, mxs = 0;
         long nseam = 0;
-        for (int i = 0; i < NS; i++) {
+        for (int i = 0; i < n_dirs; i++) {
             float rgb[3], ref[3], u, v;
             const float *d = dirs + 3 * i;
             int seam;
@@ -203,7 +204,7 @@ static void measure_types_at(int ew, int eh, int cn, int on, int header)
             }
             nseam += seam;
         }
-        printf("   %-11s %7zu %9.1f %10.2e %10.2e %10.2e %10.2e %10.2e%s\n", names[t], texels[t], ns, sqrt(se / (3.0 * NS)),
+        printf("   %-11s %7zu %9.1f %10.2e %10.2e %10.2e %10.2e %10.2e%s\n", names[t], texels[t], ns, sqrt(se / (3.0 * n_dirs)),
                mx, nseam ? sqrt(ses / (3.0 * nseam)) : 0, mxs, jump, sink == 12345 ? "!" : "");
     }
     lt_free(dirs);
@@ -337,6 +338,7 @@ int lt_cmd_env_bench(int argc, char **argv)
                            {"levels", LT_OPT_INT, &levels, "M", "L_spec levels (default 8)", .min = 2, .max = 16},
                            {"samples", LT_OPT_INT, &samples, "S", "FIS samples (default 128)", .min = 1, .max = 65536},
                            {"small", LT_OPT_INT, &small, "N", "small map size (default 32)", .min = 4, .max = 256},
+                           {"dirs", LT_OPT_INT, &n_dirs, "N", "random directions for the map-type part (default 1e6)", .min = 1000, .max = 100000000},
                            {"threads", LT_OPT_INT, &threads, "N", "worker threads (default: online cores)", .min = 1, .max = 256},
                            {0}};
     lt_positional pos = {0};

@@ -57,7 +57,7 @@ int lt_cmd_env_prefilter(int argc, char **argv)
 {
     lt_cli_common cc = {0};
     const char *out = NULL, *fmt = "all";
-    int size = 256, levels = 8, samples = 128, small = 32, nr = 4, exr = 0;
+    int size = 256, levels = 8, samples = 128, small = 32, nr = 4, exr = 0, zs = 16, zr = 8;
     static const lt_verb_info v = {
         "env prefilter", "[FILE|studio] -o DIR [--format F] [--levels M] [--size N] [--samples S] [--small N]",
         "Builds the Split Integral environment terms of a map (default: the built-in studio):\n"
@@ -77,6 +77,8 @@ int lt_cmd_env_prefilter(int argc, char **argv)
                            {"samples", LT_OPT_INT, &samples, "S", "FIS samples per texel (default 128)", .min = 1, .max = 65536},
                            {"small", LT_OPT_INT, &small, "N", "L_ms / L_d map size (default 32)", .min = 4, .max = 256},
                            {"r-levels", LT_OPT_INT, &nr, "R", "L_d maps over r (default 4)", .min = 2, .max = 16},
+                           {"sh-s", LT_OPT_INT, &zs, "N", "zonal-coefficient table: s steps (default 16)", .min = 2, .max = 256},
+                           {"sh-r", LT_OPT_INT, &zr, "N", "K_d zonal table: r steps (default 8)", .min = 2, .max = 64},
                            {"exr", LT_OPT_FLAG, &exr, NULL, "also write each f32 L_spec level as lspec_K.exr (octahedral)", .min = 0},
                            /* LT_CLI_COMMON_OPTS's last entry trips -Wmissing-field-initializers: spelled out */
                            {"threads", LT_OPT_INT, &cc.threads, "N", "worker threads (default: online cores)", .min = 1, .max = 256},
@@ -148,7 +150,7 @@ int lt_cmd_env_prefilter(int argc, char **argv)
     t0 = lt_clock_ns();
     lt_sh9 sh;
     lt_sh9_project(&env, &sh);
-    if (lt_zonal_table_ms(&zms, 16, pool) != 0 || lt_zonal_table_d(&zd, 16, 8, pool) != 0) {
+    if (lt_zonal_table_ms(&zms, zs, pool) != 0 || lt_zonal_table_d(&zd, zs, zr, pool) != 0) {
         lt_cli_error(argv[0], "zonal tables: out of memory");
         goto done;
     }
@@ -220,9 +222,9 @@ int lt_cmd_env_prefilter(int argc, char **argv)
         }
         fprintf(a.f, "# SH9 of the environment (real orthonormal basis, Y00 = 0.282095), one line per l*l+l+m: R G B\n");
         for (int k = 0; k < 9; k++) fprintf(a.f, "%.9g %.9g %.9g\n", sh.c[k][0], sh.c[k][1], sh.c[k][2]);
-        fprintf(a.f, "# K_ms zonal A_0 A_1 A_2 for s = i/15, i = 0..15\n");
+        fprintf(a.f, "# K_ms zonal A_0 A_1 A_2 for s = i/%d, i = 0..%d\n", zs - 1, zs - 1);
         for (int i = 0; i < zms.ns; i++) fprintf(a.f, "%.9g %.9g %.9g\n", zms.A[3 * i], zms.A[3 * i + 1], zms.A[3 * i + 2]);
-        fprintf(a.f, "# K_d zonal A_0 A_1 A_2 for s = i/15 (outer), r = 0.99 j/7 (inner)\n");
+        fprintf(a.f, "# K_d zonal A_0 A_1 A_2 for s = i/%d (outer), r = 0.99 j/%d (inner)\n", zs - 1, zr - 1);
         for (int i = 0; i < zd.ns * zd.nr; i++) fprintf(a.f, "%.9g %.9g %.9g\n", zd.A[3 * i], zd.A[3 * i + 1], zd.A[3 * i + 2]);
         if (lt_io_atomic_commit(&a, err, sizeof err) != 0) {
             lt_cli_error(argv[0], "%s", err);

@@ -23,6 +23,7 @@
 #include "io/env.h"
 #include "io/exr_write.h"
 #include "io/image.h"
+#include "io/lmap_file.h"
 #include "io/png.h"
 #include "platform/mem.h"
 #include "platform/threads.h"
@@ -626,6 +627,41 @@ static void test_kernels_real_map(void **st)
     lt_image_free(&v);
 }
 
+static void test_lmap_file(void **st)
+{
+    (void)st;
+    int sizes[3] = {8, 5, 4};
+    for (int f = 0; f < LT_LFMT_COUNT; f++) {
+        lt_lmap m, r;
+        assert_int_equal(lt_lmap_alloc(&m, (lt_lfmt)f, 3, sizes), 0);
+        for (int k = 0; k < 3; k++)
+            for (int y = 1; y <= sizes[k]; y++)
+                for (int x = 1; x <= sizes[k]; x++) {
+                    float v[3] = {(float)x, (float)y * 0.5f, (float)k + 0.25f};
+                    lt_lmap_set(&m, k, x, y, v);
+                }
+        char err[512];
+        assert_int_equal(lt_io_write_lmap(tpath("m.ltlm"), &m, LT_LMAP_KIND_D, 0.5f, err, sizeof err), 0);
+        int kind;
+        float rr;
+        assert_int_equal(lt_io_read_lmap(tpath("m.ltlm"), &r, &kind, &rr, err, sizeof err), 0);
+        assert_int_equal(kind, LT_LMAP_KIND_D);
+        assert_true(rr == 0.5f && r.fmt == (lt_lfmt)f && r.levels == 3 && r.s[1] == 0.5f);
+        assert_memory_equal(r.data, m.data, lt_lmap_bytes(&m));
+        lt_lmap_free(&r);
+        long n = file_size(tpath("m.ltlm"));
+        copy_prefix(tpath("m.ltlm"), tpath("m2.ltlm"), n, (n - 3) * 8);
+        assert_int_equal(lt_io_read_lmap(tpath("m2.ltlm"), &r, NULL, NULL, err, sizeof err), -1);
+        assert_non_null(strstr(err, "checksum"));
+        copy_prefix(tpath("m.ltlm"), tpath("m2.ltlm"), n - 10, -1);
+        assert_int_equal(lt_io_read_lmap(tpath("m2.ltlm"), &r, NULL, NULL, err, sizeof err), -1);
+        assert_non_null(strstr(err, "truncated"));
+        copy_prefix(tpath("m.ltlm"), tpath("m2.ltlm"), n, 13 * 8); /* levels field */
+        assert_int_equal(lt_io_read_lmap(tpath("m2.ltlm"), &r, NULL, NULL, err, sizeof err), -1);
+        lt_lmap_free(&m);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -636,6 +672,7 @@ int main(void)
         cmocka_unit_test(test_truncated_and_flipped),
         cmocka_unit_test(test_writers),
         cmocka_unit_test(test_kernels_real_map),
+        cmocka_unit_test(test_lmap_file),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
