@@ -31,7 +31,7 @@
 /* mu nodes of the prepared albedo curves: 0, the 88 nodes of lt_model_avg_nodes, 1. */
 #define LT_IS_MU_N (LT_MODEL_AVG_NODES + 2)
 
-/* A material prepared for the is/fis paths. Plain data (~3 KB), copyable. */
+/* A material prepared for the is/fis paths. Plain data (~6 KB), copyable. */
 typedef struct lt_is_mat {
     int model;          /* lt_model_kind the diffuse lobe was prepared for */
     float rho[3], s, r[3], g[3];
@@ -44,6 +44,9 @@ typedef struct lt_is_mat {
     float E[LT_IS_MU_N];       /* E(mu, s) */
     float Ess[3][LT_IS_MU_N];  /* E_ss^F(mu, s, r, g), the single-scatter albedo */
     float Esd[3][LT_IS_MU_N];  /* E_spec(mu, s, r, g_d) of the diffuse's normaliser */
+    /* d/dmu of the curves at the nodes (3-point parabolic estimates): run time interpolates by
+     * cubic Hermite, within ~1e-5 of the model where linear interpolation is off by 5e-4. */
+    float dE[LT_IS_MU_N], dEss[3][LT_IS_MU_N], dEsd[3][LT_IS_MU_N];
 } lt_is_mat;
 
 /* Prepares n materials for one model. Returns 0, or -1 when out of memory (out[] is then
@@ -54,7 +57,7 @@ int lt_is_mat_prepare(const lt_material *m, lt_model_kind model, lt_is_mat *out)
 /* Changes rho of a prepared material (rho enters no precomputed curve). */
 void lt_is_mat_set_rho(lt_is_mat *m, const float rho[3]);
 
-/* Prepared albedos at mu (linear in mu between the nodes): E, E_ss^F, E_spec of the diffuse, and
+/* Prepared albedos at mu (cubic Hermite in mu between the nodes): E, E_ss^F, E_spec of the diffuse, and
  * the lobes' albedos (what a white furnace returns, per lobe). For tests and AOVs. */
 typedef struct lt_is_albedo {
     float E, Ess[3], Esd[3];

@@ -23,17 +23,24 @@ void lt_isx_seg(const lt_is_mat *m, double mu, int *i, float *t)
     *t = f < 0.0f ? 0.0f : (f > 1.0f ? 1.0f : f);
 }
 
-static float lerp_at(const float *v, int i, float t) { return v[i] + (v[i + 1] - v[i]) * t; }
+/* Cubic Hermite on segment i of the mu nodes: values v, node derivatives dv. */
+static float curve_at(const lt_is_mat *m, const float *v, const float *dv, int i, float t)
+{
+    float h = m->mu[i + 1] - m->mu[i], t2 = t * t, t3 = t2 * t;
+    float h00 = 2.0f * t3 - 3.0f * t2 + 1.0f, h10 = t3 - 2.0f * t2 + t, h01 = -2.0f * t3 + 3.0f * t2, h11 = t3 - t2;
+    float y = h00 * v[i] + h10 * h * dv[i] + h01 * v[i + 1] + h11 * h * dv[i + 1];
+    return y > 0.0f ? (y < 1.0f ? y : 1.0f) : 0.0f; /* every curve is an albedo; no overshoot */
+}
 
 void lt_is_mat_albedo(const lt_is_mat *m, float mu, lt_is_albedo *a)
 {
     int i;
     float t;
     lt_isx_seg(m, mu, &i, &t);
-    a->E = lerp_at(m->E, i, t);
+    a->E = curve_at(m, m->E, m->dE, i, t);
     for (int c = 0; c < 3; c++) {
-        a->Ess[c] = lerp_at(m->Ess[c], i, t);
-        a->Esd[c] = lerp_at(m->Esd[c], i, t);
+        a->Ess[c] = curve_at(m, m->Ess[c], m->dEss[c], i, t);
+        a->Esd[c] = curve_at(m, m->Esd[c], m->dEsd[c], i, t);
         a->ss[c] = a->Ess[c];
         a->ms[c] = m->s > 0.0f ? m->Fms[c] * (1.0f - a->E) : 0.0f;
         float w = m->model == LT_MODEL_REDUCED ? lt_model_diffuse_weight(m->g[c]) : 1.0f;
@@ -146,12 +153,12 @@ void lt_isx_eval(const lt_isx_px *p, const double wi[3], double fss[3], double f
         int i;
         float t;
         lt_isx_seg(m, mi, &i, &t);
-        float Ei = lerp_at(m->E, i, t);
+        float Ei = curve_at(m, m->E, m->dE, i, t);
         for (int c = 0; c < 3; c++) {
             float f = 0.0f;
             if ((p->lobes & LT_IS_LOBE_MS) && m->s > 0.0f) f += lt_model_fms(m->Fms[c], p->E_o, Ei, m->Eavg);
             if (p->lobes & LT_IS_LOBE_D) {
-                float Esi = lerp_at(m->Esd[c], i, t);
+                float Esi = curve_at(m, m->Esd[c], m->dEsd[c], i, t);
                 f += m->model == LT_MODEL_REDUCED
                          ? lt_model_fd_reduced(m->rho[c], m->g[c], p->Esd_o[c], Esi, m->Esd_avg[c])
                          : lt_model_fd(m->rho[c], p->Esd_o[c], Esi, m->Esd_avg[c]);

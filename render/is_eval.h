@@ -30,7 +30,7 @@ void lt_isx_eval(const lt_isx_px *p, const double wi[3], double fss[3], double f
                  double *g21, double fr[3]);
 /* The s = 0 mirror: the reflected direction (world) and its weight F(mu_o) per channel. */
 void lt_isx_mirror(const lt_isx_px *p, double dir[3], double F[3]);
-/* Linear interpolation in the prepared mu curves: index of the segment and its fraction. */
+/* The segment of the prepared mu curves holding mu, and the fraction within it. */
 void lt_isx_seg(const lt_is_mat *m, double mu, int *i, float *t);
 /* Final guard of a radiance sum: NaN -> 0, above FLT_MAX -> FLT_MAX; returns LT_IS_* bits. */
 int lt_isx_finish(const double acc[3], float out[3]);

@@ -48,6 +48,22 @@ static void prep_node(lt_is_mat *o, int j, const double *c, const double *w, siz
     }
 }
 
+/* Node derivatives for cubic Hermite: the derivative of the parabola through each node and its
+ * neighbours (one-sided parabolas at the ends). */
+static void slopes(const float *x, const float *y, float *d)
+{
+    int n = LT_IS_MU_N;
+    for (int i = 0; i < n; i++) {
+        int a = i == 0 ? 0 : (i == n - 1 ? n - 3 : i - 1);
+        double x0 = x[a], x1 = x[a + 1], x2 = x[a + 2], h0 = x1 - x0, h1 = x2 - x1;
+        double d0 = (y[a + 1] - y[a]) / h0, d1 = (y[a + 2] - y[a + 1]) / h1, m;
+        if (i == 0) m = ((2.0 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
+        else if (i == n - 1) m = ((2.0 * h1 + h0) * d1 - h1 * d0) / (h0 + h1);
+        else m = (h1 * d0 + h0 * d1) / (h0 + h1);
+        d[i] = (float)m;
+    }
+}
+
 /* After all mu nodes: E_avg, F_ms, and the diffuse's E_spec and its average. The averages use the
  * model's own rule (lt_model_avg_nodes), so they match lt_model_Eavg / lt_model_Especavg. */
 static void prep_finish(lt_is_mat *o)
@@ -73,6 +89,11 @@ static void prep_finish(lt_is_mat *o)
             if (j >= 1 && j <= LT_MODEL_AVG_NODES) avg += w[j - 1] * es;
         }
         o->Esd_avg[ch] = (float)avg;
+    }
+    slopes(o->mu, o->E, o->dE);
+    for (int ch = 0; ch < 3; ch++) {
+        slopes(o->mu, o->Ess[ch], o->dEss[ch]);
+        slopes(o->mu, o->Esd[ch], o->dEsd[ch]);
     }
 }
 

@@ -349,7 +349,7 @@ static void test_lobe_albedos(void **st)
     }
     print_message("lobe albedos vs model: prepared curves %.2e, is 2048 spp %.4f, fis 512 %.4f\n", worst_tab, worst_is,
                   worst_fis);
-    assert_true(worst_tab < 2.5e-4); /* linear in mu between the 90 nodes: measured 1.1e-4 */
+    assert_true(worst_tab < 3e-5); /* cubic Hermite between the 90 nodes: measured 5e-6 */
     assert_true(worst_is < 4e-3);
     assert_true(worst_fis < 6e-3);
     env_free(&e);
