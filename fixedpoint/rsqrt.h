@@ -11,8 +11,8 @@
  * (lerp as lt_fx_lerp), so the SIMD versions in fixedpoint/simd_fx.h give the same bits.
  *
  * Measured maximum errors (tests/core/test_fx.c, docs/fixedpoint.md has the commands):
- *   lt_fx_rsqrt_m   relative 1.41e-6 (2^-19.4) over all 2^30 inputs sampled every 64
- *   lt_fx_rcp_m     relative 9.6e-7  (2^-20)
+ *   lt_fx_rsqrt_m   relative 1.454e-6 (2^-19.39), every distinct input (m >> 6) checked
+ *   lt_fx_rcp_m     relative 9.81e-7  (2^-19.96)
  *   the Q16.16 wrappers below add the final rounding to their output LSB. */
 #ifndef LT_FIXEDPOINT_RSQRT_H
 #define LT_FIXEDPOINT_RSQRT_H
@@ -44,10 +44,10 @@ static inline int32_t lt_fx_rcp_m(uint32_t m)
 }
 
 /* x > 0 in Q16.16 (as uint32, so up to 65536 - 2^-16): 1/sqrt(x) in Q16.16, rounded.
- * x = 0 gives INT32_MAX. Relative error <= 2^-19.4 plus 1/2 output LSB. */
+ * x = 0 gives INT32_MAX. |error| <= 1.46e-6 relative + 1/2 output LSB. */
 int32_t lt_fx_rsqrt_q16(uint32_t x);
 /* x in Q16.16: 1/x in Q16.16, rounded half away from zero, saturating to +-INT32_MAX
- * (|x| <= 1 LSB, and x = 0 gives INT32_MAX). */
+ * (|x| <= 1 LSB, and x = 0 gives INT32_MAX). |error| <= 9.9e-7 relative + 1/2 output LSB. */
 int32_t lt_fx_rcp_q16(int32_t x);
 /* Exact integer square roots (bitwise, 16 steps): round(sqrt(x)) for any uint32 x. */
 uint32_t lt_fx_isqrt32(uint32_t x);
@@ -60,7 +60,7 @@ int32_t lt_fx_sqrt_unit(int32_t x);
  * (right shifts round half up, |c| <= 65535), L = sum (c^2 >> 2) (< 2^32), r = lt_fx_rsqrt_m of
  * L normalised to [2^30, 2^32) by a shift of 2k (k = 0 or 1), p = floor(|c| r / 2^16) by the
  * 16-bit split, out = round(p / 2^(16 - k)) with c's sign.
- * Measured error <= 1.06 LSB (Q1.15) per component against the double normalize of v. */
+ * Measured error <= 1.04 LSB (Q1.15) per component against the double normalize of v. */
 void lt_fx_normalize3(const int32_t v[3], int32_t out[3]);
 /* Dot product of Q1.15 vectors with |a|, |b| <= ~1: round(sum / 2^15) in Q1.15. */
 static inline int32_t lt_fx_dot3(const int32_t a[3], const int32_t b[3])
@@ -78,7 +78,7 @@ static inline void lt_fx_reflect(const int32_t v[3], const int32_t n[3], int32_t
 
 /* The octahedral map of tables/lmap.h (fold axis +y) in integers: d in Q1.15 (any non-zero
  * vector with |d_i| <= 2^16) -> (u, v) in Q16w [0, 65536]. Matches lt_octa_from_dir of the same
- * direction within 2 Q16 LSB (3e-5, measured). d = 0 gives (32768, 32768). */
+ * direction within 1 Q16 LSB (measured 0.99 against double). d = 0 gives (32768, 32768). */
 void lt_fx_octa_uv(const int32_t d[3], int32_t *u, int32_t *v);
 
 #endif

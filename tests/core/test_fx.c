@@ -14,6 +14,9 @@
 #include <string.h>
 
 #include "fixedpoint/fx_simd.h"
+#include "fixedpoint/hdr.h"
+#include "fixedpoint/lut.h"
+#include "fixedpoint/out.h"
 #include "fixedpoint/q.h"
 #include "fixedpoint/rsqrt.h"
 #include "platform/simd_backend.h"
@@ -378,6 +381,63 @@ static void test_simd_identity(void **state)
     assert_true(tested >= 1);
 }
 
+/* One checksum over a fixed integer sweep of every kernel (inputs from xorshift, tables built
+ * from integers), printed so the logs of x86-64, i386, armv7 and aarch64 can be compared; each
+ * kernel's values are also checked against independent references in the tests above and in
+ * test_fx_lut / test_fx_hdr, on every target. */
+static void test_golden(void **state)
+{
+    (void)state;
+    uint32_t saved = rng_state, h = 2166136261u;
+    rng_state = 0x9e3779b9u;
+    for (int k = 0; k < 20000; k++) {
+        int32_t a = (int32_t)rnd(), w = (int32_t)(rnd() % 65537u);
+        h = fnv(h, (uint32_t)lt_fx_mulw(a, w));
+        h = fnv(h, (uint32_t)lt_fx_lerp((int32_t)(rnd() >> 1), (int32_t)(rnd() >> 1), w));
+        h = fnv(h, (uint32_t)lt_fx_rsqrt_q16(rnd()));
+        h = fnv(h, (uint32_t)lt_fx_rcp_q16((int32_t)rnd()));
+        h = fnv(h, lt_fx_isqrt32(rnd()));
+        h = fnv(h, (uint32_t)lt_fx_sqrt_unit(w));
+        int32_t v[3], o[3], u, t;
+        rnd_vec(v, k);
+        lt_fx_normalize3(v, o);
+        for (int i = 0; i < 3; i++) h = fnv(h, (uint32_t)o[i]);
+        lt_fx_octa_uv(o, &u, &t);
+        h = fnv(h, (uint32_t)u);
+        h = fnv(h, (uint32_t)t);
+        int32_t r[3];
+        lt_fx_reflect(o, o, r);
+        h = fnv(h, (uint32_t)(r[0] ^ r[1] ^ r[2]));
+    }
+    static uint16_t tab[7 * 5 * 4 * 3], map[4 * 9 * 6];
+    for (size_t i = 0; i < sizeof tab / sizeof *tab; i++) tab[i] = (uint16_t)rnd();
+    for (size_t i = 0; i < 9 * 6; i++) {
+        map[4 * i] = (uint16_t)rnd(), map[4 * i + 1] = (uint16_t)rnd(), map[4 * i + 2] = (uint16_t)rnd();
+        map[4 * i + 3] = (uint16_t)(1u << (rnd() % 16u));
+    }
+    lt_fx_lut lut = {tab, 4, {7, 5, 4, 3}, {1, 7, 35, 140}};
+    lt_fx_hdrmap hm = {map, 9, 6, 9};
+    lt_fx_tone tone = {40000, 2, 1};
+    for (int k = 0; k < 20000; k++) {
+        int32_t c[4] = {(int32_t)(rnd() % (8u << 16)) - 32768, (int32_t)(rnd() % (5u << 16)), (int32_t)(rnd() % (4u << 16)),
+                        (int32_t)(rnd() % (3u << 16))};
+        for (int nd = 1; nd <= 4; nd++) {
+            lut.ndims = nd;
+            h = fnv(h, (uint32_t)lt_fx_lut_fetch(&lut, c));
+        }
+        int32_t o[3];
+        lt_fx_hdr_bilinear(&hm, (int32_t)(rnd() % (10u << 16)) - 32768, (int32_t)(rnd() % (7u << 16)) - 32768, o);
+        uint8_t px[4];
+        uint16_t p5;
+        lt_fx_out_rgba8888(o, 1, &tone, px);
+        lt_fx_out_rgb565(o, 1, &tone, &p5);
+        for (int i = 0; i < 3; i++) h = fnv(h, (uint32_t)o[i]);
+        h = fnv(h, (uint32_t)(px[0] | px[1] << 8 | px[2] << 16) ^ ((uint32_t)p5 << 24));
+    }
+    printf("fx golden checksum %08x (" LT_ARCH ")\n", h);
+    rng_state = saved;
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -390,6 +450,7 @@ int main(void)
         cmocka_unit_test(test_dot_reflect),
         cmocka_unit_test(test_octa),
         cmocka_unit_test(test_simd_identity),
+        cmocka_unit_test(test_golden),
     };
     return cmocka_run_group_tests_name("fx", tests, NULL, NULL);
 }
