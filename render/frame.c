@@ -1,0 +1,427 @@
+/* render/frame.c: the frame renderer (render/frame.h). */
+#include "render/frame.h"
+
+#include <math.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "platform/clock.h"
+#include "platform/mem.h"
+#include "render/fis.h"
+
+#define PAD 16 /* SoA arrays hold a multiple of 16 entries: the widest SIMD chunk */
+
+typedef struct worker {
+    /* SoA scratch for one tile, (tile^2 + PAD) entries each */
+    float *a[9];      /* p x y z, n x y z, out r g b */
+    int32_t *pix;     /* pixel index per slot */
+    uint32_t *mat;    /* material per covered pixel, in tile order */
+    int32_t *order;   /* covered pixel indices in tile order */
+    uint32_t *count;  /* per material (ncount), zero between tiles */
+    int32_t *start;   /* per material slot start */
+    uint32_t *distinct;
+    size_t ncount;
+    uint64_t raster_ns, shade_ns, shaded, background;
+} worker;
+
+struct lt_frame {
+    lt_frame_config cfg;
+    lt_raster *r;
+    float *rgba, *depth, *normal;
+    worker *w;
+    int nw;
+    /* per draw, per frame: object -> world (3x4 row-major) and the normal matrix (3x3) */
+    float *xf;
+    lt_raster_draw *rd; /* the raster's view of the draws */
+    int xf_cap;
+    const lt_render_scene *sc;
+    const lt_render_shading *sh;
+    float cam_rot[9]; /* camera -> world rotation, row-major */
+    float tan_half, aspect;
+    atomic_int tiles_done;
+    void (*progress)(void *ctx, double done);
+    void *progress_ctx;
+    lt_frame_stats st;
+};
+
+static const char *const path_names[LT_PATH_COUNT] = {"is", "fis", "si-f32", "si-f16", "si-u16", "si-u8"};
+
+const char *lt_render_path_name(lt_render_path p) { return (unsigned)p < LT_PATH_COUNT ? path_names[p] : "?"; }
+int lt_render_path_parse(const char *s)
+{
+    for (int i = 0; i < LT_PATH_COUNT; i++)
+        if (s && strcmp(s, path_names[i]) == 0) return i;
+    return -1;
+}
+int lt_render_path_is_si(lt_render_path p) { return p >= LT_PATH_SI_F32 && p <= LT_PATH_SI_U8; }
+lt_tab_format lt_render_path_dfmt(lt_render_path p)
+{
+    switch (p) {
+    case LT_PATH_SI_F16: return LT_TAB_F16;
+    case LT_PATH_SI_U16: return LT_TAB_U16;
+    case LT_PATH_SI_U8: return LT_TAB_U8;
+    default: return LT_TAB_F32;
+    }
+}
+
+static void worker_free(worker *w)
+{
+    for (int i = 0; i < 9; i++) lt_free_aligned(w->a[i]);
+    lt_free_aligned(w->pix);
+    lt_free(w->mat);
+    lt_free(w->order);
+    lt_free(w->count);
+    lt_free(w->start);
+    lt_free(w->distinct);
+    memset(w, 0, sizeof *w);
+}
+
+void lt_frame_destroy(lt_frame *f)
+{
+    if (!f) return;
+    lt_raster_destroy(f->r);
+    lt_free(f->rgba);
+    lt_free(f->depth);
+    lt_free(f->normal);
+    for (int i = 0; i < f->nw; i++) worker_free(&f->w[i]);
+    lt_free(f->w);
+    lt_free(f->xf);
+    lt_free(f->rd);
+    lt_free(f);
+}
+
+lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long errn)
+{
+    lt_frame *f = lt_calloc(1, sizeof *f);
+    if (!f) {
+        if (err && errn) snprintf(err, errn, "out of memory");
+        return NULL;
+    }
+    f->cfg = *cfg;
+    if (f->cfg.tile_size == 0) f->cfg.tile_size = LT_RASTER_DEFAULT_TILE;
+    if (f->cfg.workers <= 0) f->cfg.workers = 1;
+    lt_raster_config rc = {cfg->width, cfg->height, f->cfg.tile_size, f->cfg.workers, (cfg->aovs & LT_AOV_OVERDRAW) != 0};
+    f->r = lt_raster_create(&rc, err, errn);
+    if (!f->r) {
+        lt_free(f);
+        return NULL;
+    }
+    size_t np = (size_t)cfg->width * (size_t)cfg->height;
+    f->rgba = lt_malloc(np * 4 * sizeof(float));
+    if (cfg->aovs & LT_AOV_DEPTH) f->depth = lt_malloc(np * sizeof(float));
+    if (cfg->aovs & LT_AOV_NORMAL) f->normal = lt_malloc(np * 3 * sizeof(float));
+    f->nw = f->cfg.workers;
+    f->w = lt_calloc((size_t)f->nw, sizeof *f->w);
+    int ok = f->rgba && (!(cfg->aovs & LT_AOV_DEPTH) || f->depth) && (!(cfg->aovs & LT_AOV_NORMAL) || f->normal) && f->w;
+    size_t ts = (size_t)f->cfg.tile_size * (size_t)f->cfg.tile_size + PAD;
+    for (int i = 0; ok && i < f->nw; i++) {
+        worker *w = &f->w[i];
+        for (int k = 0; k < 9; k++) ok = ok && (w->a[k] = lt_malloc_aligned(ts * sizeof(float), 64)) != NULL;
+        w->pix = lt_malloc_aligned(ts * sizeof(int32_t), 64);
+        w->mat = lt_malloc(ts * sizeof(uint32_t));
+        w->order = lt_malloc(ts * sizeof(int32_t));
+        w->distinct = lt_malloc(ts * sizeof(uint32_t));
+        ok = ok && w->pix && w->mat && w->order && w->distinct;
+    }
+    if (!ok) {
+        if (err && errn) snprintf(err, errn, "out of memory for a %dx%d frame", cfg->width, cfg->height);
+        lt_frame_destroy(f);
+        return NULL;
+    }
+    return f;
+}
+
+void lt_frame_set_progress(lt_frame *f, void (*fn)(void *ctx, double done), void *ctx)
+{
+    f->progress = fn;
+    f->progress_ctx = ctx;
+}
+
+/* 3x3 inverse transpose (the normal matrix); a singular matrix gives the matrix itself. */
+static void normal_matrix(const float m[16], float out[9])
+{
+    double a[3][3];
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) a[r][c] = m[c * 4 + r];
+    double cof[3][3];
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) {
+            int r1 = (r + 1) % 3, r2 = (r + 2) % 3, c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+            cof[r][c] = a[r1][c1] * a[r2][c2] - a[r1][c2] * a[r2][c1];
+        }
+    double det = a[0][0] * cof[0][0] + a[0][1] * cof[0][1] + a[0][2] * cof[0][2];
+    /* inverse transpose = cofactor matrix / det; only the direction matters, but keep the sign */
+    double s = det != 0 && isfinite(det) ? 1.0 / det : 1.0;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) out[r * 3 + c] = (float)((det != 0 && isfinite(det)) ? cof[r][c] * s : a[r][c]);
+}
+
+static int grow(lt_frame *f, const lt_render_scene *sc)
+{
+    if (sc->ndraws > f->xf_cap) {
+        float *x = lt_realloc(f->xf, (size_t)sc->ndraws * 21 * sizeof(float));
+        if (x) f->xf = x;
+        lt_raster_draw *rd = x ? lt_realloc(f->rd, (size_t)sc->ndraws * sizeof *rd) : NULL;
+        if (!rd) return -1;
+        f->rd = rd;
+        f->xf_cap = sc->ndraws;
+    }
+    size_t need = (size_t)(sc->nmaterials > 0 ? sc->nmaterials : 1);
+    for (int i = 0; i < f->nw; i++) {
+        worker *w = &f->w[i];
+        if (w->ncount < need) {
+            uint32_t *c = lt_calloc(need, sizeof *c);
+            int32_t *s = lt_malloc(need * sizeof *s);
+            if (!c || !s) {
+                lt_free(c);
+                lt_free(s);
+                return -1;
+            }
+            lt_free(w->count);
+            lt_free(w->start);
+            w->count = c;
+            w->start = s;
+            w->ncount = need;
+        }
+    }
+    return 0;
+}
+
+static void shade_is(lt_frame *f, worker *w, int m, int base, int n)
+{
+    const lt_render_shading *sh = f->sh;
+    const float *eye = f->sc->camera.eye;
+    for (int i = base; i < base + n; i++) {
+        float nn[3] = {w->a[3][i], w->a[4][i], w->a[5][i]};
+        float v[3] = {eye[0] - w->a[0][i], eye[1] - w->a[1][i], eye[2] - w->a[2][i]};
+        float lv = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        float ln = sqrtf(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        for (int k = 0; k < 3; k++) {
+            v[k] = lv > 0 ? v[k] / lv : (k == 2);
+            nn[k] = ln > 0 && isfinite(ln) ? nn[k] / ln : v[k];
+        }
+        float rgb[3] = {0, 0, 0};
+        if (f->sh->path == LT_PATH_IS)
+            lt_is_shade(sh->is, nn, v, &sh->is_mats[m], (uint32_t)w->pix[i], sh->seed, sh->spp, rgb);
+        else
+            lt_fis_shade(sh->is, nn, v, &sh->is_mats[m], (uint32_t)w->pix[i], sh->seed, sh->spp, rgb);
+        for (int k = 0; k < 3; k++) w->a[6 + k][i] = isfinite(rgb[k]) && rgb[k] > 0 ? (rgb[k] < 3e38f ? rgb[k] : 3e38f) : 0;
+    }
+}
+
+static void tile_task(void *ctx, int tile, int wi)
+{
+    lt_frame *f = ctx;
+    worker *w = &f->w[wi];
+    const lt_render_scene *sc = f->sc;
+    const lt_render_shading *sh = f->sh;
+    uint64_t t0 = lt_clock_ns();
+    lt_raster_tile(f->r, tile, wi);
+    uint64_t t1 = lt_clock_ns();
+    const lt_raster_vis *vis = lt_raster_vis_get(f->r);
+    int x0, y0, x1, y1;
+    lt_raster_tile_rect(f->r, tile, &x0, &y0, &x1, &y1);
+    const int W = f->cfg.width;
+
+    /* 1. background pixels: primary-ray directions, then the environment */
+    int nb = 0;
+    for (int y = y0; y < y1; y++) {
+        float ny = (1.0f - 2.0f * ((float)y + 0.5f) / (float)f->cfg.height) * f->tan_half;
+        for (int x = x0; x < x1; x++) {
+            int p = y * W + x;
+            if (vis->draw[p] != LT_RASTER_NONE) continue;
+            float nx = (2.0f * ((float)x + 0.5f) / (float)W - 1.0f) * f->tan_half * f->aspect;
+            const float *R = f->cam_rot;
+            w->a[0][nb] = R[0] * nx + R[1] * ny - R[2];
+            w->a[1][nb] = R[3] * nx + R[4] * ny - R[5];
+            w->a[2][nb] = R[6] * nx + R[7] * ny - R[8];
+            w->pix[nb++] = p;
+        }
+    }
+    if (nb > 0) {
+        for (int k = nb; k < ((nb + PAD - 1) / PAD) * PAD; k++) w->a[0][k] = w->a[1][k] = 0, w->a[2][k] = -1;
+        const float *d[3] = {w->a[0], w->a[1], w->a[2]};
+        float *o[3] = {w->a[6], w->a[7], w->a[8]};
+        lt_si_background(sh->background, nb, d, o);
+        for (int i = 0; i < nb; i++) {
+            float *px = f->rgba + (size_t)w->pix[i] * 4;
+            px[0] = o[0][i];
+            px[1] = o[1][i];
+            px[2] = o[2][i];
+            px[3] = 1.0f;
+            if (f->depth) f->depth[w->pix[i]] = 1.0f;
+            if (f->normal) memset(f->normal + (size_t)w->pix[i] * 3, 0, 3 * sizeof(float));
+        }
+    }
+
+    /* 2. covered pixels, counted per material */
+    int nc = 0, nd = 0;
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++) {
+            int p = y * W + x;
+            uint32_t d = vis->draw[p];
+            if (d == LT_RASTER_NONE) continue;
+            uint32_t m = sc->draws[d].material;
+            if (w->count[m]++ == 0) w->distinct[nd++] = m;
+            w->mat[nc] = m;
+            w->order[nc++] = p;
+        }
+    /* slots: each material's pixels contiguous; the tail past the last run gets harmless values */
+    for (int i = nc; i < nc + PAD; i++) {
+        for (int k = 0; k < 6; k++) w->a[k][i] = 0;
+        w->a[5][i] = 1;
+        w->a[2][i] = sc->camera.eye[2] - 1;
+    }
+    int32_t s = 0;
+    for (int k = 0; k < nd; k++) {
+        uint32_t m = w->distinct[k];
+        w->start[m] = s;
+        s += (int32_t)w->count[m];
+    }
+    for (int i = 0; i < nc; i++) {
+        int p = w->order[i];
+        uint32_t m = w->mat[i];
+        int slot = w->start[m]++;
+        uint32_t d = vis->draw[p], t = vis->tri[p];
+        const lt_render_draw *dr = &sc->draws[d];
+        const uint32_t *ix = dr->raster.indices + 3 * (size_t)t;
+        float b1 = vis->b1[p], b2 = vis->b2[p], b0 = 1.0f - b1 - b2;
+        const float *P = dr->raster.positions, *N = dr->normals;
+        const float *p0 = P + 3 * (size_t)ix[0], *p1 = P + 3 * (size_t)ix[1], *p2 = P + 3 * (size_t)ix[2];
+        const float *n0 = N + 3 * (size_t)ix[0], *n1 = N + 3 * (size_t)ix[1], *n2 = N + 3 * (size_t)ix[2];
+        float po[3], no[3];
+        for (int k = 0; k < 3; k++) {
+            po[k] = b0 * p0[k] + b1 * p1[k] + b2 * p2[k];
+            no[k] = b0 * n0[k] + b1 * n1[k] + b2 * n2[k];
+        }
+        const float *M = f->xf + (size_t)d * 21, *Nm = M + 12;
+        for (int k = 0; k < 3; k++) {
+            w->a[k][slot] = M[k * 4] * po[0] + M[k * 4 + 1] * po[1] + M[k * 4 + 2] * po[2] + M[k * 4 + 3];
+            w->a[3 + k][slot] = Nm[k * 3] * no[0] + Nm[k * 3 + 1] * no[1] + Nm[k * 3 + 2] * no[2];
+        }
+        w->pix[slot] = p;
+        if (f->depth) f->depth[p] = (float)vis->depth[p] * (1.0f / (float)LT_RASTER_DEPTH_ONE);
+        if (f->normal) {
+            float *o = f->normal + (size_t)p * 3;
+            float l = sqrtf(w->a[3][slot] * w->a[3][slot] + w->a[4][slot] * w->a[4][slot] + w->a[5][slot] * w->a[5][slot]);
+            for (int k = 0; k < 3; k++) o[k] = l > 0 && isfinite(l) ? w->a[3 + k][slot] / l : 0.0f;
+        }
+    }
+    /* 3. shade each material's run */
+    int32_t base = 0;
+    for (int k = 0; k < nd; k++) {
+        uint32_t m = w->distinct[k];
+        int n = (int)w->count[m];
+        w->count[m] = 0;
+        /* run [base, base + n): the kernels read up to PAD past the end; those slots belong to the
+         * next run or the scratch tail, and their results are ignored */
+        const float *pp[3] = {w->a[0] + base, w->a[1] + base, w->a[2] + base};
+        const float *nn[3] = {w->a[3] + base, w->a[4] + base, w->a[5] + base};
+        float *o[3] = {w->a[6] + base, w->a[7] + base, w->a[8] + base};
+        if (lt_render_path_is_si(sh->path)) {
+            lt_si_shade(sh->si, (int)m, n, pp, nn, sc->camera.eye, o);
+        } else {
+            shade_is(f, w, (int)m, base, n);
+        }
+        for (int i = 0; i < n; i++) {
+            float *px = f->rgba + (size_t)w->pix[base + i] * 4;
+            px[0] = o[0][i];
+            px[1] = o[1][i];
+            px[2] = o[2][i];
+            px[3] = 1.0f;
+        }
+        base += n;
+    }
+    uint64_t t2 = lt_clock_ns();
+    w->raster_ns += t1 - t0;
+    w->shade_ns += t2 - t1;
+    w->shaded += (uint64_t)nc;
+    w->background += (uint64_t)nb;
+    int done = atomic_fetch_add(&f->tiles_done, 1) + 1;
+    if (wi == 0 && f->progress) f->progress(f->progress_ctx, (double)done / lt_raster_tile_count(f->r));
+}
+
+int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shading *sh, lt_pool *pool, char *err,
+                    unsigned long errn)
+{
+    uint64_t t0 = lt_clock_ns();
+    if (pool && lt_pool_threads(pool) > f->nw) {
+        if (err && errn) snprintf(err, errn, "the pool has %d threads, the frame was made for %d", lt_pool_threads(pool), f->nw);
+        return -1;
+    }
+    if (!sh->background || (lt_render_path_is_si(sh->path) && !sh->si) ||
+        (!lt_render_path_is_si(sh->path) && (!sh->is || !sh->is_mats))) {
+        if (err && errn) snprintf(err, errn, "the %s path is missing its tables or environment", lt_render_path_name(sh->path));
+        return -1;
+    }
+    if (lt_render_path_is_si(sh->path) && sh->si->nmat < sc->nmaterials) {
+        if (err && errn) snprintf(err, errn, "the si tables hold %d materials, the scene has %d", sh->si->nmat, sc->nmaterials);
+        return -1;
+    }
+    for (int i = 0; i < sc->ndraws; i++)
+        if (sc->draws[i].material >= (uint32_t)sc->nmaterials || !sc->draws[i].normals) {
+            if (err && errn) snprintf(err, errn, "draw %d: material %u out of range (or no normals)", i, sc->draws[i].material);
+            return -1;
+        }
+    if (grow(f, sc) != 0) {
+        if (err && errn) snprintf(err, errn, "out of memory");
+        return -1;
+    }
+    for (int i = 0; i < sc->ndraws; i++) {
+        const float *m = sc->draws[i].raster.model;
+        float *x = f->xf + (size_t)i * 21;
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 4; c++) x[r * 4 + c] = m[c * 4 + r];
+        normal_matrix(m, x + 12);
+    }
+    const float *v = sc->camera.raster.view;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) f->cam_rot[i * 3 + j] = v[i * 4 + j]; /* R^T: row i = column i of R */
+    f->tan_half = (float)tan(sc->camera.fov_deg * 3.14159265358979323846 / 360.0);
+    f->aspect = (float)f->cfg.width / (float)f->cfg.height;
+    f->sc = sc;
+    f->sh = sh;
+    for (int i = 0; i < f->nw; i++) f->w[i].raster_ns = f->w[i].shade_ns = f->w[i].shaded = f->w[i].background = 0;
+    atomic_store(&f->tiles_done, 0);
+
+    lt_raster_draw *rd = f->rd;
+    for (int i = 0; i < sc->ndraws; i++) rd[i] = sc->draws[i].raster;
+    if (lt_raster_setup(f->r, &sc->camera.raster, rd, sc->ndraws, pool) != 0) {
+        if (err && errn) snprintf(err, errn, "out of memory in the raster setup");
+        return -1;
+    }
+    int nt = lt_raster_tile_count(f->r);
+    if (pool)
+        lt_pool_for(pool, nt, tile_task, f);
+    else
+        for (int t = 0; t < nt; t++) tile_task(f, t, 0);
+    lt_raster_stats rs = lt_raster_stats_get(f->r);
+    memset(&f->st, 0, sizeof f->st);
+    int used = pool ? lt_pool_threads(pool) : 1;
+    uint64_t rn = 0, sn = 0;
+    for (int i = 0; i < f->nw; i++) {
+        rn += f->w[i].raster_ns;
+        sn += f->w[i].shade_ns;
+        f->st.shaded += f->w[i].shaded;
+        f->st.background += f->w[i].background;
+    }
+    f->st.vertex_ms = rs.vertex_ms;
+    f->st.bin_ms = rs.bin_ms;
+    f->st.raster_ms = (double)rn / 1e6 / used;
+    f->st.shade_ms = (double)sn / 1e6 / used;
+    f->st.triangles = rs.tris_in;
+    f->st.fragments = rs.fragments;
+    f->st.total_ms = lt_clock_ms_since(t0);
+    return 0;
+}
+
+const float *lt_frame_rgba(const lt_frame *f) { return f->rgba; }
+const float *lt_frame_depth(const lt_frame *f) { return f->depth; }
+const float *lt_frame_normal(const lt_frame *f) { return f->normal; }
+const uint32_t *lt_frame_id(const lt_frame *f) { return lt_raster_vis_get(f->r)->tri; }
+const uint32_t *lt_frame_overdraw(const lt_frame *f) { return lt_raster_vis_get(f->r)->overdraw; }
+const uint32_t *lt_frame_draw(const lt_frame *f) { return lt_raster_vis_get(f->r)->draw; }
+lt_frame_stats lt_frame_stats_get(const lt_frame *f) { return f->st; }
+int lt_frame_width(const lt_frame *f) { return f->cfg.width; }
+int lt_frame_height(const lt_frame *f) { return f->cfg.height; }

@@ -1,0 +1,115 @@
+/* render/frame.h: the frame renderer. Plain arrays in (draws with per-vertex normals and a
+ * material index, materials, camera, environment assets, tables), a linear float RGBA
+ * framebuffer out, plus optional AOVs.
+ *
+ *   lt_frame *f = lt_frame_create(&(lt_frame_config){.width = 1280, .height = 720, .workers = 2,
+ *                                                     .aovs = LT_AOV_DEPTH}, err, sizeof err);
+ *   per frame:  lt_frame_render(f, &scene, &shading, pool);
+ *               lt_frame_rgba(f), lt_frame_aov_*(f), lt_frame_stats_get(f)
+ *
+ * Per frame: lt_raster_setup (vertex, clip, bin) once, then one pool task per tile: lt_raster_tile,
+ * then that tile's pixels are shaded once from the visibility buffer (deferred): position and
+ * normal interpolated perspective-correctly with (b1, b2) and moved to world space, grouped by
+ * material, and shaded by the path's kernel; background pixels show the environment (level 0 of
+ * the octahedral mirror map, bilinear) along the primary ray of DESIGN.md Conventions.
+ *
+ * Deterministic: every tile writes only its own pixels and every pixel's value is a function of
+ * its inputs alone, so the output bytes are the same for any thread count. The raster is integer
+ * and identical on every backend; the si kernels are float SIMD and agree across backends within
+ * the tolerance docs/render.md states (FMA and rsqrt differences). No allocation happens inside a
+ * frame except when a frame needs more draws than any before it. */
+#ifndef LT_RENDER_FRAME_H
+#define LT_RENDER_FRAME_H
+
+#include <stdint.h>
+
+#include "platform/threads.h"
+#include "raster/raster.h"
+#include "render/is.h"
+#include "render/material.h"
+#include "render/si.h"
+
+typedef enum lt_render_path {
+    LT_PATH_IS = 0,
+    LT_PATH_FIS,
+    LT_PATH_SI_F32,
+    LT_PATH_SI_F16,
+    LT_PATH_SI_U16,
+    LT_PATH_SI_U8,
+    LT_PATH_COUNT
+} lt_render_path;
+
+const char *lt_render_path_name(lt_render_path p); /* "is", "fis", "si-f32", ... */
+int lt_render_path_parse(const char *s);           /* -1 if unknown */
+int lt_render_path_is_si(lt_render_path p);
+lt_tab_format lt_render_path_dfmt(lt_render_path p); /* the D-table format of an si path */
+
+enum { LT_AOV_DEPTH = 1, LT_AOV_NORMAL = 2, LT_AOV_ID = 4, LT_AOV_OVERDRAW = 8 };
+
+typedef struct lt_frame_config {
+    int width, height;
+    int tile_size; /* 32 or 64 (0: 64) */
+    int workers;   /* threads of the pool that will run frames (0: 1) */
+    int aovs;      /* LT_AOV_* */
+} lt_frame_config;
+
+typedef struct lt_render_draw {
+    lt_raster_draw raster;   /* positions, indices, model matrix, cull flag */
+    const float *normals;    /* 3 * nv object-space normals (need not be unit) */
+    uint32_t material;       /* index into the scene's materials */
+} lt_render_draw;
+
+typedef struct lt_render_camera {
+    lt_raster_camera raster; /* view and projection */
+    float eye[3];            /* world position */
+    float fov_deg;           /* vertical field of view, for the primary rays */
+} lt_render_camera;
+
+typedef struct lt_render_scene {
+    const lt_render_draw *draws;
+    int ndraws;
+    const lt_material *materials;
+    int nmaterials;
+    lt_render_camera camera;
+} lt_render_scene;
+
+typedef struct lt_render_shading {
+    lt_render_path path;
+    const lt_si_tables *si;      /* si paths: built for the scene's materials */
+    const lt_si_lmap *background; /* every path: level 0 is the background (si: &si->lspec) */
+    const lt_is_ctx *is;         /* is / fis */
+    const lt_is_mat *is_mats;    /* is / fis: nmaterials prepared materials */
+    int spp;
+    uint32_t seed;
+} lt_render_shading;
+
+typedef struct lt_frame_stats {
+    double total_ms;                      /* wall time of lt_frame_render */
+    double vertex_ms, bin_ms;             /* wall (lt_raster_setup) */
+    double raster_ms, shade_ms;           /* summed over workers, divided by the worker count */
+    uint64_t shaded, background;          /* pixels */
+    uint64_t triangles;                   /* submitted */
+    uint64_t fragments;                   /* passing coverage */
+} lt_frame_stats;
+
+typedef struct lt_frame lt_frame;
+
+lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long errn);
+void lt_frame_destroy(lt_frame *f);
+/* Renders one frame. Returns 0, or -1 with why (bad input, out of memory for the raster). A
+ * progress callback, when set, is called from worker 0 with the fraction of tiles done. */
+int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shading *sh, lt_pool *pool, char *err,
+                    unsigned long errn);
+void lt_frame_set_progress(lt_frame *f, void (*fn)(void *ctx, double done), void *ctx);
+
+const float *lt_frame_rgba(const lt_frame *f);     /* width * height * 4 floats, row 0 at the top */
+const float *lt_frame_depth(const lt_frame *f);    /* window depth in [0, 1]; 1 on background */
+const float *lt_frame_normal(const lt_frame *f);   /* 3 floats per pixel, world unit normal; 0 on background */
+const uint32_t *lt_frame_id(const lt_frame *f);    /* triangle index, 0xffffffff on background */
+const uint32_t *lt_frame_overdraw(const lt_frame *f); /* fragments passing coverage (before depth) */
+const uint32_t *lt_frame_draw(const lt_frame *f);  /* draw index per pixel (LT_RASTER_NONE on background) */
+lt_frame_stats lt_frame_stats_get(const lt_frame *f);
+int lt_frame_width(const lt_frame *f);
+int lt_frame_height(const lt_frame *f);
+
+#endif

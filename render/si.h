@@ -1,0 +1,109 @@
+/* render/si.h: the Split Integral tables of one scene (DESIGN.md section 2), built for the scene's
+ * own materials, and the per-pixel SI kernels (si_shade.simd.c, one source per SIMD backend).
+ *
+ * Per channel c, with mu = n.v and R = reflect(-v, n):
+ *   L = L_spec(R, s) Ess_c(mu) + L_ms(n, s) MS_c(mu) + L_d(n, s, r_c) DF_c(mu)
+ *   Ess_c(mu) = E_ss^F(mu, s, r_c, g_c)
+ *   MS_c(mu)  = F_ms(r_c, g_c, s) (1 - E(mu, s))
+ *   DF_c(mu)  = rho_c (1 - g_c) D0(mu, s, r_c)            (the reduced diffuse)
+ *
+ * "Model only what a scene requires": a material fixes (s, r, g, rho), so every D term above is a
+ * function of mu alone. The builder bakes, per material, these 9 mu slices (3 lobes x RGB) straight
+ * from shading/model.h in double, then quantizes them to the path's format (f32, f16, u16, u8;
+ * unorm codes spend their range on each slice's own [min, max]). A lobe no material needs has no
+ * slice (rho = 0 everywhere: no diffuse; s = 0 everywhere: no multiple scattering). The lerp
+ * endpoints of a mu interval share one 32-bit word (16-bit formats) so a lookup is one gather.
+ *
+ * L_ms and L_d are SH9 with zonal coefficients computed per material from its own kernels
+ * (K_ms = (1 - E) mu, K_d = (1 - E_spec0) mu, by 32-point Gauss-Legendre), folded into the
+ * environment's SH9 once per scene: 2 x 3 x 9 floats per material. L_spec is an octahedral
+ * GGX-prefiltered map (tables/lmap_spec.h) whose roughness levels are chosen to hit the scene's
+ * roughness values where possible (chart: s = k/6, 7 levels), so most materials read one level.
+ * L formats: si-f32 -> f32 RGB, si-f16 and si-u16 -> f16 RGB padded to 8 bytes, si-u8 -> RGB9E5.
+ * docs/render.md has the bytes per scene and the measured errors. */
+#ifndef LT_RENDER_SI_H
+#define LT_RENDER_SI_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "platform/threads.h"
+#include "render/material.h"
+#include "tables/env_image.h"
+#include "tables/lmap.h"
+#include "tables/lut.h"
+
+#define LT_SI_MU_RES 32 /* mu nodes per slice (DESIGN.md: 32) */
+#define LT_SI_Q 9       /* quantities per material: [lobe * 3 + channel], lobes ss, ms, d */
+
+enum { LT_SI_LOBE_SS = 1, LT_SI_LOBE_MS = 2, LT_SI_LOBE_D = 4 };
+
+/* Per-material constants, computed once per scene (never per pixel). */
+typedef struct lt_si_mat {
+    float sh[2][3][9];            /* [ms|d][channel][basis]: A_l(band of basis) * the env SH9 */
+    float doff[LT_SI_Q], dscale[LT_SI_Q]; /* decode of each slice: off + scale * d(code) */
+    int32_t dbase;                /* first element (f32) or word (others) of this material's slices */
+    int32_t lvl_off[2], lvl_n[2]; /* the two L_spec levels read: first padded texel, interior size */
+    float lvl_t;                  /* weight of the second level (0: one level only) */
+    int lobes;                    /* LT_SI_LOBE_* present */
+} lt_si_mat;
+
+/* An L map in the kernels' layout: texel t of f32 is floats [3t, 3t+3); of f16 the words
+ * [2t] = R | G << 16 and [2t + 1] = B; of RGB9E5 the word [t]. */
+typedef struct lt_si_lmap {
+    lt_lfmt fmt;
+    int levels;
+    int32_t off[LT_LMAP_MAX_LEVELS], n[LT_LMAP_MAX_LEVELS];
+    float s[LT_LMAP_MAX_LEVELS];
+    void *data; /* lt_malloc_aligned */
+    size_t bytes;
+} lt_si_lmap;
+
+typedef struct lt_si_tables {
+    lt_tab_format dfmt;
+    int mu_res;
+    int nmat;
+    lt_si_mat *mat;   /* nmat */
+    void *d;          /* the D slices, lt_malloc_aligned */
+    size_t d_bytes;
+    int lobes;        /* union over materials */
+    lt_si_lmap lspec;
+    size_t sh_bytes;  /* the per-material SH coefficients actually used */
+    double build_ms;  /* time to build everything here */
+    double lspec_ms;  /* of which the L_spec prefilter */
+} lt_si_tables;
+
+typedef struct lt_si_opts {
+    lt_tab_format dfmt;
+    lt_lfmt lfmt;      /* <0: the path's default (lt_si_default_lfmt) */
+    int lspec_size;    /* level-0 size (0: 256) */
+    int lspec_samples; /* per texel (0: 128) */
+    int lspec_levels;  /* 0: chosen from the materials' roughness */
+    lt_pool *pool;
+} lt_si_opts;
+
+lt_lfmt lt_si_default_lfmt(lt_tab_format dfmt);
+/* The number of L_spec levels M (2..16) for which every material's s lies on a level
+ * (|s (M-1) - k| < 1e-4), smallest first; 8 when none does. */
+int lt_si_choose_levels(const lt_material *mats, int n);
+
+/* Builds everything for these materials under env. Returns 0, or -1 with why in err. */
+int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, int nmat, const lt_si_opts *o,
+                char *err, size_t errn);
+void lt_si_free(lt_si_tables *t);
+size_t lt_si_bytes(const lt_si_tables *t); /* D slices + L_spec + SH coefficients */
+
+/* Converts an f32 lt_lmap into the kernel layout in fmt. */
+int lt_si_lmap_from(lt_si_lmap *out, const lt_lmap *src, lt_lfmt fmt);
+void lt_si_lmap_free(lt_si_lmap *m);
+
+/* ---- kernels (si_shade.simd.c), dispatched on lt_simd_active() ----
+ * Shades n pixels of material m: positions p (world) and unnormalised normals nrm (world) in SoA
+ * (p[0][i], p[1][i], p[2][i]); eye the camera position; out[c][i] linear radiance, finite and >= 0.
+ * The arrays hold at least n rounded up to 16 entries (the tail lanes are computed and ignored). */
+void lt_si_shade(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
+                 const float eye[3], float *const out[3]);
+/* Background: n directions d (SoA, need not be unit) -> level 0 of map (the mirror level). */
+void lt_si_background(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
+
+#endif

@@ -1,0 +1,400 @@
+/* render/si_build.c: building a scene's Split Integral tables (render/si.h). */
+#include "render/si.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "platform/clock.h"
+#include "platform/mem.h"
+#include "shading/model.h"
+#include "tables/env_half.h"
+#include "tables/env_mip.h"
+#include "tables/lmap_spec.h"
+#include "tables/lut_bake.h"
+#include "tables/sh_env.h"
+
+#define KMS_S_FLOOR 0.05 /* as tables/lmap_diffuse.h: K_ms below s = 0.05 is the s = 0.05 kernel */
+
+lt_lfmt lt_si_default_lfmt(lt_tab_format dfmt)
+{
+    switch (dfmt) {
+    case LT_TAB_F32: return LT_LFMT_F32;
+    case LT_TAB_U8: return LT_LFMT_RGB9E5;
+    default: return LT_LFMT_F16;
+    }
+}
+
+int lt_si_choose_levels(const lt_material *mats, int n)
+{
+    for (int m = 2; m <= LT_LMAP_MAX_LEVELS; m++) {
+        int ok = 1;
+        for (int i = 0; i < n && ok; i++) {
+            double s = mats[i].s > 0 ? (mats[i].s < 1 ? mats[i].s : 1) : 0;
+            double x = s * (m - 1);
+            if (fabs(x - floor(x + 0.5)) > 1e-4) ok = 0;
+        }
+        if (ok) return m;
+    }
+    return 8;
+}
+
+/* ---- L map layout ---- */
+
+void lt_si_lmap_free(lt_si_lmap *m)
+{
+    if (m->data) lt_free_aligned(m->data);
+    memset(m, 0, sizeof *m);
+}
+
+int lt_si_lmap_from(lt_si_lmap *out, const lt_lmap *src, lt_lfmt fmt)
+{
+    memset(out, 0, sizeof *out);
+    size_t tb = fmt == LT_LFMT_F32 ? 12 : fmt == LT_LFMT_F16 ? 8 : 4;
+    if (fmt != LT_LFMT_F32 && fmt != LT_LFMT_F16 && fmt != LT_LFMT_RGB9E5) return -1;
+    if (src->texels > (size_t)INT32_MAX / 4) return -1;
+    /* + 64 bytes: a SIMD gather may read a word past the last texel of a padded pair */
+    out->data = lt_malloc_aligned(src->texels * tb + 64, 64);
+    if (!out->data) return -1;
+    memset(out->data, 0, src->texels * tb + 64);
+    out->fmt = fmt;
+    out->levels = src->levels;
+    out->bytes = src->texels * tb;
+    for (int k = 0; k < src->levels; k++) {
+        out->off[k] = (int32_t)src->offset[k];
+        out->n[k] = src->size[k];
+        out->s[k] = src->s[k];
+    }
+    for (size_t t = 0; t < src->texels; t++) {
+        float rgb[3];
+        lt_lfmt_decode(src->fmt, (const unsigned char *)src->data + t * lt_lfmt_bytes(src->fmt), rgb);
+        for (int c = 0; c < 3; c++)
+            if (!(rgb[c] >= 0)) rgb[c] = 0; /* also NaN */
+        if (fmt == LT_LFMT_F32) {
+            float *f = (float *)out->data + 3 * t;
+            for (int c = 0; c < 3; c++) f[c] = rgb[c] < 3.0e38f ? rgb[c] : 3.0e38f;
+        } else if (fmt == LT_LFMT_F16) {
+            uint32_t *w = (uint32_t *)out->data + 2 * t;
+            w[0] = (uint32_t)lt_half_from_float(rgb[0]) | ((uint32_t)lt_half_from_float(rgb[1]) << 16);
+            w[1] = (uint32_t)lt_half_from_float(rgb[2]);
+        } else {
+            ((uint32_t *)out->data)[t] = lt_rgb9e5_encode(rgb);
+        }
+    }
+    return 0;
+}
+
+/* ---- per-material baking ---- */
+
+typedef struct {
+    const lt_material *mats;
+    double *vals;  /* nmat * LT_SI_Q * mu_res */
+    double *A;     /* nmat * 2 lobes * 3 channels * 3 bands */
+    int mu_res;
+    int failed;
+} bake_ctx;
+
+static double clamp01(double x) { return x > 0 ? (x < 1 ? x : 1) : 0; }
+
+/* E(mu, s), E_ss^F per channel at (r, g) and at (r, 0), from one node set. */
+static int albedos(double mu, double s, const lt_nk nk[3], const lt_nk nk0[3], double **c, double **w, size_t *cap,
+                   double *E, double ess[3], double ess0[3])
+{
+    size_t n = lt_tab_nodes(mu, s, c, w, cap);
+    if (n == 0) return -1;
+    double e = 0, a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
+    for (size_t j = 0; j < n; j++) {
+        double wj = (*w)[j], cj = (*c)[j];
+        e += wj;
+        for (int k = 0; k < 3; k++) {
+            a[k] += wj * lt_fresnel_conductor(nk[k], cj);
+            b[k] += wj * lt_fresnel_conductor(nk0[k], cj);
+        }
+    }
+    *E = e;
+    for (int k = 0; k < 3; k++) {
+        ess[k] = a[k];
+        ess0[k] = b[k];
+    }
+    return 0;
+}
+
+static void bake_material(void *vctx, int m, int worker)
+{
+    (void)worker;
+    bake_ctx *bc = vctx;
+    const lt_material *mt = &bc->mats[m];
+    double s = clamp01(mt->s);
+    double r[3], g[3], rho[3];
+    lt_nk nk[3], nk0[3];
+    double fms[3], fms0[3], wd[3];
+    double eavg = lt_model_Eavg(s);
+    for (int k = 0; k < 3; k++) {
+        r[k] = lt_fresnel_clamp_r(mt->r[k]);
+        g[k] = clamp01(mt->g[k]);
+        rho[k] = clamp01(mt->rho[k]);
+        nk[k] = lt_fresnel_nk(r[k], g[k]);
+        nk0[k] = lt_fresnel_nk(r[k], 0.0);
+        fms[k] = lt_model_Fms_ex(lt_model_Favg(r[k], g[k]), eavg);
+        fms0[k] = lt_model_Fms_ex(lt_model_Favg(r[k], 0.0), eavg);
+        wd[k] = lt_model_diffuse_weight_d(g[k]);
+    }
+    /* lt_tab_nodes grows these, but wants a buffer to start from */
+    size_t cap = 4096;
+    double *c = lt_malloc(cap * sizeof *c), *w = lt_malloc(cap * sizeof *w);
+    if (!c || !w) {
+        lt_free(c);
+        lt_free(w);
+        bc->failed = 1;
+        return;
+    }
+    double *v = bc->vals + (size_t)m * LT_SI_Q * bc->mu_res;
+    int N = bc->mu_res;
+    for (int i = 0; i < N; i++) {
+        double mu = (double)i / (N - 1), E, ess[3], ess0[3];
+        if (albedos(mu, s, nk, nk0, &c, &w, &cap, &E, ess, ess0) != 0) {
+            bc->failed = 1;
+            break;
+        }
+        double oneE = s > 0 ? clamp01(1.0 - E) : 0.0;
+        for (int k = 0; k < 3; k++) {
+            double d0 = clamp01(1.0 - ess0[k] - fms0[k] * oneE);
+            v[(0 * 3 + k) * N + i] = clamp01(ess[k]);
+            v[(1 * 3 + k) * N + i] = clamp01(fms[k] * oneE);
+            v[(2 * 3 + k) * N + i] = rho[k] * wd[k] * d0;
+        }
+    }
+    /* Zonal coefficients of K_ms and K_d, normalised: A_l = int K P_l / int K. */
+    double gx[LT_GL_N], gw[LT_GL_N];
+    lt_gl_rule(gx, gw);
+    double sms = s < KMS_S_FLOOR ? KMS_S_FLOOR : s;
+    double sum[2][3][3];
+    memset(sum, 0, sizeof sum);
+    for (int j = 0; j < LT_GL_N && !bc->failed; j++) {
+        double mu = gx[j], E, ess[3], ess0[3], Ems, dummy[3], dummy0[3];
+        if (albedos(mu, s, nk, nk0, &c, &w, &cap, &E, ess, ess0) != 0 ||
+            (sms != s && albedos(mu, sms, nk, nk0, &c, &w, &cap, &Ems, dummy, dummy0) != 0)) {
+            bc->failed = 1;
+            break;
+        }
+        if (sms == s) Ems = E;
+        double P[3] = {1.0, mu, 0.5 * (3 * mu * mu - 1)};
+        double kms = (1.0 - Ems) * mu;
+        if (kms < 0) kms = 0;
+        for (int k = 0; k < 3; k++) {
+            double kd = (1.0 - ess0[k] - fms0[k] * (s > 0 ? 1.0 - E : 0.0)) * mu;
+            if (kd < 0) kd = 0;
+            for (int l = 0; l < 3; l++) {
+                sum[0][k][l] += gw[j] * kms * P[l];
+                sum[1][k][l] += gw[j] * kd * P[l];
+            }
+        }
+    }
+    double *A = bc->A + (size_t)m * 18;
+    for (int lobe = 0; lobe < 2; lobe++)
+        for (int k = 0; k < 3; k++) {
+            double n0 = sum[lobe][k][0];
+            for (int l = 0; l < 3; l++) {
+                static const double cosA[3] = {1.0, 2.0 / 3.0, 0.25};
+                A[(lobe * 3 + k) * 3 + l] = n0 > 1e-12 ? sum[lobe][k][l] / n0 : cosA[l];
+            }
+        }
+    lt_free(c);
+    lt_free(w);
+}
+
+static uint32_t quant(lt_tab_format f, double x, double off, double scale)
+{
+    double q = scale > 0 ? (x - off) / scale : 0.0;
+    q = clamp01(q);
+    switch (f) {
+    case LT_TAB_F16: return lt_half_from_float((float)x);
+    case LT_TAB_U16: return (uint32_t)floor(q * 65535.0 + 0.5);
+    case LT_TAB_U8: return (uint32_t)floor(q * 255.0 + 0.5);
+    default: return 0;
+    }
+}
+
+void lt_si_free(lt_si_tables *t)
+{
+    lt_free(t->mat);
+    if (t->d) lt_free_aligned(t->d);
+    lt_si_lmap_free(&t->lspec);
+    memset(t, 0, sizeof *t);
+}
+
+size_t lt_si_bytes(const lt_si_tables *t) { return t->d_bytes + t->lspec.bytes + t->sh_bytes; }
+
+static int fail(char *err, size_t errn, const char *msg)
+{
+    if (err && errn) snprintf(err, errn, "split integral tables: %s", msg);
+    return -1;
+}
+
+int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, int nmat, const lt_si_opts *o,
+                char *err, size_t errn)
+{
+    uint64_t t0 = lt_clock_ns();
+    memset(t, 0, sizeof *t);
+    if (nmat < 1 || nmat > (1 << 20)) return fail(err, errn, "no materials (or too many)");
+    if ((unsigned)o->dfmt >= LT_TAB_FORMATS) return fail(err, errn, "unknown table format");
+    lt_lfmt lfmt = (int)o->lfmt < 0 ? lt_si_default_lfmt(o->dfmt) : o->lfmt;
+    int N = LT_SI_MU_RES;
+    t->dfmt = o->dfmt;
+    t->mu_res = N;
+    t->nmat = nmat;
+    t->mat = lt_calloc((size_t)nmat, sizeof *t->mat);
+    double *vals = lt_malloc((size_t)nmat * LT_SI_Q * N * sizeof(double));
+    double *A = lt_malloc((size_t)nmat * 18 * sizeof(double));
+    if (!t->mat || !vals || !A) {
+        lt_free(vals);
+        lt_free(A);
+        lt_si_free(t);
+        return fail(err, errn, "out of memory");
+    }
+    bake_ctx bc = {mats, vals, A, N, 0};
+    if (o->pool)
+        lt_pool_for(o->pool, nmat, bake_material, &bc);
+    else
+        for (int m = 0; m < nmat; m++) bake_material(&bc, m, 0);
+    if (bc.failed) {
+        lt_free(vals);
+        lt_free(A);
+        lt_si_free(t);
+        return fail(err, errn, "out of memory baking the material slices");
+    }
+
+    /* Which lobes exist, per material and in the scene. */
+    for (int m = 0; m < nmat; m++) {
+        int lobes = 0;
+        for (int q = 0; q < LT_SI_Q; q++) {
+            const double *v = vals + ((size_t)m * LT_SI_Q + q) * N;
+            double mx = 0;
+            for (int i = 0; i < N; i++) mx = v[i] > mx ? v[i] : mx;
+            if (mx > 0) lobes |= 1 << (q / 3);
+        }
+        t->mat[m].lobes = lobes;
+        t->lobes |= lobes;
+    }
+
+    /* Quantize. Word layout: f32 [m][q][N] floats; f16/u16 [m][q][N-1] words (code_i | code_i+1 << 16);
+     * u8 [m][q/2][N-1] words (q even: bytes 0, 1; q odd: bytes 2, 3). Absent lobes take no space. */
+    size_t words = 0;
+    for (int m = 0; m < nmat; m++) {
+        int nq = 0;
+        for (int q = 0; q < LT_SI_Q; q++) nq += (t->mat[m].lobes >> (q / 3)) & 1;
+        t->mat[m].dbase = (int32_t)words;
+        if (o->dfmt == LT_TAB_F32) words += (size_t)nq * N;
+        else if (o->dfmt == LT_TAB_U8) words += (size_t)((nq + 1) / 2) * (N - 1);
+        else words += (size_t)nq * (N - 1);
+    }
+    t->d_bytes = words * 4;
+    t->d = lt_malloc_aligned(words * 4 + 64, 64);
+    if (!t->d) {
+        lt_free(vals);
+        lt_free(A);
+        lt_si_free(t);
+        return fail(err, errn, "out of memory");
+    }
+    memset(t->d, 0, words * 4 + 64);
+    for (int m = 0; m < nmat; m++) {
+        lt_si_mat *mm = &t->mat[m];
+        int slot = 0;
+        for (int q = 0; q < LT_SI_Q; q++) {
+            if (!((mm->lobes >> (q / 3)) & 1)) {
+                mm->doff[q] = 0;
+                mm->dscale[q] = 0;
+                continue;
+            }
+            const double *v = vals + ((size_t)m * LT_SI_Q + q) * N;
+            double lo = v[0], hi = v[0];
+            for (int i = 1; i < N; i++) {
+                lo = v[i] < lo ? v[i] : lo;
+                hi = v[i] > hi ? v[i] : hi;
+            }
+            int unorm = o->dfmt == LT_TAB_U16 || o->dfmt == LT_TAB_U8;
+            double off = unorm ? lo : 0.0, scale = unorm ? hi - lo : 1.0;
+            mm->doff[q] = (float)off;
+            mm->dscale[q] = (float)(unorm ? scale / (o->dfmt == LT_TAB_U16 ? 65535.0 : 255.0) : 1.0);
+            if (o->dfmt == LT_TAB_F32) {
+                float *f = (float *)t->d + mm->dbase + (size_t)slot * N;
+                for (int i = 0; i < N; i++) f[i] = (float)v[i];
+            } else if (o->dfmt == LT_TAB_U8) {
+                uint32_t *wd = (uint32_t *)t->d + mm->dbase + (size_t)(slot / 2) * (N - 1);
+                int sh = (slot & 1) * 16;
+                for (int i = 0; i < N - 1; i++)
+                    wd[i] |= (quant(o->dfmt, v[i], off, scale) | quant(o->dfmt, v[i + 1], off, scale) << 8) << sh;
+            } else {
+                uint32_t *wd = (uint32_t *)t->d + mm->dbase + (size_t)slot * (N - 1);
+                for (int i = 0; i < N - 1; i++)
+                    wd[i] = quant(o->dfmt, v[i], off, scale) | quant(o->dfmt, v[i + 1], off, scale) << 16;
+            }
+            slot++;
+        }
+        /* The kernel addresses slices by present-slot order: record it by compacting the decode
+         * constants into slot order (absent quantities get scale 0 and are skipped). */
+    }
+    lt_free(vals);
+
+    /* Environment: SH9 and L_spec. */
+    lt_sh9 sh;
+    lt_sh9_project(env, &sh);
+    static const int band[9] = {0, 1, 1, 1, 2, 2, 2, 2, 2};
+    int nsh = 0;
+    for (int m = 0; m < nmat; m++) {
+        lt_si_mat *mm = &t->mat[m];
+        const double *Am = A + (size_t)m * 18;
+        for (int lobe = 0; lobe < 2; lobe++) {
+            if (mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS)) nsh++;
+            for (int k = 0; k < 3; k++)
+                for (int j = 0; j < 9; j++) mm->sh[lobe][k][j] = (float)(Am[(lobe * 3 + k) * 3 + band[j]] * sh.c[j][k]);
+        }
+    }
+    lt_free(A);
+    t->sh_bytes = (size_t)nsh * 27 * sizeof(float);
+
+    uint64_t tl = lt_clock_ns();
+    lt_env_pyramid pyr;
+    if (lt_env_pyramid_build(&pyr, env) != 0) {
+        lt_si_free(t);
+        return fail(err, errn, "out of memory building the environment pyramid");
+    }
+    int M = (t->lobes & LT_SI_LOBE_SS) ? (o->lspec_levels > 0 ? o->lspec_levels : lt_si_choose_levels(mats, nmat)) : 1;
+    lt_lspec_opts lo = {o->lspec_size > 0 ? o->lspec_size : 256, M, o->lspec_samples > 0 ? o->lspec_samples : 128,
+                        o->pool, NULL, NULL};
+    lt_lmap ls;
+    int rc = lt_lspec_build(&ls, &pyr, &lo);
+    lt_env_pyramid_free(&pyr);
+    if (rc != 0) {
+        lt_si_free(t);
+        return fail(err, errn, "cannot build L_spec (bad options or out of memory)");
+    }
+    rc = lt_si_lmap_from(&t->lspec, &ls, lfmt);
+    lt_lmap_free(&ls);
+    if (rc != 0) {
+        lt_si_free(t);
+        return fail(err, errn, "out of memory converting L_spec");
+    }
+    t->lspec_ms = lt_clock_ms_since(tl);
+    for (int m = 0; m < nmat; m++) {
+        lt_si_mat *mm = &t->mat[m];
+        float s = mats[m].s > 0 ? (mats[m].s < 1 ? mats[m].s : 1) : 0;
+        float x = s * (float)(M - 1);
+        int k0 = (int)x;
+        if (k0 > M - 1) k0 = M - 1;
+        float ft = x - (float)k0;
+        if (fabsf(x - floorf(x + 0.5f)) < 1e-4f) {
+            k0 = (int)floorf(x + 0.5f);
+            ft = 0;
+        }
+        int k1 = k0 + 1 < M ? k0 + 1 : k0;
+        if (k1 == k0) ft = 0;
+        mm->lvl_off[0] = t->lspec.off[k0];
+        mm->lvl_n[0] = t->lspec.n[k0];
+        mm->lvl_off[1] = t->lspec.off[k1];
+        mm->lvl_n[1] = t->lspec.n[k1];
+        mm->lvl_t = ft;
+    }
+    t->build_ms = lt_clock_ms_since(t0);
+    return 0;
+}

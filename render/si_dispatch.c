@@ -1,0 +1,51 @@
+/* render/si_dispatch.c: picks the si kernels of the active SIMD backend. */
+#include "platform/simd_backend.h"
+#include "render/si.h"
+
+#define DECL(b)                                                                                                  \
+    void lt_si_shade_k_##b(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3], \
+                           const float eye[3], float *const out[3]);                                             \
+    void lt_si_background_k_##b(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
+DECL(scalar)
+#ifdef LT_HAVE_SSE2
+DECL(sse2)
+#endif
+#ifdef LT_HAVE_AVX2
+DECL(avx2)
+#endif
+#ifdef LT_HAVE_NEON
+DECL(neon)
+#endif
+
+void lt_si_shade(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
+                 const float eye[3], float *const out[3])
+{
+    switch (lt_simd_active()) {
+#ifdef LT_HAVE_SSE2
+    case LT_SIMD_SSE2: lt_si_shade_k_sse2(t, m, n, p, nrm, eye, out); return;
+#endif
+#ifdef LT_HAVE_AVX2
+    case LT_SIMD_AVX2: lt_si_shade_k_avx2(t, m, n, p, nrm, eye, out); return;
+#endif
+#ifdef LT_HAVE_NEON
+    case LT_SIMD_NEON: lt_si_shade_k_neon(t, m, n, p, nrm, eye, out); return;
+#endif
+    default: lt_si_shade_k_scalar(t, m, n, p, nrm, eye, out); return;
+    }
+}
+
+void lt_si_background(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3])
+{
+    switch (lt_simd_active()) {
+#ifdef LT_HAVE_SSE2
+    case LT_SIMD_SSE2: lt_si_background_k_sse2(map, n, d, out); return;
+#endif
+#ifdef LT_HAVE_AVX2
+    case LT_SIMD_AVX2: lt_si_background_k_avx2(map, n, d, out); return;
+#endif
+#ifdef LT_HAVE_NEON
+    case LT_SIMD_NEON: lt_si_background_k_neon(map, n, d, out); return;
+#endif
+    default: lt_si_background_k_scalar(map, n, d, out); return;
+    }
+}

@@ -1,0 +1,249 @@
+/* render/si_shade.simd.c: the Split Integral per-pixel kernel and the background lookup, written
+ * once against platform/simd.h and compiled per backend (scalar is the reference).
+ *
+ * One call shades pixels of one material, so every per-material constant (decode, SH, L_spec
+ * levels) is a broadcast, and only the per-pixel lookups gather: one gather per D quantity for the
+ * 16-bit formats (both lerp endpoints share a word), a half per 8-bit quantity, two for f32;
+ * 2 (f16), 1 (RGB9E5) or 3 (f32) per L_spec texel. Every index is clamped before it is used,
+ * so no input, not even NaN, reads outside the tables; every output is finite and >= 0. */
+#include <stdint.h>
+
+#include "platform/simd.h"
+#include "render/si.h"
+
+#define K_2P112 1.0384593717069655e34f /* 2^112: rebias a half's exponent field to float's */
+
+void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
+                               const float *const nrm[3], const float eye[3], float *const out[3]);
+void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
+
+/* Non-negative halves in the low / high 16 bits of each lane (the tables hold no sign or Inf). */
+static inline lt_vf half_lo(lt_vi w)
+{
+    lt_vi h = lt_vi_and(w, lt_vi_set1(0x7fff));
+    return lt_vf_mul(lt_vi_as_vf(lt_vi_sll(h, 13)), lt_vf_set1(K_2P112));
+}
+static inline lt_vf half_hi(lt_vi w)
+{
+    lt_vi h = lt_vi_and(lt_vi_srl(w, 16), lt_vi_set1(0x7fff));
+    return lt_vf_mul(lt_vi_as_vf(lt_vi_sll(h, 13)), lt_vf_set1(K_2P112));
+}
+
+typedef struct {
+    lt_vf r, g, b;
+} rgb_v;
+
+static inline rgb_v texel(const lt_si_lmap *map, lt_vi idx)
+{
+    rgb_v o;
+    if (map->fmt == LT_LFMT_F32) {
+        const float *f = map->data;
+        lt_vi i3 = lt_vi_add(lt_vi_add(idx, idx), idx);
+        o.r = lt_vf_gather(f, i3);
+        o.g = lt_vf_gather(f, lt_vi_add(i3, lt_vi_set1(1)));
+        o.b = lt_vf_gather(f, lt_vi_add(i3, lt_vi_set1(2)));
+    } else if (map->fmt == LT_LFMT_F16) {
+        const int32_t *w = map->data;
+        lt_vi i2 = lt_vi_add(idx, idx);
+        lt_vi w0 = lt_vi_gather(w, i2), w1 = lt_vi_gather(w, lt_vi_add(i2, lt_vi_set1(1)));
+        o.r = half_lo(w0);
+        o.g = half_hi(w0);
+        o.b = half_lo(w1);
+    } else { /* RGB9E5: value = code * 2^(E - 15 - 9) */
+        lt_vi w = lt_vi_gather((const int32_t *)map->data, idx);
+        lt_vi e = lt_vi_srl(w, 27);
+        lt_vf sc = lt_vi_as_vf(lt_vi_sll(lt_vi_add(e, lt_vi_set1(127 - 24)), 23));
+        lt_vi m9 = lt_vi_set1(511);
+        o.r = lt_vf_mul(lt_vi_to_vf(lt_vi_and(w, m9)), sc);
+        o.g = lt_vf_mul(lt_vi_to_vf(lt_vi_and(lt_vi_srl(w, 9), m9)), sc);
+        o.b = lt_vf_mul(lt_vi_to_vf(lt_vi_and(lt_vi_srl(w, 18), m9)), sc);
+    }
+    return o;
+}
+
+/* Octahedral (u, v) of a direction (tables/lmap.h), clamped to [0, 1] (NaN -> 0). */
+static inline void octa(lt_vf x, lt_vf y, lt_vf z, lt_vf *u, lt_vf *v)
+{
+    lt_vf l1 = lt_vf_add(lt_vf_add(lt_vf_abs(x), lt_vf_abs(y)), lt_vf_abs(z));
+    lt_vi ok = lt_vf_gt(l1, lt_vf_zero());
+    lt_vf inv = lt_vf_div(lt_vf_set1(1.0f), lt_vf_select(ok, l1, lt_vf_set1(1.0f)));
+    lt_vf a = lt_vf_select(ok, lt_vf_mul(x, inv), lt_vf_zero());
+    lt_vf b = lt_vf_select(ok, lt_vf_mul(z, inv), lt_vf_zero());
+    lt_vf one = lt_vf_set1(1.0f), mone = lt_vf_set1(-1.0f);
+    lt_vf sa = lt_vf_select(lt_vf_lt(a, lt_vf_zero()), mone, one);
+    lt_vf sb = lt_vf_select(lt_vf_lt(b, lt_vf_zero()), mone, one);
+    lt_vf fa = lt_vf_mul(lt_vf_sub(one, lt_vf_abs(b)), sa);
+    lt_vf fb = lt_vf_mul(lt_vf_sub(one, lt_vf_abs(a)), sb);
+    lt_vi low = lt_vf_lt(y, lt_vf_zero());
+    a = lt_vf_select(low, fa, a);
+    b = lt_vf_select(low, fb, b);
+    lt_vf h = lt_vf_set1(0.5f);
+    *u = lt_vf_clamp(lt_vf_fma(a, h, h), lt_vf_zero(), one);
+    *v = lt_vf_clamp(lt_vf_fma(b, h, h), lt_vf_zero(), one);
+}
+
+/* Bilinear on one padded level (tables/lmap.c's sampler). */
+static inline rgb_v bilinear(const lt_si_lmap *map, int32_t off, int32_t n, lt_vf u, lt_vf v)
+{
+    lt_vf nf = lt_vf_set1((float)n), h = lt_vf_set1(0.5f);
+    lt_vf fx = lt_vf_fma(u, nf, h), fy = lt_vf_fma(v, nf, h);
+    lt_vf flx = lt_vf_floor(fx), fly = lt_vf_floor(fy);
+    lt_vf tx = lt_vf_sub(fx, flx), ty = lt_vf_sub(fy, fly);
+    lt_vi x0 = lt_vf_to_vi(flx), y0 = lt_vf_to_vi(fly);
+    lt_vi stride = lt_vi_set1(n + 2);
+    lt_vi i00 = lt_vi_add(lt_vi_set1(off), lt_vi_add(lt_vi_mullo(y0, stride), x0));
+    lt_vi i10 = lt_vi_add(i00, lt_vi_set1(1));
+    lt_vi i01 = lt_vi_add(i00, stride), i11 = lt_vi_add(i01, lt_vi_set1(1));
+    rgb_v a = texel(map, i00), b = texel(map, i10), c = texel(map, i01), d = texel(map, i11);
+    rgb_v o;
+    lt_vf top, bot;
+    top = lt_vf_lerp(a.r, b.r, tx);
+    bot = lt_vf_lerp(c.r, d.r, tx);
+    o.r = lt_vf_lerp(top, bot, ty);
+    top = lt_vf_lerp(a.g, b.g, tx);
+    bot = lt_vf_lerp(c.g, d.g, tx);
+    o.g = lt_vf_lerp(top, bot, ty);
+    top = lt_vf_lerp(a.b, b.b, tx);
+    bot = lt_vf_lerp(c.b, d.b, tx);
+    o.b = lt_vf_lerp(top, bot, ty);
+    return o;
+}
+
+/* Lerped slice value of one D quantity in present-slot order. */
+static inline lt_vf dfetch(const lt_si_tables *t, const lt_si_mat *mm, int slot, int q, lt_vi i, lt_vf f)
+{
+    int N = t->mu_res;
+    lt_vf a, b;
+    switch (t->dfmt) {
+    case LT_TAB_F32: {
+        const float *d = (const float *)t->d + mm->dbase + slot * N;
+        a = lt_vf_gather(d, i);
+        b = lt_vf_gather(d, lt_vi_add(i, lt_vi_set1(1)));
+        return lt_vf_lerp(a, b, f);
+    }
+    case LT_TAB_F16: {
+        lt_vi w = lt_vi_gather((const int32_t *)t->d + mm->dbase + slot * (N - 1), i);
+        return lt_vf_lerp(half_lo(w), half_hi(w), f);
+    }
+    case LT_TAB_U16: {
+        lt_vi w = lt_vi_gather((const int32_t *)t->d + mm->dbase + slot * (N - 1), i);
+        a = lt_vi_to_vf(lt_vi_and(w, lt_vi_set1(0xffff)));
+        b = lt_vi_to_vf(lt_vi_srl(w, 16));
+        break;
+    }
+    default: {
+        lt_vi w = lt_vi_gather((const int32_t *)t->d + mm->dbase + (slot / 2) * (N - 1), i);
+        if (slot & 1) w = lt_vi_srl(w, 16);
+        a = lt_vi_to_vf(lt_vi_and(w, lt_vi_set1(0xff)));
+        b = lt_vi_to_vf(lt_vi_and(lt_vi_srl(w, 8), lt_vi_set1(0xff)));
+        break;
+    }
+    }
+    return lt_vf_fma(lt_vf_lerp(a, b, f), lt_vf_set1(mm->dscale[q]), lt_vf_set1(mm->doff[q]));
+}
+
+/* Normalises (x, y, z) where its squared length is a positive finite number, else gives (fx, fy, fz). */
+static inline void normalize_or(lt_vf *x, lt_vf *y, lt_vf *z, lt_vf fx, lt_vf fy, lt_vf fz)
+{
+    lt_vf l2 = lt_vf_fma(*x, *x, lt_vf_fma(*y, *y, lt_vf_mul(*z, *z)));
+    lt_vi ok = lt_vi_and(lt_vf_gt(l2, lt_vf_set1(1e-30f)), lt_vf_lt(l2, lt_vf_set1(1e30f)));
+    lt_vf s = lt_vf_rsqrt(lt_vf_select(ok, l2, lt_vf_set1(1.0f)));
+    *x = lt_vf_select(ok, lt_vf_mul(*x, s), fx);
+    *y = lt_vf_select(ok, lt_vf_mul(*y, s), fy);
+    *z = lt_vf_select(ok, lt_vf_mul(*z, s), fz);
+}
+
+static inline lt_vf sh_dot(const float c[9], const lt_vf b[9])
+{
+    lt_vf s = lt_vf_mul(lt_vf_set1(c[0]), b[0]);
+    for (int j = 1; j < 9; j++) s = lt_vf_fma(lt_vf_set1(c[j]), b[j], s);
+    return lt_vf_max(s, lt_vf_zero()); /* SH ringing can go negative */
+}
+
+static inline lt_vf finite_pos(lt_vf x) { return lt_vf_min(lt_vf_max(x, lt_vf_zero()), lt_vf_set1(3.0e38f)); }
+
+void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
+                               const float *const nrm[3], const float eye[3], float *const out[3])
+{
+    const lt_si_mat *mm = &t->mat[m];
+    const int lobes = mm->lobes;
+    const int N = t->mu_res;
+    /* present-slot index of each lobe's first channel */
+    int slot_ss = 0, slot_ms = (lobes & LT_SI_LOBE_SS) ? 3 : 0;
+    int slot_d = slot_ms + ((lobes & LT_SI_LOBE_MS) ? 3 : 0);
+    const lt_vf ex = lt_vf_set1(eye[0]), ey = lt_vf_set1(eye[1]), ez = lt_vf_set1(eye[2]);
+    const lt_vf zero = lt_vf_zero(), one = lt_vf_set1(1.0f);
+    const lt_vf lvt = lt_vf_set1(mm->lvl_t);
+    for (int i = 0; i < n; i += LT_W) {
+        lt_vf vx = lt_vf_sub(ex, lt_vf_loadu(p[0] + i));
+        lt_vf vy = lt_vf_sub(ey, lt_vf_loadu(p[1] + i));
+        lt_vf vz = lt_vf_sub(ez, lt_vf_loadu(p[2] + i));
+        normalize_or(&vx, &vy, &vz, zero, zero, one);
+        lt_vf nx = lt_vf_loadu(nrm[0] + i), ny = lt_vf_loadu(nrm[1] + i), nz = lt_vf_loadu(nrm[2] + i);
+        normalize_or(&nx, &ny, &nz, vx, vy, vz);
+        lt_vf d = lt_vf_fma(nx, vx, lt_vf_fma(ny, vy, lt_vf_mul(nz, vz)));
+        lt_vf mu = lt_vf_clamp(d, zero, one);
+        /* mu slice coordinate */
+        lt_vf x = lt_vf_mul(mu, lt_vf_set1((float)(N - 1)));
+        lt_vf xf = lt_vf_min(lt_vf_floor(x), lt_vf_set1((float)(N - 2)));
+        lt_vi xi = lt_vf_to_vi(xf);
+        lt_vf fr = lt_vf_sub(x, xf);
+        lt_vf acc_r = zero, acc_g = zero, acc_b = zero;
+        if (lobes & LT_SI_LOBE_SS) {
+            lt_vf d2 = lt_vf_add(d, d);
+            lt_vf rx = lt_vf_sub(lt_vf_mul(d2, nx), vx), ry = lt_vf_sub(lt_vf_mul(d2, ny), vy);
+            lt_vf rz = lt_vf_sub(lt_vf_mul(d2, nz), vz);
+            lt_vf u, v;
+            octa(rx, ry, rz, &u, &v);
+            rgb_v L = bilinear(&t->lspec, mm->lvl_off[0], mm->lvl_n[0], u, v);
+            if (mm->lvl_t > 0) {
+                rgb_v L1 = bilinear(&t->lspec, mm->lvl_off[1], mm->lvl_n[1], u, v);
+                L.r = lt_vf_lerp(L.r, L1.r, lvt);
+                L.g = lt_vf_lerp(L.g, L1.g, lvt);
+                L.b = lt_vf_lerp(L.b, L1.b, lvt);
+            }
+            acc_r = lt_vf_mul(L.r, dfetch(t, mm, slot_ss + 0, 0, xi, fr));
+            acc_g = lt_vf_mul(L.g, dfetch(t, mm, slot_ss + 1, 1, xi, fr));
+            acc_b = lt_vf_mul(L.b, dfetch(t, mm, slot_ss + 2, 2, xi, fr));
+        }
+        if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
+            lt_vf b[9];
+            b[0] = lt_vf_set1(0.28209479177387814f);
+            lt_vf k1 = lt_vf_set1(0.48860251190291992f), k2 = lt_vf_set1(1.0925484305920792f);
+            b[1] = lt_vf_mul(k1, ny);
+            b[2] = lt_vf_mul(k1, nz);
+            b[3] = lt_vf_mul(k1, nx);
+            b[4] = lt_vf_mul(k2, lt_vf_mul(nx, ny));
+            b[5] = lt_vf_mul(k2, lt_vf_mul(ny, nz));
+            b[6] = lt_vf_mul(lt_vf_set1(0.31539156525252005f),
+                             lt_vf_sub(lt_vf_mul(lt_vf_set1(3.0f), lt_vf_mul(nz, nz)), one));
+            b[7] = lt_vf_mul(k2, lt_vf_mul(nx, nz));
+            b[8] = lt_vf_mul(lt_vf_set1(0.54627421529603959f), lt_vf_sub(lt_vf_mul(nx, nx), lt_vf_mul(ny, ny)));
+            if (lobes & LT_SI_LOBE_MS) {
+                acc_r = lt_vf_fma(sh_dot(mm->sh[0][0], b), dfetch(t, mm, slot_ms + 0, 3, xi, fr), acc_r);
+                acc_g = lt_vf_fma(sh_dot(mm->sh[0][1], b), dfetch(t, mm, slot_ms + 1, 4, xi, fr), acc_g);
+                acc_b = lt_vf_fma(sh_dot(mm->sh[0][2], b), dfetch(t, mm, slot_ms + 2, 5, xi, fr), acc_b);
+            }
+            if (lobes & LT_SI_LOBE_D) {
+                acc_r = lt_vf_fma(sh_dot(mm->sh[1][0], b), dfetch(t, mm, slot_d + 0, 6, xi, fr), acc_r);
+                acc_g = lt_vf_fma(sh_dot(mm->sh[1][1], b), dfetch(t, mm, slot_d + 1, 7, xi, fr), acc_g);
+                acc_b = lt_vf_fma(sh_dot(mm->sh[1][2], b), dfetch(t, mm, slot_d + 2, 8, xi, fr), acc_b);
+            }
+        }
+        lt_vf_storeu(out[0] + i, finite_pos(acc_r));
+        lt_vf_storeu(out[1] + i, finite_pos(acc_g));
+        lt_vf_storeu(out[2] + i, finite_pos(acc_b));
+    }
+}
+
+void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3])
+{
+    for (int i = 0; i < n; i += LT_W) {
+        lt_vf u, v;
+        octa(lt_vf_loadu(d[0] + i), lt_vf_loadu(d[1] + i), lt_vf_loadu(d[2] + i), &u, &v);
+        rgb_v L = bilinear(map, map->off[0], map->n[0], u, v);
+        lt_vf_storeu(out[0] + i, finite_pos(L.r));
+        lt_vf_storeu(out[1] + i, finite_pos(L.g));
+        lt_vf_storeu(out[2] + i, finite_pos(L.b));
+    }
+}
