@@ -81,3 +81,13 @@ void LT_SIMD_FN(lt_fx_octa_uv_n)(int n, const int32_t *const *d, int32_t *u, int
         store_part(v + i, k, rv);
     }
 }
+
+void LT_SIMD_FN(lt_fx_half_to_q16_n)(int n, const uint16_t *h, int32_t *out)
+{
+    for (int i = 0; i < n; i += LT_W) {
+        int k = n - i < LT_W ? n - i : LT_W;
+        int32_t t[LT_W];
+        for (int j = 0; j < LT_W; j++) t[j] = h[i + (j < k ? j : 0)];
+        store_part(out + i, k, lt_fx_v_half_to_q16(lt_vi_loadu(t)));
+    }
+}

@@ -39,6 +39,8 @@ void lt_fx_normalize3_n_b(lt_simd_backend b, int n, const int32_t *const *v, int
 { LT_FX_PICK(lt_fx_normalize3_n, b, n, v, out); }
 void lt_fx_octa_uv_n_b(lt_simd_backend b, int n, const int32_t *const *d, int32_t *u, int32_t *v)
 { LT_FX_PICK(lt_fx_octa_uv_n, b, n, d, u, v); }
+void lt_fx_half_to_q16_n_b(lt_simd_backend b, int n, const uint16_t *h, int32_t *out)
+{ LT_FX_PICK(lt_fx_half_to_q16_n, b, n, h, out); }
 
 void lt_fx_lut_fetch_n(const lt_fx_lut *t, int n, const int32_t *const *c, int32_t *out)
 { lt_fx_lut_fetch_n_b(lt_simd_active(), t, n, c, out); }

@@ -52,6 +52,20 @@ void lt_fx_rgbm16_encode_n(const float *rgb, size_t n, uint16_t *out); /* n texe
  * saturates at INT32_MAX. */
 void lt_fx_rgb9e5_decode_q16(uint32_t v, int32_t out[3]);
 
+/* An IEEE binary16 (tables' f16 maps and tables) -> Q16.16 by shifts: exact for values >= 2^-6
+ * that fit, rounded half up below (to 2^-16), negative -> 0, >= 32768 and Inf/NaN saturate at
+ * INT32_MAX. Lets si-fixed read the very f16 data si-u16 reads. Lane twin: lt_fx_v_half_to_q16. */
+static inline int32_t lt_fx_half_to_q16(uint32_t h)
+{
+    if (h & 0x8000u) return 0;
+    int32_t e = (int32_t)(h >> 10), m = (int32_t)(h & 1023u);
+    if (e >= 30) return INT32_MAX;
+    if (e == 0) return (m + 128) >> 8;          /* m 2^-24 */
+    int32_t sig = 1024 + m, sh = e - 9;          /* sig 2^(e - 25) = sig 2^(e - 9) in Q16.16 */
+    if (sh >= 0) return sig << sh;
+    return (sig + (1 << (-sh - 1))) >> -sh;
+}
+
 typedef struct lt_fx_hdrmap {
     const uint16_t *texels; /* 4 x uint16 per texel, 4-byte aligned (SIMD reads 32-bit words) */
     int32_t w, h;           /* >= 2 */

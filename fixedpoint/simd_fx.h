@@ -175,6 +175,22 @@ static inline lt_vi lt_fx_v_maxu(lt_vi a, lt_vi b)
     return lt_vi_select(lt_vi_gt(lt_vi_xor(a, bias), lt_vi_xor(b, bias)), a, b);
 }
 
+/* lt_fx_half_to_q16 on lanes (h: the 16-bit code in the low bits, high bits zero) */
+static inline lt_vi lt_fx_v_half_to_q16(lt_vi h)
+{
+    lt_vi zero = lt_vi_zero();
+    lt_vi e = lt_vi_srl(h, 10), m = lt_vi_and(h, lt_fx_v_c(1023));
+    lt_vi sub = lt_vi_srl(lt_vi_add(m, lt_fx_v_c(128)), 8);
+    lt_vi sig = lt_vi_add(m, lt_fx_v_c(1024)), sh = lt_vi_sub(e, lt_fx_v_c(9));
+    lt_vi up = lt_fx_v_sll_var(sig, lt_vi_max(sh, zero));
+    lt_vi nr = lt_vi_max(lt_vi_sub(lt_fx_v_c(8), e), zero); /* -sh - 1 for sh < 0 */
+    lt_vi down = lt_vi_srl(lt_vi_add(lt_fx_v_sra_var(sig, nr), lt_fx_v_c(1)), 1);
+    lt_vi r = lt_vi_select(lt_vi_lt(sh, zero), down, up);
+    r = lt_vi_select(lt_vi_eq(e, zero), sub, r);
+    r = lt_vi_select(lt_vi_gt(e, lt_fx_v_c(29)), lt_fx_v_c(INT32_MAX), r);
+    return lt_vi_select(lt_vi_eq(lt_vi_and(h, lt_fx_v_c(0x8000)), zero), r, zero);
+}
+
 /* lt_fx_normalize3 on lanes */
 static inline void lt_fx_v_normalize3(const lt_vi v[3], lt_vi out[3])
 {

@@ -17,6 +17,7 @@
 #include "fixedpoint/out.h"
 #include "platform/simd_backend.h"
 #include "tables/lmap.h"
+#include "tables/lut.h"
 
 static uint32_t rng_state = 4242u;
 static uint32_t rnd(void)
@@ -114,6 +115,28 @@ static void test_rgb9e5_decode(void **state)
                 else assert_true(fabs(q[i] - x) <= 0.5);
             }
         }
+}
+
+/* f16 -> Q16.16 for every code, scalar against the tables' decode, lanes against scalar */
+static void test_half_decode(void **state)
+{
+    (void)state;
+    static uint16_t h[65536];
+    static int32_t ref[65536], got[65536];
+    for (uint32_t c = 0; c < 65536; c++) {
+        h[c] = (uint16_t)c;
+        int32_t q = ref[c] = lt_fx_half_to_q16(c);
+        double x = (double)lt_tab_half_to_float((uint16_t)c) * 65536.0;
+        if (c & 0x8000u) assert_int_equal(q, 0);
+        else if (((c >> 10) & 31u) == 31u || x >= 2147483647.0) assert_int_equal(q, INT32_MAX);
+        else if (x >= 1024.0) assert_true((double)q == x); /* >= 2^-6: exact */
+        else assert_int_equal(q, (int32_t)floor(x + 0.5));
+    }
+    for (int b = 0; b < LT_SIMD_COUNT; b++) {
+        if (!lt_simd_available((lt_simd_backend)b)) continue;
+        lt_fx_half_to_q16_n_b((lt_simd_backend)b, 65535, h, got);
+        for (int c = 0; c < 65535; c++) assert_int_equal(got[c], ref[c]);
+    }
 }
 
 static void ref_bilinear(const lt_fx_hdrmap *m, int32_t x, int32_t y, double out[3])
@@ -274,6 +297,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rgbm16_roundtrip),
         cmocka_unit_test(test_rgb9e5_decode),
+        cmocka_unit_test(test_half_decode),
         cmocka_unit_test(test_bilinear),
         cmocka_unit_test(test_out_channels),
         cmocka_unit_test(test_out_tiles),
