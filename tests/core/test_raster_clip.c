@@ -515,6 +515,8 @@ static void test_bit_identical(void **state)
         for (int T = 32; T <= 64; T += 32)
             for (int th = 1; th <= 3; th++) {
                 uint64_t h = render_hash(T, th, (lt_simd_backend)b);
+                fprintf(stderr, "  %s tile %d threads %d: %016llx\n", lt_simd_name((lt_simd_backend)b), T, th,
+                        (unsigned long long)h);
                 if (h != ref)
                     fail_msg("backend %s, tile %d, %d threads: hash %016llx, scalar/64/1 gave %016llx",
                              lt_simd_name((lt_simd_backend)b), T, th, (unsigned long long)h, (unsigned long long)ref);
