@@ -88,119 +88,147 @@ int lt_si_lmap_from(lt_si_lmap *out, const lt_lmap *src, lt_lfmt fmt)
 
 typedef struct {
     const lt_material *mats;
-    double *vals;  /* nmat * LT_SI_Q * mu_res */
-    double *A;     /* nmat * 2 lobes * 3 channels * 3 bands */
+    int nmat;
+    const double *svals; /* distinct roughness values */
+    double *vals;        /* nmat * LT_SI_Q * mu_res */
+    double *A;           /* nmat * 2 lobes * 3 channels * 3 bands */
     int mu_res;
     int failed;
 } bake_ctx;
 
 static double clamp01(double x) { return x > 0 ? (x < 1 ? x : 1) : 0; }
+static double mat_s(const lt_material *m) { return clamp01(m->s); }
 
-/* E(mu, s), E_ss^F per channel at (r, g) and at (r, 0), from one node set. */
-static int albedos(double mu, double s, const lt_nk nk[3], const lt_nk nk0[3], double **c, double **w, size_t *cap,
-                   double *E, double ess[3], double ess0[3])
-{
-    size_t n = lt_tab_nodes(mu, s, c, w, cap);
-    if (n == 0) return -1;
-    double e = 0, a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
-    for (size_t j = 0; j < n; j++) {
-        double wj = (*w)[j], cj = (*c)[j];
-        e += wj;
-        for (int k = 0; k < 3; k++) {
-            a[k] += wj * lt_fresnel_conductor(nk[k], cj);
-            b[k] += wj * lt_fresnel_conductor(nk0[k], cj);
-        }
-    }
-    *E = e;
-    for (int k = 0; k < 3; k++) {
-        ess[k] = a[k];
-        ess0[k] = b[k];
-    }
-    return 0;
-}
+/* Per material, per channel: what the bake needs besides the node sets. */
+typedef struct {
+    lt_nk nk[3], nk0[3];
+    double favg[3], favg0[3], wd[3], rho[3];
+    double ess0_gl[LT_GL_N][3];
+} mat_prep;
 
-static void bake_material(void *vctx, int m, int worker)
+/* One task per distinct roughness: the node sets of E(mu, s) (the expensive part) are shared by
+ * every material with that s; per material only Fresnel sums remain. E_avg comes from the same
+ * 32-point Gauss-Legendre nodes the zonal kernels use (2 sum w E mu), not another quadrature. */
+static void bake_roughness(void *vctx, int si, int worker)
 {
     (void)worker;
     bake_ctx *bc = vctx;
-    const lt_material *mt = &bc->mats[m];
-    double s = clamp01(mt->s);
-    double r[3], g[3], rho[3];
-    lt_nk nk[3], nk0[3];
-    double fms[3], fms0[3], wd[3];
-    double eavg = lt_model_Eavg(s);
-    for (int k = 0; k < 3; k++) {
-        r[k] = lt_fresnel_clamp_r(mt->r[k]);
-        g[k] = clamp01(mt->g[k]);
-        rho[k] = clamp01(mt->rho[k]);
-        nk[k] = lt_fresnel_nk(r[k], g[k]);
-        nk0[k] = lt_fresnel_nk(r[k], 0.0);
-        fms[k] = lt_model_Fms_ex(lt_model_Favg(r[k], g[k]), eavg);
-        fms0[k] = lt_model_Fms_ex(lt_model_Favg(r[k], 0.0), eavg);
-        wd[k] = lt_model_diffuse_weight_d(g[k]);
-    }
-    /* lt_tab_nodes grows these, but wants a buffer to start from */
+    const double s = bc->svals[si];
+    const int N = bc->mu_res;
+    int nm = 0;
+    for (int m = 0; m < bc->nmat; m++) nm += mat_s(&bc->mats[m]) == s;
     size_t cap = 4096;
     double *c = lt_malloc(cap * sizeof *c), *w = lt_malloc(cap * sizeof *w);
-    if (!c || !w) {
-        lt_free(c);
-        lt_free(w);
-        bc->failed = 1;
-        return;
-    }
-    double *v = bc->vals + (size_t)m * LT_SI_Q * bc->mu_res;
-    int N = bc->mu_res;
-    for (int i = 0; i < N; i++) {
-        double mu = (double)i / (N - 1), E, ess[3], ess0[3];
-        if (albedos(mu, s, nk, nk0, &c, &w, &cap, &E, ess, ess0) != 0) {
-            bc->failed = 1;
-            break;
-        }
-        double oneE = s > 0 ? clamp01(1.0 - E) : 0.0;
+    int *ids = lt_malloc((size_t)nm * sizeof *ids);
+    mat_prep *mp = lt_malloc((size_t)nm * sizeof *mp);
+    if (!c || !w || !ids || !mp) goto oom;
+    nm = 0;
+    for (int m = 0; m < bc->nmat; m++) {
+        if (mat_s(&bc->mats[m]) != s) continue;
+        ids[nm] = m;
+        mat_prep *p = &mp[nm++];
+        const lt_material *mt = &bc->mats[m];
         for (int k = 0; k < 3; k++) {
-            double d0 = clamp01(1.0 - ess0[k] - fms0[k] * oneE);
-            v[(0 * 3 + k) * N + i] = clamp01(ess[k]);
-            v[(1 * 3 + k) * N + i] = clamp01(fms[k] * oneE);
-            v[(2 * 3 + k) * N + i] = rho[k] * wd[k] * d0;
+            double r = lt_fresnel_clamp_r(mt->r[k]), g = clamp01(mt->g[k]);
+            p->rho[k] = clamp01(mt->rho[k]);
+            p->nk[k] = lt_fresnel_nk(r, g);
+            p->nk0[k] = lt_fresnel_nk(r, 0.0);
+            int same = k > 0 && mt->r[k] == mt->r[k - 1] && mt->g[k] == mt->g[k - 1];
+            p->favg[k] = same ? p->favg[k - 1] : lt_model_Favg(r, g);
+            p->favg0[k] = same ? p->favg0[k - 1] : lt_model_Favg(r, 0.0);
+            p->wd[k] = lt_model_diffuse_weight_d(g);
         }
     }
-    /* Zonal coefficients of K_ms and K_d, normalised: A_l = int K P_l / int K. */
-    double gx[LT_GL_N], gw[LT_GL_N];
+    double gx[LT_GL_N], gw[LT_GL_N], Egl[LT_GL_N], Emsgl[LT_GL_N];
     lt_gl_rule(gx, gw);
-    double sms = s < KMS_S_FLOOR ? KMS_S_FLOOR : s;
-    double sum[2][3][3];
-    memset(sum, 0, sizeof sum);
-    for (int j = 0; j < LT_GL_N && !bc->failed; j++) {
-        double mu = gx[j], E, ess[3], ess0[3], Ems, dummy[3], dummy0[3];
-        if (albedos(mu, s, nk, nk0, &c, &w, &cap, &E, ess, ess0) != 0 ||
-            (sms != s && albedos(mu, sms, nk, nk0, &c, &w, &cap, &Ems, dummy, dummy0) != 0)) {
-            bc->failed = 1;
-            break;
+    const double sms = s < KMS_S_FLOOR ? KMS_S_FLOOR : s;
+    double eavg = 0;
+    for (int j = 0; j < LT_GL_N; j++) {
+        size_t n = lt_tab_nodes(gx[j], s, &c, &w, &cap);
+        if (n == 0) goto oom;
+        double e = 0;
+        for (size_t q = 0; q < n; q++) e += w[q];
+        Egl[j] = e;
+        eavg += 2.0 * gw[j] * gx[j] * e;
+        for (int i = 0; i < nm; i++)
+            for (int k = 0; k < 3; k++) {
+                double a = 0;
+                for (size_t q = 0; q < n; q++) a += w[q] * lt_fresnel_conductor(mp[i].nk0[k], c[q]);
+                mp[i].ess0_gl[j][k] = a;
+            }
+        Emsgl[j] = e;
+        if (sms != s) {
+            n = lt_tab_nodes(gx[j], sms, &c, &w, &cap);
+            if (n == 0) goto oom;
+            e = 0;
+            for (size_t q = 0; q < n; q++) e += w[q];
+            Emsgl[j] = e;
         }
-        if (sms == s) Ems = E;
-        double P[3] = {1.0, mu, 0.5 * (3 * mu * mu - 1)};
-        double kms = (1.0 - Ems) * mu;
-        if (kms < 0) kms = 0;
-        for (int k = 0; k < 3; k++) {
-            double kd = (1.0 - ess0[k] - fms0[k] * (s > 0 ? 1.0 - E : 0.0)) * mu;
-            if (kd < 0) kd = 0;
-            for (int l = 0; l < 3; l++) {
-                sum[0][k][l] += gw[j] * kms * P[l];
-                sum[1][k][l] += gw[j] * kd * P[l];
+    }
+    if (!(s > 0)) eavg = 1.0;
+    for (int i = 0; i < nm; i++) {
+        mat_prep *p = &mp[i];
+        double fms0[3];
+        for (int k = 0; k < 3; k++) fms0[k] = lt_model_Fms_ex(p->favg0[k], eavg);
+        /* zonal coefficients of K_ms and K_d, normalised: A_l = int K P_l / int K */
+        double sum[2][3][3];
+        memset(sum, 0, sizeof sum);
+        for (int j = 0; j < LT_GL_N; j++) {
+            double mu = gx[j], P[3] = {1.0, mu, 0.5 * (3 * mu * mu - 1)};
+            double kms = (1.0 - Emsgl[j]) * mu;
+            if (kms < 0) kms = 0;
+            for (int k = 0; k < 3; k++) {
+                double kd = (1.0 - p->ess0_gl[j][k] - fms0[k] * (s > 0 ? 1.0 - Egl[j] : 0.0)) * mu;
+                if (kd < 0) kd = 0;
+                for (int l = 0; l < 3; l++) {
+                    sum[0][k][l] += gw[j] * kms * P[l];
+                    sum[1][k][l] += gw[j] * kd * P[l];
+                }
+            }
+        }
+        double *A = bc->A + (size_t)ids[i] * 18;
+        static const double cosA[3] = {1.0, 2.0 / 3.0, 0.25};
+        for (int lobe = 0; lobe < 2; lobe++)
+            for (int k = 0; k < 3; k++) {
+                double n0 = sum[lobe][k][0];
+                for (int l = 0; l < 3; l++) A[(lobe * 3 + k) * 3 + l] = n0 > 1e-12 ? sum[lobe][k][l] / n0 : cosA[l];
+            }
+    }
+    for (int t = 0; t < N; t++) {
+        double mu = (double)t / (N - 1);
+        size_t n = lt_tab_nodes(mu, s, &c, &w, &cap);
+        if (n == 0) goto oom;
+        double E = 0;
+        for (size_t q = 0; q < n; q++) E += w[q];
+        double oneE = s > 0 ? clamp01(1.0 - E) : 0.0;
+        for (int i = 0; i < nm; i++) {
+            mat_prep *p = &mp[i];
+            double *v = bc->vals + (size_t)ids[i] * LT_SI_Q * N;
+            for (int k = 0; k < 3; k++) {
+                double ess = 0, ess0 = 0;
+                for (size_t q = 0; q < n; q++) {
+                    ess += w[q] * lt_fresnel_conductor(p->nk[k], c[q]);
+                    ess0 += w[q] * lt_fresnel_conductor(p->nk0[k], c[q]);
+                }
+                double fms = lt_model_Fms_ex(p->favg[k], eavg), fms0 = lt_model_Fms_ex(p->favg0[k], eavg);
+                double d0 = clamp01(1.0 - ess0 - fms0 * oneE);
+                v[(0 * 3 + k) * N + t] = clamp01(ess);
+                v[(1 * 3 + k) * N + t] = clamp01(fms * oneE);
+                v[(2 * 3 + k) * N + t] = p->rho[k] * p->wd[k] * d0;
             }
         }
     }
-    double *A = bc->A + (size_t)m * 18;
-    for (int lobe = 0; lobe < 2; lobe++)
-        for (int k = 0; k < 3; k++) {
-            double n0 = sum[lobe][k][0];
-            for (int l = 0; l < 3; l++) {
-                static const double cosA[3] = {1.0, 2.0 / 3.0, 0.25};
-                A[(lobe * 3 + k) * 3 + l] = n0 > 1e-12 ? sum[lobe][k][l] / n0 : cosA[l];
-            }
-        }
     lt_free(c);
     lt_free(w);
+    lt_free(ids);
+    lt_free(mp);
+    return;
+oom:
+    bc->failed = 1;
+    lt_free(c);
+    lt_free(w);
+    lt_free(ids);
+    lt_free(mp);
 }
 
 static uint32_t quant(lt_tab_format f, double x, double off, double scale)
@@ -252,11 +280,20 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         lt_si_free(t);
         return fail(err, errn, "out of memory");
     }
-    bake_ctx bc = {mats, vals, A, N, 0};
-    if (o->pool)
-        lt_pool_for(o->pool, nmat, bake_material, &bc);
+    double *svals = lt_malloc((size_t)nmat * sizeof *svals);
+    int ns = 0;
+    for (int m = 0; svals && m < nmat; m++) {
+        double sm = mat_s(&mats[m]);
+        int seen = 0;
+        for (int k = 0; k < ns && !seen; k++) seen = svals[k] == sm;
+        if (!seen) svals[ns++] = sm;
+    }
+    bake_ctx bc = {mats, nmat, svals, vals, A, N, svals == NULL};
+    if (svals && o->pool)
+        lt_pool_for(o->pool, ns, bake_roughness, &bc);
     else
-        for (int m = 0; m < nmat; m++) bake_material(&bc, m, 0);
+        for (int k = 0; k < ns; k++) bake_roughness(&bc, k, 0);
+    lt_free(svals);
     if (bc.failed) {
         lt_free(vals);
         lt_free(A);

@@ -11,7 +11,7 @@
 #include "platform/simd.h"
 #include "render/si.h"
 
-#define K_2P112 1.0384593717069655e34f /* 2^112: rebias a half's exponent field to float's */
+#define K_2P112 0x1p112f /* 2^112: rebias a half's exponent field to float's */
 
 void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
                                const float *const nrm[3], const float eye[3], float *const out[3]);

@@ -1,0 +1,374 @@
+/* The frame renderer and the si paths: white furnace for every si path, finite output at every
+ * material and environment extreme, "model only what a scene requires" (lobes, bytes),
+ * determinism (same bytes twice, 1 vs 2 threads) and every SIMD backend against scalar.
+ * Small frames (48 x 48) and small L maps, so each test stays well under a second natively. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "platform/mem.h"
+#include "platform/simd_backend.h"
+#include "platform/threads.h"
+#include "render/frame.h"
+#include "tables/env_image.h"
+
+#define PI_D 3.14159265358979323846
+#define W 48
+#define H 48
+
+/* Stated tolerances (docs/render.md): white furnace |L - 1| per channel. */
+static double furnace_tol(lt_render_path p)
+{
+    switch (p) {
+    case LT_PATH_SI_U8: return 6e-3;  /* three 8-bit slices, each within half a code (1/510) of its range */
+    case LT_PATH_SI_F16: return 1e-3; /* three f16 slices, each within half an ulp at 1 (2.4e-4) */
+    case LT_PATH_SI_U16: return 5e-5; /* three 16-bit slices (1/131070 each); f16 L of 1 is exact */
+    default: return 1e-5;             /* f32: float rounding of the sums */
+    }
+}
+
+typedef struct sphere {
+    float *pos, *nrm;
+    uint32_t *idx;
+    uint32_t nv, nt;
+} sphere;
+
+static void sphere_make(sphere *s, int seg)
+{
+    int rows = seg / 2;
+    s->nv = (uint32_t)((rows + 1) * (seg + 1));
+    s->nt = (uint32_t)(2 * seg * rows);
+    s->pos = malloc(sizeof(float) * 3 * s->nv);
+    s->nrm = malloc(sizeof(float) * 3 * s->nv);
+    s->idx = malloc(sizeof(uint32_t) * 3 * s->nt);
+    for (int r = 0; r <= rows; r++)
+        for (int c = 0; c <= seg; c++) {
+            double th = PI_D * r / rows, ph = 2 * PI_D * c / seg;
+            float *p = s->pos + 3 * (r * (seg + 1) + c);
+            p[0] = (float)(sin(th) * sin(ph));
+            p[1] = (float)cos(th);
+            p[2] = (float)(sin(th) * cos(ph));
+            memcpy(s->nrm + 3 * (r * (seg + 1) + c), p, 3 * sizeof(float));
+        }
+    uint32_t *t = s->idx;
+    for (int r = 0; r < rows; r++)
+        for (int c = 0; c < seg; c++) {
+            uint32_t a = (uint32_t)(r * (seg + 1) + c), b = a + 1, d = a + (uint32_t)(seg + 1), e = d + 1;
+            /* counter-clockwise seen from outside */
+            *t++ = a, *t++ = d, *t++ = b;
+            *t++ = b, *t++ = d, *t++ = e;
+        }
+}
+
+static void sphere_free(sphere *s)
+{
+    free(s->pos);
+    free(s->nrm);
+    free(s->idx);
+}
+
+typedef struct fixture {
+    sphere sp;
+    lt_render_draw draws[2];
+    lt_render_scene sc;
+    lt_image env;
+} fixture;
+
+/* One or two spheres (materials 0 and 1) seen from (0, 0, 3.2); a second sphere grazes the view. */
+static void fixture_make(fixture *f, const lt_material *mats, int nmat, float env_value)
+{
+    memset(f, 0, sizeof *f);
+    sphere_make(&f->sp, 24);
+    for (int i = 0; i < 2; i++) {
+        lt_render_draw *d = &f->draws[i];
+        d->raster.positions = f->sp.pos;
+        d->raster.indices = f->sp.idx;
+        d->raster.nv = f->sp.nv;
+        d->raster.nt = f->sp.nt;
+        d->raster.cull_back = 1;
+        d->normals = f->sp.nrm;
+        d->material = (uint32_t)(i < nmat ? i : 0);
+        float s = i ? 0.6f : 1.0f;
+        lt_raster_mat_translate_scale(d->raster.model, i ? 1.1f : -0.3f, i ? 0.9f : -0.2f, i ? -0.5f : 0.0f, s);
+    }
+    f->sc.draws = f->draws;
+    f->sc.ndraws = nmat > 1 ? 2 : 1;
+    f->sc.materials = mats;
+    f->sc.nmaterials = nmat;
+    float eye[3] = {0, 0, 3.2f}, at[3] = {0, 0, 0}, up[3] = {0, 1, 0};
+    lt_raster_mat_look_at(f->sc.camera.raster.view, eye, at, up);
+    lt_raster_mat_perspective(f->sc.camera.raster.proj, 50.0, 1.0, 0.1, 100.0);
+    memcpy(f->sc.camera.eye, eye, sizeof eye);
+    f->sc.camera.fov_deg = 50;
+    assert_int_equal(lt_image_alloc(&f->env, 32, 16), 0);
+    for (int i = 0; i < 32 * 16 * 3; i++) f->env.rgb[i] = env_value;
+}
+
+static void fixture_free(fixture *f)
+{
+    sphere_free(&f->sp);
+    lt_image_free(&f->env);
+}
+
+static void build(lt_si_tables *t, const fixture *f, lt_render_path p, lt_pool *pool)
+{
+    lt_si_opts o = {lt_render_path_dfmt(p), (lt_lfmt)-1, 16, 16, 0, pool};
+    char err[256];
+    int rc = lt_si_build(t, &f->env, f->sc.materials, f->sc.nmaterials, &o, err, sizeof err);
+    if (rc) fprintf(stderr, "%s\n", err);
+    assert_int_equal(rc, 0);
+}
+
+static lt_frame *render(const fixture *f, const lt_si_tables *t, lt_render_path p, lt_pool *pool)
+{
+    char err[256];
+    lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, 0};
+    lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
+    assert_non_null(fr);
+    lt_render_shading sh = {p, t, &t->lspec, NULL, NULL, 1, 1};
+    int rc = lt_frame_render(fr, &f->sc, &sh, pool, err, sizeof err);
+    if (rc) fprintf(stderr, "%s\n", err);
+    assert_int_equal(rc, 0);
+    return fr;
+}
+
+static void assert_finite(const lt_frame *fr)
+{
+    const float *px = lt_frame_rgba(fr);
+    for (int i = 0; i < W * H * 4; i++) {
+        if (!isfinite(px[i]) || px[i] < 0) fail_msg("pixel %d channel %d = %g", i / 4, i % 4, (double)px[i]);
+    }
+}
+
+static void test_furnace(void **state)
+{
+    (void)state;
+    /* rho = 1, g = 0: E_ss^F + F_ms (1 - E) + D0 = 1 exactly in the reduced model */
+    lt_material m[2] = {{{1, 1, 1}, 0.5f, {0.04f, 0.04f, 0.04f}, {0, 0, 0}},
+                        {{1, 1, 1}, 0.0f, {0.5f, 0.7f, 0.9f}, {0, 0, 0}}};
+    fixture f;
+    fixture_make(&f, m, 2, 1.0f);
+    for (int p = LT_PATH_SI_F32; p <= LT_PATH_SI_U8; p++) {
+        lt_si_tables t;
+        build(&t, &f, (lt_render_path)p, NULL);
+        lt_frame *fr = render(&f, &t, (lt_render_path)p, NULL);
+        const float *px = lt_frame_rgba(fr);
+        const uint32_t *dr = lt_frame_draw(fr);
+        double worst = 0;
+        int shaded = 0;
+        for (int i = 0; i < W * H; i++) {
+            for (int c = 0; c < 3; c++) {
+                double e = fabs(px[4 * i + c] - 1.0);
+                if (e > worst) worst = e;
+            }
+            shaded += dr[i] != LT_RASTER_NONE;
+        }
+        assert_true(shaded > W * H / 4);
+        print_message("%s: white furnace max |L - 1| = %.3g\n", lt_render_path_name((lt_render_path)p), worst);
+        if (worst > furnace_tol((lt_render_path)p))
+            fail_msg("%s: white furnace off by %g (tolerance %g)", lt_render_path_name((lt_render_path)p), worst,
+                     furnace_tol((lt_render_path)p));
+        lt_frame_destroy(fr);
+        lt_si_free(&t);
+    }
+    fixture_free(&f);
+}
+
+static void test_extremes_finite(void **state)
+{
+    (void)state;
+    static const float ss[3] = {0.0f, 1e-6f, 1.0f};
+    static const float rr[3] = {0.0f, 0.99f, 1.0f};
+    lt_material m[36];
+    int n = 0;
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++)
+            for (int g = 0; g < 2; g++)
+                for (int rho = 0; rho < 2; rho++)
+                    m[n++] = (lt_material){{(float)rho, (float)rho, (float)rho}, ss[a], {rr[b], rr[b], rr[b]},
+                                           {(float)g, (float)g, (float)g}};
+    fixture f;
+    fixture_make(&f, m, 2, 1.0f);
+    /* an environment with the extreme values a sanitized map can hold */
+    for (int i = 0; i < 32 * 16 * 3; i++) f.env.rgb[i] = (i % 7 == 0) ? 3.4e38f : (i % 5 == 0) ? 65504.0f : (i % 3 == 0) ? 0.0f : 1e-30f;
+    for (int p = LT_PATH_SI_F32; p <= LT_PATH_SI_U8; p++)
+        for (int k = 0; k < n; k += 2) {
+            f.sc.materials = m + k;
+            lt_si_tables t;
+            build(&t, &f, (lt_render_path)p, NULL);
+            lt_frame *fr = render(&f, &t, (lt_render_path)p, NULL);
+            assert_finite(fr);
+            lt_frame_destroy(fr);
+            lt_si_free(&t);
+            if (p != LT_PATH_SI_F32 && p != LT_PATH_SI_U8 && k > 8) break; /* f16/u16 share the f32/u8 code paths */
+        }
+    fixture_free(&f);
+}
+
+static void test_lobes_and_bytes(void **state)
+{
+    (void)state;
+    /* a mirror metal with rho = 0: no diffuse lobe, no multiple scattering (s = 0) */
+    lt_material metal = {{0, 0, 0}, 0.0f, {0.9f, 0.8f, 0.7f}, {0.5f, 0.5f, 0.5f}};
+    lt_material rough = {{0.5f, 0.5f, 0.5f}, 0.5f, {0.04f, 0.04f, 0.04f}, {0, 0, 0}};
+    fixture f;
+    fixture_make(&f, &metal, 1, 1.0f);
+    lt_si_tables a, b;
+    build(&a, &f, LT_PATH_SI_U16, NULL);
+    assert_int_equal(a.lobes, LT_SI_LOBE_SS);
+    assert_int_equal(a.sh_bytes, 0);
+    assert_int_equal(a.lspec.levels, 2); /* s = 0 lies on a level of the smallest level count */
+    f.sc.materials = &rough;
+    build(&b, &f, LT_PATH_SI_U16, NULL);
+    assert_int_equal(b.lobes, LT_SI_LOBE_SS | LT_SI_LOBE_MS | LT_SI_LOBE_D);
+    assert_int_equal(b.d_bytes, 3 * a.d_bytes);
+    assert_int_equal(a.d_bytes, 3 * (LT_SI_MU_RES - 1) * 4);
+    lt_si_free(&a);
+    lt_si_free(&b);
+    lt_material chart[2] = {rough, metal};
+    chart[0].s = 1.0f / 6.0f;
+    chart[1].s = 5.0f / 6.0f;
+    assert_int_equal(lt_si_choose_levels(chart, 2), 7);
+    fixture_free(&f);
+}
+
+static lt_material demo_mats[2] = {{{0.8f, 0.5f, 0.3f}, 0.35f, {0.04f, 0.04f, 0.04f}, {0, 0, 0}},
+                                   {{0, 0, 0}, 0.2f, {0.955f, 0.638f, 0.538f}, {0.9f, 0.6f, 0.5f}}};
+
+static void studio_like(lt_image *env)
+{
+    for (int y = 0; y < env->h; y++)
+        for (int x = 0; x < env->w; x++)
+            for (int c = 0; c < 3; c++)
+                env->rgb[3 * (y * env->w + x) + c] = (y < env->h / 2 ? 1.5f : 0.3f) + (x == 5 && y == 4 ? 500.0f : 0.0f) + 0.1f * c;
+}
+
+static void test_determinism_threads(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_make(&f, demo_mats, 2, 1.0f);
+    studio_like(&f.env);
+    lt_pool *p1 = lt_pool_create(1), *p2 = lt_pool_create(2);
+    assert_non_null(p1);
+    assert_non_null(p2);
+    for (int p = LT_PATH_SI_F32; p <= LT_PATH_SI_U8; p++) {
+        lt_si_tables t1, t2;
+        build(&t1, &f, (lt_render_path)p, p1);
+        build(&t2, &f, (lt_render_path)p, p2);
+        assert_int_equal(t1.d_bytes, t2.d_bytes);
+        assert_memory_equal(t1.d, t2.d, t1.d_bytes);
+        assert_memory_equal(t1.lspec.data, t2.lspec.data, t1.lspec.bytes);
+        lt_frame *a = render(&f, &t1, (lt_render_path)p, p1);
+        lt_frame *b = render(&f, &t2, (lt_render_path)p, p2);
+        lt_frame *c = render(&f, &t2, (lt_render_path)p, p2);
+        assert_memory_equal(lt_frame_rgba(a), lt_frame_rgba(b), W * H * 4 * sizeof(float));
+        assert_memory_equal(lt_frame_rgba(b), lt_frame_rgba(c), W * H * 4 * sizeof(float));
+        lt_frame_destroy(a);
+        lt_frame_destroy(b);
+        lt_frame_destroy(c);
+        lt_si_free(&t1);
+        lt_si_free(&t2);
+    }
+    lt_pool_destroy(p1);
+    lt_pool_destroy(p2);
+    fixture_free(&f);
+}
+
+/* Backends: the integer raster is identical (same draw/tri per pixel); the float si kernels agree
+ * with scalar within 2e-5 relative (measured 3e-6) (+ 1e-6 absolute): FMA contraction and the rcp/rsqrt
+ * estimates (2^-22) are the only differences. */
+#define BACKEND_REL 2e-5
+
+static void test_backends(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_make(&f, demo_mats, 2, 1.0f);
+    studio_like(&f.env);
+    lt_simd_backend saved = lt_simd_active();
+    for (int p = LT_PATH_SI_F32; p <= LT_PATH_SI_U8; p++) {
+        lt_si_tables t;
+        build(&t, &f, (lt_render_path)p, NULL);
+        lt_simd_set(LT_SIMD_SCALAR);
+        lt_frame *ref = render(&f, &t, (lt_render_path)p, NULL);
+        for (int b = 1; b < LT_SIMD_COUNT; b++) {
+            if (!lt_simd_available((lt_simd_backend)b)) continue;
+            lt_simd_set((lt_simd_backend)b);
+            lt_frame *fr = render(&f, &t, (lt_render_path)p, NULL);
+            assert_memory_equal(lt_frame_draw(ref), lt_frame_draw(fr), W * H * sizeof(uint32_t));
+            assert_memory_equal(lt_frame_id(ref), lt_frame_id(fr), W * H * sizeof(uint32_t));
+            const float *x = lt_frame_rgba(ref), *y = lt_frame_rgba(fr);
+            double worst = 0;
+            for (int i = 0; i < W * H * 4; i++) {
+                double e = fabs((double)x[i] - y[i]) / (fabs(x[i]) + 1e-2);
+                if (e > worst) worst = e;
+            }
+            print_message("%s %s vs scalar: max relative difference %.3g\n", lt_render_path_name((lt_render_path)p),
+                          lt_simd_name((lt_simd_backend)b), worst);
+            if (worst > BACKEND_REL)
+                fail_msg("%s on %s differs from scalar by %g relative", lt_render_path_name((lt_render_path)p),
+                         lt_simd_name((lt_simd_backend)b), worst);
+            lt_frame_destroy(fr);
+        }
+        lt_frame_destroy(ref);
+        lt_si_free(&t);
+    }
+    lt_simd_set(saved);
+    fixture_free(&f);
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_make(&f, demo_mats, 2, 1.0f);
+    lt_si_tables t;
+    build(&t, &f, LT_PATH_SI_F32, NULL);
+    char err[256];
+    lt_frame_config fc = {W, H, 32, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW};
+    lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
+    assert_non_null(fr);
+    lt_render_shading sh = {LT_PATH_SI_F32, &t, &t.lspec, NULL, NULL, 1, 1};
+    f.draws[1].material = 7;
+    assert_int_equal(lt_frame_render(fr, &f.sc, &sh, NULL, err, sizeof err), -1);
+    assert_non_null(strstr(err, "material"));
+    f.draws[1].material = 1;
+    sh.si = NULL;
+    assert_int_equal(lt_frame_render(fr, &f.sc, &sh, NULL, err, sizeof err), -1);
+    sh.si = &t;
+    assert_int_equal(lt_frame_render(fr, &f.sc, &sh, NULL, err, sizeof err), 0);
+    /* AOVs: depth in [0, 1] with 1 on the background; unit normals on covered pixels */
+    const float *d = lt_frame_depth(fr), *n = lt_frame_normal(fr);
+    const uint32_t *dr = lt_frame_draw(fr), *od = lt_frame_overdraw(fr);
+    assert_non_null(od);
+    for (int i = 0; i < W * H; i++) {
+        assert_true(d[i] >= 0 && d[i] <= 1);
+        if (dr[i] == LT_RASTER_NONE) {
+            assert_true(d[i] == 1.0f);
+        } else {
+            double l = sqrt(n[3 * i] * n[3 * i] + n[3 * i + 1] * n[3 * i + 1] + n[3 * i + 2] * n[3 * i + 2]);
+            assert_true(fabs(l - 1) < 1e-4);
+            assert_true(od[i] >= 1);
+        }
+    }
+    lt_frame_destroy(fr);
+    lt_si_free(&t);
+    fixture_free(&f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_furnace),         cmocka_unit_test(test_extremes_finite),
+        cmocka_unit_test(test_lobes_and_bytes), cmocka_unit_test(test_determinism_threads),
+        cmocka_unit_test(test_backends),        cmocka_unit_test(test_bad_input),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
