@@ -66,6 +66,7 @@ struct lt_raster {
     rs_chunk chunks[MAX_CHUNKS];
     int nchunks;
     rs_worker *ws;
+    lt_rs_kernel_fn kernel; /* chosen in lt_raster_setup, on the caller's thread */
     lt_raster_vis vis;
     lt_raster_stats st;
     /* the frame being set up */
@@ -74,6 +75,8 @@ struct lt_raster {
     uint64_t nv_total, nt_total;
     int vpieces;
 };
+
+static lt_rs_kernel_fn kernel_for(lt_simd_backend b);
 
 /* ---- small helpers ---- */
 
@@ -128,6 +131,20 @@ static float plane_dist(int p, const float c[4], float gx, float gy)
 
 static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
 
+/* Round half to even, as nearbyint() in the default mode but without its floating-point
+ * environment save/restore: adding and subtracting 1.5 * 2^52 leaves the nearest integer in
+ * IEEE double arithmetic (SSE2 on x86 including i386, VFP/NEON scalar on ARM). Larger values are
+ * clamped plane values, already integral or garbage anyway; truncation keeps them deterministic. */
+static int64_t round_even(double v)
+{
+    const double magic = 6755399441055744.0;
+    if (v > -2251799813685248.0 && v < 2251799813685248.0) {
+        double t = v + magic; /* C without -ffast-math never reassociates this away */
+        return (int64_t)(t - magic);
+    }
+    return (int64_t)v;
+}
+
 /* Window position in subpixels, window depth and 1/w, all in double so that every
  * architecture gets the same bits. */
 static void snap(const lt_raster *r, const float c[4], int32_t *X, int32_t *Y, double *z, double *iw)
@@ -137,8 +154,8 @@ static void snap(const lt_raster *r, const float c[4], int32_t *X, int32_t *Y, d
     const double lim = (double)(LT_RS_COORD_MAX - 1);
     double xs = clampd((xn * 0.5 + 0.5) * r->sw, -lim, lim);
     double ys = clampd((0.5 - yn * 0.5) * r->sh, -lim, lim);
-    *X = (int32_t)nearbyint(xs);
-    *Y = (int32_t)nearbyint(ys);
+    *X = (int32_t)round_even(xs);
+    *Y = (int32_t)round_even(ys);
     *z = clampd(zn * 0.5 + 0.5, 0.0, 1.0);
     *iw = 1.0 / w;
 }
@@ -412,9 +429,9 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, u
     za = clampd(za, -slim, slim);
     zb = clampd(zb, -slim, slim);
     double zo = clampd(z0 + za * ((double)t->ox - u0) + zb * ((double)t->oy - w0), -4.0e18, 4.0e18);
-    t->za = (int64_t)nearbyint(zo);
-    t->zx = (int64_t)nearbyint(za);
-    t->zy = (int64_t)nearbyint(zb);
+    t->za = round_even(zo);
+    t->zx = round_even(za);
+    t->zy = round_even(zb);
     /* barycentric planes: n = sum_k q_k * E_k / area, with q = (b1, b2, 1) / w of vertex k */
     double inv = 1.0 / (double)a2;
     double n[3][3] = {{0}};
@@ -584,6 +601,7 @@ int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_d
 {
     uint64_t t0 = lt_clock_ns();
     memset(&r->st, 0, sizeof r->st);
+    r->kernel = kernel_for(lt_simd_active());
     for (int i = 0; i < r->cfg.workers; i++) r->ws[i].fragments = 0;
     r->draws = draws;
     r->ndraws = ndraws < 0 ? 0 : ndraws;
@@ -738,7 +756,7 @@ void lt_raster_tile(lt_raster *r, int tile, int worker)
     memset(w->ref, 0xff, tt * sizeof *w->ref);
     if (w->overdraw) memset(w->overdraw, 0, tt * sizeof *w->overdraw);
     lt_rs_job job = {T, x0, y0, w->list, w->refs, n, w->depth, w->ref, w->overdraw, 0};
-    if (n) kernel_for(lt_simd_active())(&job);
+    if (n) r->kernel(&job);
     w->fragments += job.fragments;
 
     /* resolve: ids, perspective-correct barycentrics and depth for each pixel, once */
