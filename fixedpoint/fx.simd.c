@@ -91,3 +91,17 @@ void LT_SIMD_FN(lt_fx_half_to_q16_n)(int n, const uint16_t *h, int32_t *out)
         store_part(out + i, k, lt_fx_v_half_to_q16(lt_vi_loadu(t)));
     }
 }
+
+void LT_SIMD_FN(lt_fx_reflect_n)(int n, const int32_t *const *v, const int32_t *const *nrm, int32_t *const *out)
+{
+    for (int i = 0; i < n; i += LT_W) {
+        int k = n - i < LT_W ? n - i : LT_W;
+        lt_vi a[3], b[3], r[3];
+        for (int c = 0; c < 3; c++) {
+            a[c] = load_pad(v[c] + i, k);
+            b[c] = load_pad(nrm[c] + i, k);
+        }
+        lt_fx_v_reflect(a, b, r);
+        for (int c = 0; c < 3; c++) store_part(out[c] + i, k, r[c]);
+    }
+}

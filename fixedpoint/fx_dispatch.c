@@ -41,6 +41,8 @@ void lt_fx_octa_uv_n_b(lt_simd_backend b, int n, const int32_t *const *d, int32_
 { LT_FX_PICK(lt_fx_octa_uv_n, b, n, d, u, v); }
 void lt_fx_half_to_q16_n_b(lt_simd_backend b, int n, const uint16_t *h, int32_t *out)
 { LT_FX_PICK(lt_fx_half_to_q16_n, b, n, h, out); }
+void lt_fx_reflect_n_b(lt_simd_backend b, int n, const int32_t *const *v, const int32_t *const *nrm, int32_t *const *out)
+{ LT_FX_PICK(lt_fx_reflect_n, b, n, v, nrm, out); }
 
 void lt_fx_lut_fetch_n(const lt_fx_lut *t, int n, const int32_t *const *c, int32_t *out)
 { lt_fx_lut_fetch_n_b(lt_simd_active(), t, n, c, out); }

@@ -19,7 +19,8 @@
     void lt_fx_rcp_m_n_##b(int n, const uint32_t *m, int32_t *out);                                \
     void lt_fx_normalize3_n_##b(int n, const int32_t *const *v, int32_t *const *out);              \
     void lt_fx_octa_uv_n_##b(int n, const int32_t *const *d, int32_t *u, int32_t *v);              \
-    void lt_fx_half_to_q16_n_##b(int n, const uint16_t *h, int32_t *out);
+    void lt_fx_half_to_q16_n_##b(int n, const uint16_t *h, int32_t *out);                           \
+    void lt_fx_reflect_n_##b(int n, const int32_t *const *v, const int32_t *const *nrm, int32_t *const *out);
 LT_FX_DECL(scalar)
 LT_FX_DECL(sse2)
 LT_FX_DECL(avx2)
@@ -34,5 +35,6 @@ void lt_fx_rcp_m_n_b(lt_simd_backend b, int n, const uint32_t *m, int32_t *out);
 void lt_fx_normalize3_n_b(lt_simd_backend b, int n, const int32_t *const *v, int32_t *const *out);
 void lt_fx_octa_uv_n_b(lt_simd_backend b, int n, const int32_t *const *d, int32_t *u, int32_t *v);
 void lt_fx_half_to_q16_n_b(lt_simd_backend b, int n, const uint16_t *h, int32_t *out);
+void lt_fx_reflect_n_b(lt_simd_backend b, int n, const int32_t *const *v, const int32_t *const *nrm, int32_t *const *out);
 
 #endif

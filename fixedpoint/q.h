@@ -113,7 +113,7 @@ static inline int32_t lt_fx_mul(int32_t a, int32_t b)
 /* Q1.15 products: round(a * b / 2^15) for |a|, |b| <= 2^15 (the product fits: |ab| <= 2^30). */
 static inline int32_t lt_fx_mul15(int32_t a, int32_t b)
 {
-    return lt_fx_sra((int32_t)((uint32_t)(a * b) + 0x4000u), 15);
+    return lt_fx_sra((int32_t)((uint32_t)a * (uint32_t)b + 0x4000u), 15);
 }
 
 #endif

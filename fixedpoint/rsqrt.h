@@ -65,7 +65,7 @@ void lt_fx_normalize3(const int32_t v[3], int32_t out[3]);
 /* Dot product of Q1.15 vectors with |a|, |b| <= ~1: round(sum / 2^15) in Q1.15. */
 static inline int32_t lt_fx_dot3(const int32_t a[3], const int32_t b[3])
 {
-    uint32_t s = (uint32_t)(a[0] * b[0]) + (uint32_t)(a[1] * b[1]) + (uint32_t)(a[2] * b[2]);
+    uint32_t s = (uint32_t)a[0] * (uint32_t)b[0] + (uint32_t)a[1] * (uint32_t)b[1] + (uint32_t)a[2] * (uint32_t)b[2];
     return lt_fx_sra((int32_t)(s + 0x4000u), 15);
 }
 /* reflect(-v, n) = 2 (n.v) n - v for Q1.15 unit n, v: out_i = round(d n_i / 2^14) - v_i. */
@@ -73,7 +73,7 @@ static inline void lt_fx_reflect(const int32_t v[3], const int32_t n[3], int32_t
 {
     int32_t d = lt_fx_dot3(n, v);
     for (int i = 0; i < 3; i++)
-        out[i] = lt_fx_sra((int32_t)((uint32_t)(d * n[i]) + 0x2000u), 14) - v[i];
+        out[i] = lt_fx_sra((int32_t)((uint32_t)d * (uint32_t)n[i] + 0x2000u), 14) - v[i];
 }
 
 /* The octahedral map of tables/lmap.h (fold axis +y) in integers: d in Q1.15 (any non-zero

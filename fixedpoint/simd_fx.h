@@ -175,6 +175,19 @@ static inline lt_vi lt_fx_v_maxu(lt_vi a, lt_vi b)
     return lt_vi_select(lt_vi_gt(lt_vi_xor(a, bias), lt_vi_xor(b, bias)), a, b);
 }
 
+/* lt_fx_dot3 / lt_fx_reflect on lanes */
+static inline lt_vi lt_fx_v_dot3(const lt_vi a[3], const lt_vi b[3])
+{
+    lt_vi s = lt_vi_add(lt_vi_add(lt_vi_mullo(a[0], b[0]), lt_vi_mullo(a[1], b[1])), lt_vi_mullo(a[2], b[2]));
+    return lt_vi_sra(lt_vi_add(s, lt_fx_v_c(0x4000)), 15);
+}
+static inline void lt_fx_v_reflect(const lt_vi v[3], const lt_vi n[3], lt_vi out[3])
+{
+    lt_vi d = lt_fx_v_dot3(n, v);
+    for (int i = 0; i < 3; i++)
+        out[i] = lt_vi_sub(lt_vi_sra(lt_vi_add(lt_vi_mullo(d, n[i]), lt_fx_v_c(0x2000)), 14), v[i]);
+}
+
 /* lt_fx_half_to_q16 on lanes (h: the 16-bit code in the low bits, high bits zero) */
 static inline lt_vi lt_fx_v_half_to_q16(lt_vi h)
 {

@@ -376,7 +376,15 @@ static void test_simd_identity(void **state)
             assert_int_equal(got[0][i], u);
             assert_int_equal(got[1][i], w);
         }
-        printf("simd %s: rsqrt/rcp/normalize/octa lanes = scalar\n", lt_simd_name((lt_simd_backend)b));
+        /* reflect(-v, n) with v = d (unit) and n = the normalised v of the next lane */
+        const int32_t *nin[3] = {d[0] + 1, d[1] + 1, d[2] + 1};
+        lt_fx_reflect_n_b((lt_simd_backend)b, N - 1, din, nin, go);
+        for (int i = 0; i < N - 1; i++) {
+            int32_t a[3] = {d[0][i], d[1][i], d[2][i]}, nn[3] = {d[0][i + 1], d[1][i + 1], d[2][i + 1]}, r[3];
+            lt_fx_reflect(a, nn, r);
+            for (int c = 0; c < 3; c++) assert_int_equal(got[c][i], r[c]);
+        }
+        printf("simd %s: rsqrt/rcp/normalize/octa/reflect lanes = scalar\n", lt_simd_name((lt_simd_backend)b));
     }
     assert_true(tested >= 1);
 }
