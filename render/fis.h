@@ -1,6 +1,6 @@
 /* render/fis.h: the fis shading path, filtered importance sampling (Colbert and Krivanek, GPU Gems 3
- * ch. 20; DESIGN.md section 3) of the same model as render/is.h (reduced or original diffuse, as
- * the lt_is_mat was prepared).
+ * ch. 20; DESIGN.md section 3) of the same model as render/is.h (reduced or original diffuse:
+ * m->model).
  *
  * spp samples are split between the GGX lobe (visible-normal sampling) and the cosine lobes
  * (f_ms + f_d) in proportion to their albedos at mu_o (each live lobe gets >= 1 sample, so up to

@@ -31,29 +31,33 @@
 /* mu nodes of the prepared albedo curves: 0, the 88 nodes of lt_model_avg_nodes, 1. */
 #define LT_IS_MU_N (LT_MODEL_AVG_NODES + 2)
 
-/* A material prepared for the is/fis paths. Plain data (~6 KB), copyable. */
+/* A material prepared for the is/fis paths. Both diffuse models are prepared; `model` says which
+ * one the shade functions render (lt_is_mat_set_model switches it for free). Plain data (~8.7 KB),
+ * copyable. */
 typedef struct lt_is_mat {
-    int model;          /* lt_model_kind the diffuse lobe was prepared for */
+    int model;          /* lt_model_kind rendered by lt_is_shade / lt_fis_shade */
     float rho[3], s, r[3], g[3];
     double alpha;       /* s^2; 0 is the exact mirror */
     lt_nk nk[3];        /* artist-friendly (n, k) per channel */
     float Eavg;         /* E_avg(s) */
     float Fms[3];       /* F_ms(r, g, s), the multiple-scattering lobe's colour */
-    float Esd_avg[3];   /* E_spec,avg at the diffuse's g: 0 (reduced) or g (original) */
+    float Esd_avg[2][3]; /* [lt_model_kind]: E_spec,avg at the diffuse's g: 0 (reduced) or g (original) */
     float mu[LT_IS_MU_N];      /* ascending, mu[0] = 0, mu[LT_IS_MU_N - 1] = 1 */
     float E[LT_IS_MU_N];       /* E(mu, s) */
     float Ess[3][LT_IS_MU_N];  /* E_ss^F(mu, s, r, g), the single-scatter albedo */
-    float Esd[3][LT_IS_MU_N];  /* E_spec(mu, s, r, g_d) of the diffuse's normaliser */
+    float Esd[2][3][LT_IS_MU_N]; /* [lt_model_kind]: E_spec(mu, s, r, g_d) of the diffuse */
     /* d/dmu of the curves at the nodes (3-point parabolic estimates): run time interpolates by
      * cubic Hermite, within ~1e-5 of the model where linear interpolation is off by 5e-4. */
-    float dE[LT_IS_MU_N], dEss[3][LT_IS_MU_N], dEsd[3][LT_IS_MU_N];
+    float dE[LT_IS_MU_N], dEss[3][LT_IS_MU_N], dEsd[2][3][LT_IS_MU_N];
 } lt_is_mat;
 
-/* Prepares n materials for one model. Returns 0, or -1 when out of memory (out[] is then
+/* Prepares n materials, rendering `model` (both are prepared either way). Returns 0, or -1 when out of memory (out[] is then
  * unusable). Inputs are clamped like shading/model.h (NaN -> 0, r to LT_R_MAX). */
 int lt_is_mats_prepare(const lt_material *m, int n, lt_model_kind model, lt_is_mat *out);
 /* One material (no sharing). */
 int lt_is_mat_prepare(const lt_material *m, lt_model_kind model, lt_is_mat *out);
+/* Which diffuse lobe a prepared material renders (no recomputation). */
+void lt_is_mat_set_model(lt_is_mat *m, lt_model_kind model);
 /* Changes rho of a prepared material (rho enters no precomputed curve). */
 void lt_is_mat_set_rho(lt_is_mat *m, const float rho[3]);
 
@@ -100,7 +104,7 @@ enum {
     LT_IS_BAD_INPUT = 4  /* n or v not finite or zero: 0 was written */
 };
 
-/* Outgoing radiance towards v, spp sample pairs (each one environment and one BSDF sample, so
+/* Outgoing radiance towards v (diffuse lobe: m->model), spp sample pairs (each one environment and one BSDF sample, so
  * 2 spp radiance reads; the s = 0 mirror adds one exact read). spp < 1 counts as 1. */
 int lt_is_shade(const lt_is_ctx *c, const float n[3], const float v[3], const lt_is_mat *m, uint32_t pixel_index,
                 uint32_t seed, int spp, float out_rgb[3]);

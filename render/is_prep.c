@@ -1,6 +1,6 @@
 /* render/is_prep.c: preparing materials for is/fis: the model's albedo curves in mu, by the
  * model's own quadratures (shading/model.h via tables/lut_bake.h's compacted E nodes), once per
- * distinct roughness. */
+ * distinct roughness, for both diffuse models at once. */
 #include <math.h>
 #include <string.h>
 
@@ -30,21 +30,25 @@ static void prep_consts(const lt_material *mi, lt_model_kind model, lt_is_mat *o
     o->mu[LT_IS_MU_N - 1] = 1.0f;
 }
 
-/* Accumulates the node set (c, w) of mu node j into material o. */
-static void prep_node(lt_is_mat *o, int j, const double *c, const double *w, size_t n, const lt_nk *nkd)
+/* Accumulates the node set (c, w) of mu node j into material o: E, E_ss^F at g, and E_ss^F at
+ * g = 0 (into Esd[0]; finish() adds F_ms (1 - E) to both diffuse curves). */
+static void prep_node(lt_is_mat *o, int j, const double *c, const double *w, size_t n)
 {
-    double E = 0.0, ess[3] = {0, 0, 0}, esd[3] = {0, 0, 0};
+    lt_nk nk0[3];
+    for (int ch = 0; ch < 3; ch++) nk0[ch] = lt_fresnel_nk(o->r[ch], 0.0);
+    double E = 0.0, ess[3] = {0, 0, 0}, es0[3] = {0, 0, 0};
     for (size_t q = 0; q < n; q++) {
         E += w[q];
         for (int ch = 0; ch < 3; ch++) {
             ess[ch] += w[q] * lt_fresnel_conductor(o->nk[ch], c[q]);
-            esd[ch] += w[q] * lt_fresnel_conductor(nkd[ch], c[q]);
+            es0[ch] += w[q] * lt_fresnel_conductor(nk0[ch], c[q]);
         }
     }
     o->E[j] = (float)E;
     for (int ch = 0; ch < 3; ch++) {
         o->Ess[ch][j] = (float)ess[ch];
-        o->Esd[ch][j] = (float)esd[ch]; /* E_ss^F at g_d for now; finish() adds F_ms (1 - E) */
+        o->Esd[LT_MODEL_REDUCED][ch][j] = (float)es0[ch];
+        o->Esd[LT_MODEL_ORIGINAL][ch][j] = (float)ess[ch];
     }
 }
 
@@ -64,8 +68,9 @@ static void slopes(const float *x, const float *y, float *d)
     }
 }
 
-/* After all mu nodes: E_avg, F_ms, and the diffuse's E_spec and its average. The averages use the
- * model's own rule (lt_model_avg_nodes), so they match lt_model_Eavg / lt_model_Especavg. */
+/* After all mu nodes: E_avg, F_ms, and the diffuse's E_spec and its average, per model. The
+ * averages use the model's own rule (lt_model_avg_nodes), so they match lt_model_Eavg /
+ * lt_model_Especavg. */
 static void prep_finish(lt_is_mat *o)
 {
     double mu[LT_MODEL_AVG_NODES], w[LT_MODEL_AVG_NODES];
@@ -77,30 +82,25 @@ static void prep_finish(lt_is_mat *o)
         Eavg = 1.0; /* the mirror, exactly (lt_model_Eavg) */
     o->Eavg = (float)Eavg;
     for (int ch = 0; ch < 3; ch++) {
-        double gd = o->model == LT_MODEL_ORIGINAL ? (double)o->g[ch] : 0.0;
         o->Fms[ch] = (float)lt_model_Fms_ex(lt_model_Favg(o->r[ch], o->g[ch]), Eavg);
-        double fmsd = lt_model_Fms_ex(lt_model_Favg(o->r[ch], gd), Eavg);
-        double avg = 0.0;
-        for (int j = 0; j < LT_IS_MU_N; j++) {
-            double es = (double)o->Esd[ch][j];
-            if (o->s > 0.0f) es += fmsd * (1.0 - (double)o->E[j]);
-            if (es > 1.0) es = 1.0;
-            o->Esd[ch][j] = (float)es;
-            if (j >= 1 && j <= LT_MODEL_AVG_NODES) avg += w[j - 1] * es;
+        for (int md = 0; md < 2; md++) {
+            double gd = md == LT_MODEL_ORIGINAL ? (double)o->g[ch] : 0.0;
+            double fmsd = lt_model_Fms_ex(lt_model_Favg(o->r[ch], gd), Eavg);
+            double avg = 0.0;
+            float *es_row = o->Esd[md][ch];
+            for (int j = 0; j < LT_IS_MU_N; j++) {
+                double es = (double)es_row[j];
+                if (o->s > 0.0f) es += fmsd * (1.0 - (double)o->E[j]);
+                if (es > 1.0) es = 1.0;
+                es_row[j] = (float)es;
+                if (j >= 1 && j <= LT_MODEL_AVG_NODES) avg += w[j - 1] * es;
+            }
+            o->Esd_avg[md][ch] = (float)avg;
+            slopes(o->mu, es_row, o->dEsd[md][ch]);
         }
-        o->Esd_avg[ch] = (float)avg;
+        slopes(o->mu, o->Ess[ch], o->dEss[ch]);
     }
     slopes(o->mu, o->E, o->dE);
-    for (int ch = 0; ch < 3; ch++) {
-        slopes(o->mu, o->Ess[ch], o->dEss[ch]);
-        slopes(o->mu, o->Esd[ch], o->dEsd[ch]);
-    }
-}
-
-static void nk_diffuse(const lt_is_mat *o, lt_nk nkd[3])
-{
-    for (int ch = 0; ch < 3; ch++)
-        nkd[ch] = o->model == LT_MODEL_ORIGINAL ? o->nk[ch] : lt_fresnel_nk(o->r[ch], 0.0);
 }
 
 int lt_is_mats_prepare(const lt_material *m, int n, lt_model_kind model, lt_is_mat *out)
@@ -121,12 +121,8 @@ int lt_is_mats_prepare(const lt_material *m, int n, lt_model_kind model, lt_is_m
                 rc = -1;
                 break;
             }
-            for (int q = i; q < n; q++) {
-                if (done[q] || out[q].s != s) continue;
-                lt_nk nkd[3];
-                nk_diffuse(&out[q], nkd);
-                prep_node(&out[q], j, c, w, k, nkd);
-            }
+            for (int q = i; q < n; q++)
+                if (!done[q] && out[q].s == s) prep_node(&out[q], j, c, w, k);
         }
         for (int q = i; q < n && rc == 0; q++) {
             if (done[q] || out[q].s != s) continue;
@@ -143,6 +139,11 @@ int lt_is_mats_prepare(const lt_material *m, int n, lt_model_kind model, lt_is_m
 int lt_is_mat_prepare(const lt_material *m, lt_model_kind model, lt_is_mat *out)
 {
     return lt_is_mats_prepare(m, 1, model, out);
+}
+
+void lt_is_mat_set_model(lt_is_mat *m, lt_model_kind model)
+{
+    m->model = model == LT_MODEL_ORIGINAL ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED;
 }
 
 void lt_is_mat_set_rho(lt_is_mat *m, const float rho[3])

@@ -136,7 +136,8 @@ static void test_cosine_pdf(void **st)
     int N = 100000;
     for (int i = 0; i < N; i++) {
         double w[3];
-        lt_smp_cosine(lt_pcg32_u01(&r), lt_pcg32_u01(&r), w);
+        double u1 = lt_pcg32_u01(&r), u2 = lt_pcg32_u01(&r); /* in order: arguments are unsequenced */
+        lt_smp_cosine(u1, u2, w);
         assert_true(fabs(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - 1.0) < 1e-12 && w[2] >= 0.0);
         m1 += w[2], m2 += w[2] * w[2];
     }
@@ -157,7 +158,7 @@ static double vndf_pdf_dir(double alpha, const double wo[3], const double wi[3])
 
 static void vndf_chi2(double alpha, double mu_o, uint64_t seed)
 {
-    enum { NZ = 16, NP = 16, SUB = 24 };
+    enum { NZ = 16, NP = 16, SUB = 40 };
     double wo[3] = {sqrt(1.0 - mu_o * mu_o), 0.0, mu_o};
     static double expct[NZ * NP];
     static int obs[NZ * NP];
@@ -183,7 +184,8 @@ static void vndf_chi2(double alpha, double mu_o, uint64_t seed)
     int N = 200000;
     for (int i = 0; i < N; i++) {
         double h[3], wi[3];
-        lt_smp_ggx_vndf(alpha, wo, lt_pcg32_u01(&r), lt_pcg32_u01(&r), h);
+        double u1 = lt_pcg32_u01(&r), u2 = lt_pcg32_u01(&r);
+        lt_smp_ggx_vndf(alpha, wo, u1, u2, h);
         assert_true(fabs(h[0] * h[0] + h[1] * h[1] + h[2] * h[2] - 1.0) < 1e-9 && h[2] >= 0.0);
         lt_smp_reflect(wo, h, wi);
         double z = wi[2] < -1.0 ? -1.0 : (wi[2] > 1.0 ? 1.0 : wi[2]);
@@ -267,13 +269,12 @@ static void test_furnace_conductors_original(void **st)
      * <= 1 within the statistical tolerance. Original at g = 0 is the reduced model bit for bit. */
     static const float rs[] = {0.04f, 0.5f, 0.9f, (float)LT_R_MAX};
     lt_material ms[8];
-    static lt_is_mat red[8], ori[8];
+    static lt_is_mat pm[8];
     for (int j = 0; j < 4; j++) {
         ms[j] = mat(1.0f, 0.5f, rs[j], 1.0f);
         ms[4 + j] = mat(1.0f, 0.5f, rs[j], 0.5f);
     }
-    assert_int_equal(lt_is_mats_prepare(ms, 8, LT_MODEL_REDUCED, red), 0);
-    assert_int_equal(lt_is_mats_prepare(ms, 8, LT_MODEL_ORIGINAL, ori), 0);
+    assert_int_equal(lt_is_mats_prepare(ms, 8, LT_MODEL_REDUCED, pm), 0);
     env3 e;
     env_make(&e, 32, 16, 1.0f);
     env_finish(&e);
@@ -283,11 +284,11 @@ static void test_furnace_conductors_original(void **st)
         for (int q = 0; q < 3; q++) {
             float v[3], o[3];
             view_of(q == 0 ? 0.02f : (q == 1 ? 0.4f : 1.0f), v);
-            const lt_is_mat *set[2] = {&red[k], &ori[k]};
             for (int w = 0; w < 2; w++) {
-                lt_is_shade(&c, NY, v, set[w], (uint32_t)q, 5u, 512, o);
+                lt_is_mat_set_model(&pm[k], w ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED);
+                lt_is_shade(&c, NY, v, &pm[k], (uint32_t)q, 5u, 512, o);
                 for (int ch = 0; ch < 3; ch++) mx = fmax(mx, o[ch]);
-                lt_fis_shade(&c, NY, v, set[w], 0u, 0u, 128, o);
+                lt_fis_shade(&c, NY, v, &pm[k], 0u, 0u, 128, o);
                 for (int ch = 0; ch < 3; ch++) mx = fmax(mx, o[ch]);
             }
         }
@@ -295,13 +296,13 @@ static void test_furnace_conductors_original(void **st)
     assert_true(mx < 1.01);
     /* original == reduced at g = 0 */
     lt_material m0 = mat(0.8f, 0.4f, 0.3f, 0.0f);
-    static lt_is_mat a, b;
+    static lt_is_mat a;
     assert_int_equal(lt_is_mat_prepare(&m0, LT_MODEL_REDUCED, &a), 0);
-    assert_int_equal(lt_is_mat_prepare(&m0, LT_MODEL_ORIGINAL, &b), 0);
     float v[3], oa[3], ob[3];
     view_of(0.6f, v);
     lt_is_shade(&c, NY, v, &a, 3u, 4u, 64, oa);
-    lt_is_shade(&c, NY, v, &b, 3u, 4u, 64, ob);
+    lt_is_mat_set_model(&a, LT_MODEL_ORIGINAL);
+    lt_is_shade(&c, NY, v, &a, 3u, 4u, 64, ob);
     assert_memory_equal(oa, ob, sizeof oa);
     env_free(&e);
 }
@@ -313,9 +314,8 @@ static void test_lobe_albedos(void **st)
 {
     (void)st;
     lt_material m = {{0.7f, 0.5f, 0.3f}, 0.5f, {0.3f, 0.5f, 0.8f}, {0.2f, 0.4f, 0.6f}};
-    static lt_is_mat red, ori;
-    assert_int_equal(lt_is_mat_prepare(&m, LT_MODEL_REDUCED, &red), 0);
-    assert_int_equal(lt_is_mat_prepare(&m, LT_MODEL_ORIGINAL, &ori), 0);
+    static lt_is_mat pm;
+    assert_int_equal(lt_is_mat_prepare(&m, LT_MODEL_REDUCED, &pm), 0);
     env3 e;
     env_make(&e, 32, 16, 1.0f);
     env_finish(&e);
@@ -327,14 +327,14 @@ static void test_lobe_albedos(void **st)
         view_of(mus[q], v);
         for (int lobe = 0; lobe < 4; lobe++) {
             int mask = lobe == 3 ? LT_IS_LOBE_D : (1 << lobe);
-            const lt_is_mat *pm = lobe == 3 ? &ori : &red;
+            lt_is_mat_set_model(&pm, lobe == 3 ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED);
             lt_is_ctx c = ctx_of(&e, LT_IS_MIS_POWER);
             c.lobes = mask;
             float o[3], of[3];
-            lt_is_shade(&c, NY, v, pm, 17u, 1u, 2048, o);
-            lt_fis_shade(&c, NY, v, pm, 0u, 0u, 512, of);
+            lt_is_shade(&c, NY, v, &pm, 17u, 1u, 2048, o);
+            lt_fis_shade(&c, NY, v, &pm, 0u, 0u, 512, of);
             lt_is_albedo al;
-            lt_is_mat_albedo(pm, mus[q], &al);
+            lt_is_mat_albedo(&pm, mus[q], &al);
             for (int ch = 0; ch < 3; ch++) {
                 double r = m.r[ch], g = m.g[ch], ref, tab;
                 if (lobe == 0) ref = lt_model_Ess(mu, m.s, r, g), tab = al.ss[ch];
@@ -507,21 +507,20 @@ static void test_extremes_finite(void **st)
     static const float ss[] = {0.0f, 1e-6f, 1.0f}, mus[] = {0.0f, 1e-7f, 1.0f}, rs[] = {0.0f, (float)LT_R_MAX, 1.0f};
     static const float gs[] = {0.0f, 1.0f}, rhos[] = {0.0f, 1.0f};
     lt_material ms[18];
-    static lt_is_mat pm[2][18];
+    static lt_is_mat pm[18];
     int nm = 0;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             for (int k = 0; k < 2; k++) ms[nm++] = mat(1.0f, ss[i], rs[j], gs[k]);
-    assert_int_equal(lt_is_mats_prepare(ms, nm, LT_MODEL_REDUCED, pm[0]), 0);
-    assert_int_equal(lt_is_mats_prepare(ms, nm, LT_MODEL_ORIGINAL, pm[1]), 0);
-    for (int model = 0; model < 2; model++)
-        for (int k = 0; k < nm; k++) {
-            const lt_is_mat *p = &pm[model][k];
-            for (int j = 0; j < LT_IS_MU_N; j++) {
-                assert_true(isfinite(p->E[j]) && p->E[j] >= 0.0f && p->E[j] <= 1.0f + 1e-6f);
-                for (int c = 0; c < 3; c++) assert_true(isfinite(p->Esd[c][j]) && isfinite(p->Ess[c][j]));
-            }
+    assert_int_equal(lt_is_mats_prepare(ms, nm, LT_MODEL_REDUCED, pm), 0);
+    for (int k = 0; k < nm; k++) {
+        const lt_is_mat *p = &pm[k];
+        for (int j = 0; j < LT_IS_MU_N; j++) {
+            assert_true(isfinite(p->E[j]) && p->E[j] >= 0.0f && p->E[j] <= 1.0f + 1e-6f);
+            for (int c = 0; c < 3; c++)
+                assert_true(isfinite(p->Esd[0][c][j]) && isfinite(p->Esd[1][c][j]) && isfinite(p->Ess[c][j]));
         }
+    }
     static const float envv[] = {1.0f, 65504.0f, 1e30f};
     double worst = 0.0;
     int flagged = 0;
@@ -537,7 +536,8 @@ static void test_extremes_finite(void **st)
             for (int k = 0; k < nm; k++)
                 for (int q = 0; q < 3; q++)
                     for (int rh = 0; rh < 2; rh++) {
-                        lt_is_mat *p = &pm[model][k];
+                        lt_is_mat *p = &pm[k];
+                        lt_is_mat_set_model(p, model ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED);
                         float rho[3] = {rhos[rh], rhos[rh], rhos[rh]}, v[3], o[3];
                         lt_is_mat_set_rho(p, rho);
                         view_of(mus[q], v);
@@ -562,10 +562,10 @@ static void test_extremes_finite(void **st)
     env_finish(&e);
     lt_is_ctx c = ctx_of(&e, LT_IS_MIS_POWER);
     float z[3] = {0, 0, 0}, nanv[3] = {NAN, 1, 0}, below[3] = {0.6f, -0.8f, 0.0f}, o[3];
-    assert_int_equal(lt_is_shade(&c, z, NY, &pm[0][0], 0u, 0u, 4, o), LT_IS_BAD_INPUT);
+    assert_int_equal(lt_is_shade(&c, z, NY, &pm[0], 0u, 0u, 4, o), LT_IS_BAD_INPUT);
     assert_true(o[0] == 0.0f && o[1] == 0.0f && o[2] == 0.0f);
-    assert_int_equal(lt_fis_shade(&c, NY, nanv, &pm[0][0], 0u, 0u, 4, o), LT_IS_BAD_INPUT);
-    assert_int_equal(lt_is_shade(&c, NY, below, &pm[0][12], 0u, 0u, 4, o), 0);
+    assert_int_equal(lt_fis_shade(&c, NY, nanv, &pm[0], 0u, 0u, 4, o), LT_IS_BAD_INPUT);
+    assert_int_equal(lt_is_shade(&c, NY, below, &pm[12], 0u, 0u, 4, o), 0);
     assert_true(finite3(o));
     /* FLT_MAX radiance in a mirror: the sum is clamped and flagged */
     env_free(&e);
