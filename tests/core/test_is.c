@@ -320,9 +320,9 @@ static void test_lobe_albedos(void **st)
     env_make(&e, 32, 16, 1.0f);
     env_finish(&e);
     static const float mus[] = {0.1f, 0.45f, 0.9f};
-    double worst_is = 0.0, worst_fis = 0.0, worst_tab = 0.0;
+    double worst_is = 0.0, worst_fis = 0.0, worst_tab = 0.0, Eavg = lt_model_Eavg(m.s);
     for (int q = 0; q < 3; q++) {
-        double mu = mus[q], Eavg = lt_model_Eavg(m.s), E = lt_model_E(mu, m.s);
+        double mu = mus[q], E = lt_model_E(mu, m.s);
         float v[3];
         view_of(mus[q], v);
         for (int lobe = 0; lobe < 4; lobe++) {
@@ -339,8 +339,9 @@ static void test_lobe_albedos(void **st)
                 double r = m.r[ch], g = m.g[ch], ref, tab;
                 if (lobe == 0) ref = lt_model_Ess(mu, m.s, r, g), tab = al.ss[ch];
                 else if (lobe == 1) ref = lt_model_Fms_ex(lt_model_Favg(r, g), Eavg) * (1.0 - E), tab = al.ms[ch];
-                else if (lobe == 2) ref = m.rho[ch] * lt_model_diffuse_weight_d(g) * lt_model_D0(mu, m.s, r), tab = al.d[ch];
-                else ref = m.rho[ch] * lt_model_Dprime(mu, m.s, r, g), tab = al.d[ch];
+                else if (lobe == 2) /* D0 = D'(g = 0) = 1 - E_spec(g = 0), E_avg passed in (lt_model_D0 recomputes it) */
+                    ref = m.rho[ch] * lt_model_diffuse_weight_d(g) * (1.0 - lt_model_Espec_ex(mu, m.s, r, 0.0, Eavg)), tab = al.d[ch];
+                else ref = m.rho[ch] * (1.0 - lt_model_Espec_ex(mu, m.s, r, g, Eavg)), tab = al.d[ch];
                 worst_is = fmax(worst_is, fabs(o[ch] - ref));
                 worst_fis = fmax(worst_fis, fabs(of[ch] - ref));
                 worst_tab = fmax(worst_tab, fabs(tab - ref));
