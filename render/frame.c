@@ -226,17 +226,20 @@ static void tile_task(void *ctx, int tile, int wi)
 
     /* 1. background pixels: primary-ray directions, then the environment */
     int nb = 0;
+    const float *R = f->cam_rot;
+    const float sx = 2.0f * f->tan_half * f->aspect / (float)W, sy = 2.0f * f->tan_half / (float)f->cfg.height;
     for (int y = y0; y < y1; y++) {
-        float ny = (1.0f - 2.0f * ((float)y + 0.5f) / (float)f->cfg.height) * f->tan_half;
+        float ny = f->tan_half - ((float)y + 0.5f) * sy;
+        /* camera ray (nx, ny, -1) -> world, with nx = -tan*aspect + (x + 0.5) sx */
+        float bx = R[1] * ny - R[2], by = R[4] * ny - R[5], bz = R[7] * ny - R[8];
+        const uint32_t *drow = vis->draw + (size_t)y * W;
         for (int x = x0; x < x1; x++) {
-            int p = y * W + x;
-            if (vis->draw[p] != LT_RASTER_NONE) continue;
-            float nx = (2.0f * ((float)x + 0.5f) / (float)W - 1.0f) * f->tan_half * f->aspect;
-            const float *R = f->cam_rot;
-            w->a[0][nb] = R[0] * nx + R[1] * ny - R[2];
-            w->a[1][nb] = R[3] * nx + R[4] * ny - R[5];
-            w->a[2][nb] = R[6] * nx + R[7] * ny - R[8];
-            w->pix[nb++] = p;
+            if (drow[x] != LT_RASTER_NONE) continue;
+            float nx = ((float)x + 0.5f) * sx - f->tan_half * f->aspect;
+            w->a[0][nb] = R[0] * nx + bx;
+            w->a[1][nb] = R[3] * nx + by;
+            w->a[2][nb] = R[6] * nx + bz;
+            w->pix[nb++] = y * W + x;
         }
     }
     if (nb > 0) {
