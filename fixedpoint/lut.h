@@ -1,8 +1,10 @@
 /* fixedpoint/lut.h: integer multilinear fetch from unorm16 tables (1..4 axes), Q16 weights.
  *
  * Layout: the one of tables/lut.h (lt_tab): element (i0, i1, i2, i3) is
- * data[i0 * stride[0] + i1 * stride[1] + ...]; stride[0] = 1 is required by the SIMD fetch
- * (it reads neighbouring axis-0 pairs as 32-bit words: data 4-byte aligned, little-endian).
+ * data[i0 * stride[0] + i1 * stride[1] + ...]. Fill the struct with lt_fx_lut_init. The SIMD
+ * fetch needs stride[0] = 1: it reads neighbouring axis-0 pairs as aligned 32-bit words (data
+ * 4-byte aligned, little-endian) and never past the last element: where that element is the
+ * low half of a word whose high half lies beyond the table, it uses the copy in `last`.
  *
  * Coordinates are Q16.16 in texel space: c = i << 16 is node i exactly. Each axis clamps c to
  * [0, (res - 1) << 16] (clamp to edge), then i = min(c >> 16, res - 2) and f = c - (i << 16) in
@@ -30,7 +32,13 @@ typedef struct lt_fx_lut {
     int ndims;                          /* 1..4 */
     int32_t res[LT_FX_LUT_MAX_DIMS];    /* nodes per axis, 2..32767 */
     int32_t stride[LT_FX_LUT_MAX_DIMS]; /* in elements; stride[0] = 1 for the SIMD fetch */
+    int32_t count;                      /* 1 + the largest element index (set by init) */
+    int32_t last;                       /* data[count - 1] (set by init) */
 } lt_fx_lut;
+
+/* Fills t; strides in elements (NULL: dense, axis 0 fastest, like lt_tab). Returns 0, or -1 if
+ * ndims is not 1..4, a res is outside 2..32767 or the table has more than 2^31 elements. */
+int lt_fx_lut_init(lt_fx_lut *t, const uint16_t *data, int ndims, const int32_t *res, const int32_t *stride);
 
 /* Texel coordinate of a unit coordinate x (Q16w, clamped to [0, 1]) when node i sits at
  * i / (res - 1): the tables' LT_MAP_LINEAR axis over [0, 1] (lt_tab_coord: u * (res - 1)). */

@@ -63,23 +63,27 @@ static inline void lt_fx_v_lut_axis(lt_vi c, int32_t res, lt_vi *i, lt_vi *f)
     *f = lt_vi_sub(c, lt_vi_sll(i0, 16));
 }
 
-/* The unorm16 pair (e, e + 1) as two lanes, from 32-bit words (both reads stay inside the
- * table: e + 1 is an element). */
-static inline void lt_fx_v_pair16(const int32_t *w, lt_vi e, lt_vi *a, lt_vi *b)
+/* The unorm16 pair (e, e + 1) as two lanes, from aligned 32-bit words, never reading past the
+ * table: when e + 1 is the last element and the low half of a word running past the end (odd
+ * count), the word read is clamped and t->last used instead. */
+static inline void lt_fx_v_pair16(const lt_fx_lut *t, lt_vi e, lt_vi *a, lt_vi *b)
 {
+    const int32_t *w = (const int32_t *)(const void *)t->data;
+    lt_vi maxw = lt_fx_v_c(t->count / 2 - 1);
     lt_vi odd = lt_vi_eq(lt_vi_and(e, lt_fx_v_c(1)), lt_fx_v_c(1));
     lt_vi w0 = lt_vi_gather(w, lt_vi_srl(e, 1));
-    lt_vi w1 = lt_vi_gather(w, lt_vi_srl(lt_vi_add(e, lt_fx_v_c(1)), 1));
+    lt_vi i1 = lt_vi_srl(lt_vi_add(e, lt_fx_v_c(1)), 1);
+    lt_vi past = lt_vi_gt(i1, maxw);
+    lt_vi w1 = lt_vi_gather(w, lt_vi_min(i1, maxw));
     lt_vi lo = lt_fx_v_c(0xffff);
     *a = lt_vi_select(odd, lt_vi_srl(w0, 16), lt_vi_and(w0, lo));
-    *b = lt_vi_select(odd, lt_vi_and(w1, lo), lt_vi_srl(w1, 16));
+    *b = lt_vi_select(past, lt_fx_v_c(t->last), lt_vi_select(odd, lt_vi_and(w1, lo), lt_vi_srl(w1, 16)));
 }
 
 /* lt_fx_lut_fetch on lanes (t->stride[0] must be 1) */
 static inline lt_vi lt_fx_v_lut_fetch(const lt_fx_lut *t, const lt_vi *c)
 {
     int nd = t->ndims;
-    const int32_t *w = (const int32_t *)(const void *)t->data;
     lt_vi base = lt_vi_zero(), f[LT_FX_LUT_MAX_DIMS];
     for (int d = 0; d < nd; d++) {
         lt_vi i;
@@ -93,7 +97,7 @@ static inline lt_vi lt_fx_v_lut_fetch(const lt_fx_lut *t, const lt_vi *c)
         for (int d = 1; d < nd; d++)
             if (k & (1 << (d - 1))) off += t->stride[d];
         lt_vi a, b;
-        lt_fx_v_pair16(w, lt_vi_add(base, lt_fx_v_c(off)), &a, &b);
+        lt_fx_v_pair16(t, lt_vi_add(base, lt_fx_v_c(off)), &a, &b);
         v[k] = lt_fx_v_lerp(lt_vi_sll(a, 15), lt_vi_sll(b, 15), f[0]);
     }
     for (int d = 1; d < nd; d++) {

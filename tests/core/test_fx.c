@@ -423,7 +423,9 @@ static void test_golden(void **state)
         map[4 * i] = (uint16_t)rnd(), map[4 * i + 1] = (uint16_t)rnd(), map[4 * i + 2] = (uint16_t)rnd();
         map[4 * i + 3] = (uint16_t)(1u << (rnd() % 16u));
     }
-    lt_fx_lut lut = {tab, 4, {7, 5, 4, 3}, {1, 7, 35, 140}};
+    const int32_t lres[4] = {7, 5, 4, 3};
+    lt_fx_lut lut;
+    assert_int_equal(lt_fx_lut_init(&lut, tab, 4, lres, NULL), 0);
     lt_fx_hdrmap hm = {map, 9, 6, 9};
     lt_fx_tone tone = {40000, 2, 1};
     for (int k = 0; k < 20000; k++) {

@@ -64,11 +64,10 @@ static void make_table(table *tb, int nd, int kind)
 {
     memset(tb, 0, sizeof *tb);
     int count = 1;
-    tb->t.ndims = nd;
+    int32_t res[4];
     for (int d = 0; d < nd; d++) {
-        tb->t.res[d] = 2 + (int32_t)(rnd() % (nd >= 3 ? 6u : 30u));
-        tb->t.stride[d] = count;
-        count *= tb->t.res[d];
+        res[d] = 2 + (int32_t)(rnd() % (nd >= 3 ? 6u : 30u));
+        count *= res[d];
     }
     /* exactly count elements, so ASan sees any read past the end */
     tb->buf = malloc(sizeof(uint16_t) * (size_t)count);
@@ -77,7 +76,8 @@ static void make_table(table *tb, int nd, int kind)
         uint32_t r = rnd();
         tb->buf[i] = kind == 0 ? (uint16_t)r : kind == 1 ? (uint16_t)((r & 1) ? 65535 : 0) : (uint16_t)(65535 - (r & 3));
     }
-    tb->t.data = tb->buf;
+    assert_int_equal(lt_fx_lut_init(&tb->t, tb->buf, nd, res, NULL), 0);
+    assert_int_equal(tb->t.count, count);
 }
 
 static int32_t rnd_coord(int32_t res)
@@ -137,7 +137,10 @@ static void test_grid_points_exact(void **state)
     /* constant tables stay constant, 0 and 1 exactly */
     uint16_t ones[16], zeros[16];
     for (int i = 0; i < 16; i++) ones[i] = 65535, zeros[i] = 0;
-    lt_fx_lut t1 = {ones, 4, {2, 2, 2, 2}, {1, 2, 4, 8}}, t0 = {zeros, 4, {2, 2, 2, 2}, {1, 2, 4, 8}};
+    const int32_t r2[4] = {2, 2, 2, 2};
+    lt_fx_lut t1, t0;
+    assert_int_equal(lt_fx_lut_init(&t1, ones, 4, r2, NULL), 0);
+    assert_int_equal(lt_fx_lut_init(&t0, zeros, 4, r2, NULL), 0);
     for (int n = 0; n < 1000; n++) {
         int32_t c[4] = {(int32_t)rnd(), (int32_t)rnd(), (int32_t)(rnd() % 65537u), (int32_t)(rnd() % 65537u)};
         assert_int_equal(lt_fx_lut_fetch(&t1, c), 65536);
@@ -157,7 +160,9 @@ static void test_matches_tables_sampler(void **state)
     assert_non_null(vals);
     for (size_t i = 0; i < tab.count; i++) vals[i] = (rnd() % 65536u) / 65535.0;
     lt_tab_store(&tab, vals, 0);
-    lt_fx_lut t = {(const uint16_t *)tab.data, 2, {17, 9}, {(int32_t)tab.stride[0], (int32_t)tab.stride[1]}};
+    const int32_t rs[2] = {17, 9}, st[2] = {(int32_t)tab.stride[0], (int32_t)tab.stride[1]};
+    lt_fx_lut t;
+    assert_int_equal(lt_fx_lut_init(&t, (const uint16_t *)tab.data, 2, rs, st), 0);
     double emax = 0;
     for (int n = 0; n < 20000; n++) {
         int32_t X[2] = {(int32_t)(rnd() % 65537u), (int32_t)(rnd() % 65537u)};
@@ -207,7 +212,14 @@ static void test_simd_identity(void **state)
         }
     /* the active-backend form */
     static const uint16_t ramp[2] = {0, 65535};
-    lt_fx_lut t = {ramp, 1, {2}, {1}};
+    const int32_t r1[1] = {2};
+    lt_fx_lut t;
+    assert_int_equal(lt_fx_lut_init(&t, ramp, 1, r1, NULL), 0);
+    const int32_t bad[1] = {1}, big[4] = {32767, 32767, 32767, 2};
+    assert_int_equal(lt_fx_lut_init(&t, ramp, 0, r1, NULL), -1);
+    assert_int_equal(lt_fx_lut_init(&t, ramp, 1, bad, NULL), -1);
+    lt_fx_lut tbig;
+    assert_int_equal(lt_fx_lut_init(&tbig, ramp, 4, big, NULL), -1);
     int32_t x[5] = {0, 16384, 32768, 65536, 70000}, *xp[1] = {x}, o[5];
     lt_fx_lut_fetch_n(&t, 5, (const int32_t *const *)xp, o);
     assert_true(o[0] == 0 && o[1] == 16384 && o[2] == 32768 && o[3] == 65536 && o[4] == 65536);
