@@ -98,15 +98,16 @@ int lt_isx_setup(lt_isx_px *p, const lt_is_mat *m, lt_model_kind model, const fl
         ass += p->alb_ss[c];
         acs += p->alb_cos[c];
     }
-    /* Lobe choice by albedo (mean over channels), each live lobe kept at >= 5%: a lobe whose
-     * albedo the curves put at ~0 still gets samples wherever its f is not 0. */
+    /* Lobe choice by albedo (mean over channels), each live lobe kept at >= 25%: the GGX lobe of
+     * a dielectric has a small albedo but carries the environment's highlights, which dominate the
+     * error (docs/is.md: the 25% floor halves fis's RMSE and cuts is's by 30% against a 5% floor). */
     int live_ss = p->ss_smooth, live_cos = acs > 0.0;
     if (!live_ss && !live_cos) p->q_ss = p->q_cos = 0.0;
     else if (!live_cos) p->q_ss = 1.0, p->q_cos = 0.0;
     else if (!live_ss) p->q_ss = 0.0, p->q_cos = 1.0;
     else {
         double q = ass / (ass + acs);
-        q = q < 0.05 ? 0.05 : (q > 0.95 ? 0.95 : q);
+        q = q < 0.25 ? 0.25 : (q > 0.75 ? 0.75 : q);
         p->q_ss = q, p->q_cos = 1.0 - q;
     }
     return 0;
