@@ -401,7 +401,9 @@ static void test_golden(void **state)
     for (int k = 0; k < 20000; k++) {
         int32_t a = (int32_t)rnd(), w = (int32_t)(rnd() % 65537u);
         h = fnv(h, (uint32_t)lt_fx_mulw(a, w));
-        h = fnv(h, (uint32_t)lt_fx_lerp((int32_t)(rnd() >> 1), (int32_t)(rnd() >> 1), w));
+        int32_t la = (int32_t)(rnd() >> 1);
+        int32_t lb = (int32_t)(rnd() >> 1); /* separate statements: argument order is unspecified */
+        h = fnv(h, (uint32_t)lt_fx_lerp(la, lb, w));
         h = fnv(h, (uint32_t)lt_fx_rsqrt_q16(rnd()));
         h = fnv(h, (uint32_t)lt_fx_rcp_q16((int32_t)rnd()));
         h = fnv(h, lt_fx_isqrt32(rnd()));
@@ -429,14 +431,19 @@ static void test_golden(void **state)
     lt_fx_hdrmap hm = {map, 9, 6, 9};
     lt_fx_tone tone = {40000, 2, 1};
     for (int k = 0; k < 20000; k++) {
-        int32_t c[4] = {(int32_t)(rnd() % (8u << 16)) - 32768, (int32_t)(rnd() % (5u << 16)), (int32_t)(rnd() % (4u << 16)),
-                        (int32_t)(rnd() % (3u << 16))};
+        int32_t c[4]; /* one draw per statement: initializer lists are indeterminately sequenced */
+        c[0] = (int32_t)(rnd() % (8u << 16)) - 32768;
+        c[1] = (int32_t)(rnd() % (5u << 16));
+        c[2] = (int32_t)(rnd() % (4u << 16));
+        c[3] = (int32_t)(rnd() % (3u << 16));
         for (int nd = 1; nd <= 4; nd++) {
             lut.ndims = nd;
             h = fnv(h, (uint32_t)lt_fx_lut_fetch(&lut, c));
         }
         int32_t o[3];
-        lt_fx_hdr_bilinear(&hm, (int32_t)(rnd() % (10u << 16)) - 32768, (int32_t)(rnd() % (7u << 16)) - 32768, o);
+        int32_t hx = (int32_t)(rnd() % (10u << 16)) - 32768;
+        int32_t hy = (int32_t)(rnd() % (7u << 16)) - 32768;
+        lt_fx_hdr_bilinear(&hm, hx, hy, o);
         uint8_t px[4];
         uint16_t p5;
         lt_fx_out_rgba8888(o, 1, &tone, px);
