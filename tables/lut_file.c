@@ -206,7 +206,7 @@ int lt_tab_read(const char *path, lt_tab *t, char *err, size_t errlen)
         }
         len += fread(buf + len, 1, cap - len, f);
         if (len < cap) break;
-        if (cap >= ((size_t)1 << 32)) break;
+        if (cap > SIZE_MAX / 4) break;
         unsigned char *nb = lt_realloc(buf, cap * 2);
         if (!nb) lt_free(buf);
         buf = nb;

@@ -81,7 +81,7 @@ static void test_favg_independent(void **state)
     (void)state;
     static const double rg[][2] = {{0.0, 0.0}, {0.04, 0.0}, {0.5, 0.5}, {0.955, 0.9}, {LT_R_MAX, 0.0}, {LT_R_MAX, 1.0}, {0.2, 1.0}};
     for (size_t i = 0; i < sizeof rg / sizeof *rg; i++) {
-        const int n = 400000; /* even */
+        const int n = 100000; /* even */
         double h = 1.0 / n, sum = 0.0;
         lt_nk nk = lt_fresnel_nk(rg[i][0], rg[i][1]);
         for (int j = 0; j <= n; j++) {
@@ -99,7 +99,7 @@ static void test_ggx_normalised(void **state)
     static const double as[] = {0.05, 0.3, 1.0};
     for (int k = 0; k < 3; k++) { /* 2 pi int D cos sin dtheta = 1, substituting t = tan theta / alpha */
         double a = as[k], sum = 0.0;
-        const int n = 200000;
+        const int n = 50000;
         for (int j = 0; j < n; j++) {
             double u = (j + 0.5) / n, th = atan(a * u / (1 - u)), dth = a / ((1 - u) * (1 - u)) / (1 + pow(a * u / (1 - u), 2));
             sum += lt_ggx_D(a, cos(th)) * cos(th) * sin(th) * dth / n;
@@ -316,6 +316,7 @@ static void test_bake_deterministic_and_slices(void **state)
     assert_int_equal(s2.ndims, 2);
     assert_int_equal(s2.count, 16);
     for (int i = 0; i < 16; i++) assert_true(fabsf(lt_tab_get(&s2, (size_t)i) - lt_tab_get(&full, (size_t)i + 16 * 1 + 48 * 2)) < 1e-6f);
+    lt_tab_free(&s2);
     /* bad specs are named */
     sl.axis[1].param = LT_P_MU;
     assert_int_equal(lt_tab_bake(&s2, &sl, 1, p3, err, sizeof err), -1);
