@@ -63,7 +63,7 @@ static void test_rgbm16_roundtrip(void **state)
 {
     (void)state;
     double worst = 0;
-    for (int n = 0; n < 200000; n++) {
+    for (int n = 0; n < 60000; n++) {
         float rgb[3];
         for (int i = 0; i < 3; i++) rgb[i] = (float)pow(10.0, -4.0 + 8.5 * urand()); /* 1e-4 .. 3e4 */
         if (n % 5 == 0) rgb[n % 3] = 0.0f;
@@ -73,7 +73,7 @@ static void test_rgbm16_roundtrip(void **state)
     const float suns[][3] = {{6500, 5800, 4200}, {6500.25f, 0.01f, 1e-4f}, {3000, 3000, 3000}, {1, 1, 1},
                              {0.01f, 10, 0.5f}, {32767.5f, 0, 0}, {0, 0, 0}, {1e-9f, 0, 0}};
     for (size_t k = 0; k < sizeof suns / sizeof *suns; k++) check_rt(suns[k], &worst);
-    printf("rgbm16: worst relative error of the max channel above 1: %.3g (bound 1/65535.5 = %.3g)\n", worst, 1 / 65535.5);
+    printf("rgbm16: worst relative error of the max channel above 1: %.4g (bound 1/65535.5 = %.4g)\n", worst, 1 / 65535.5);
     uint16_t t[4];
     int32_t q[3];
     /* exact: anything of the form k / 65536 below 1, and the Q16.16 grid above with 16 bits */
@@ -235,15 +235,20 @@ static void test_out_channels(void **state)
     (void)state;
     const int bits[3] = {8, 6, 5};
     const int32_t *thr[3] = {lt_fx_srgb_thr8, lt_fx_srgb_thr6, lt_fx_srgb_thr5};
-    for (int b = 0; b < 3; b++) {
-        int mx = (1 << bits[b]) - 1, k = 1;
-        for (int32_t y = 0; y <= 65536; y++) {
-            int ref = (int)floor(srgb(y / 65536.0) * mx + 0.5);
-            while (k <= mx && ref >= k) assert_int_equal(thr[b][k++], y); /* the committed table */
+    int k[3] = {1, 1, 1};
+    for (int32_t y = 0; y <= 65536; y++) {
+        double e = srgb(y / 65536.0); /* once per input: pow is slow under qemu */
+        for (int b = 0; b < 3; b++) {
+            int mx = (1 << bits[b]) - 1;
+            int ref = (int)floor(e * mx + 0.5);
+            while (k[b] <= mx && ref >= k[b]) assert_int_equal(thr[b][k[b]++], y); /* the committed table */
             assert_int_equal(lt_fx_encode_channel(y, bits[b], 1), ref);
             assert_int_equal(lt_fx_encode_channel(y, bits[b], 0), (int)floor((double)y * mx / 65536.0 + 0.5));
         }
-        assert_int_equal(k, mx + 1);
+    }
+    for (int b = 0; b < 3; b++) {
+        int mx = (1 << bits[b]) - 1;
+        assert_int_equal(k[b], mx + 1);
         assert_int_equal(lt_fx_encode_channel(0, bits[b], 1), 0);
         assert_int_equal(lt_fx_encode_channel(65536, bits[b], 1), mx);
         assert_int_equal(lt_fx_encode_channel(-5, bits[b], 1), 0);

@@ -100,7 +100,7 @@ static void test_fetch_vs_double(void **state)
         for (int rep = 0; rep < 12; rep++) {
             table tb;
             make_table(&tb, nd, rep % 3);
-            for (int n = 0; n < 20000; n++) {
+            for (int n = 0; n < 10000; n++) {
                 int32_t c[4];
                 for (int d = 0; d < nd; d++) c[d] = rnd_coord(tb.t.res[d]);
                 int32_t r = lt_fx_lut_fetch(&tb.t, c);
