@@ -137,7 +137,14 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
         if (get32(a) >= LT_P_COUNT || get32(a + 4) > LT_MAP_SQUARE_HI || get32(a + 8) < 2 || get32(a + 8) > 65535 || !(ax[d].hi > ax[d].lo))
             return snprintf(err, errlen, "axis %u is invalid (param %u, map %u, res %u)", d, get32(a), get32(a + 4), get32(a + 8)), -1;
     }
-    uint64_t count = get64(p + 136), bytes = get64(p + 144);
+    uint64_t count = get64(p + 136), bytes = get64(p + 144), want = 1;
+    for (uint32_t d = 0; d < nd; d++) want *= (uint64_t)ax[d].res; /* <= 65535^4 < 2^64 */
+    if (count != want || bytes != want * lt_tab_format_size((lt_tab_format)f))
+        return snprintf(err, errlen, "size mismatch: header says %llu elements / %llu bytes, the axes give %llu / %llu",
+                        (unsigned long long)count, (unsigned long long)bytes, (unsigned long long)want,
+                        (unsigned long long)(want * lt_tab_format_size((lt_tab_format)f))), -1;
+    if ((uint64_t)len < LT_TAB_HEADER_SIZE + bytes) /* before allocating what the header claims */
+        return snprintf(err, errlen, "truncated: %zu bytes, expected %llu", len, (unsigned long long)(LT_TAB_HEADER_SIZE + bytes)), -1;
     if (lt_tab_alloc(t, (int)q, (lt_tab_format)f, (int)nd, ax) != 0)
         return snprintf(err, errlen, "table too large or invalid axes"), -1;
     if (count != t->count || bytes != t->bytes) {
