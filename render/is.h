@@ -51,8 +51,9 @@ typedef struct lt_is_mat {
     float dE[LT_IS_MU_N], dEss[3][LT_IS_MU_N], dEsd[2][3][LT_IS_MU_N];
 } lt_is_mat;
 
-/* Prepares n materials, rendering `model` (both are prepared either way). Returns 0, or -1 when out of memory (out[] is then
- * unusable). Inputs are clamped like shading/model.h (NaN -> 0, r to LT_R_MAX). */
+/* Prepares n materials, rendering `model` (both models are prepared either way). Returns 0, or -1
+ * when out of memory (out[] is then unusable). Inputs are clamped like shading/model.h (NaN -> 0,
+ * r to LT_R_MAX). */
 int lt_is_mats_prepare(const lt_material *m, int n, lt_model_kind model, lt_is_mat *out);
 /* One material (no sharing). */
 int lt_is_mat_prepare(const lt_material *m, lt_model_kind model, lt_is_mat *out);
@@ -61,8 +62,8 @@ void lt_is_mat_set_model(lt_is_mat *m, lt_model_kind model);
 /* Changes rho of a prepared material (rho enters no precomputed curve). */
 void lt_is_mat_set_rho(lt_is_mat *m, const float rho[3]);
 
-/* Prepared albedos at mu (cubic Hermite in mu between the nodes): E, E_ss^F, E_spec of the diffuse, and
- * the lobes' albedos (what a white furnace returns, per lobe). For tests and AOVs. */
+/* Prepared albedos at mu (cubic Hermite in mu between the nodes), for m->model: E, E_ss^F, E_spec of
+ * the diffuse, and the lobes' albedos (what a white furnace returns, per lobe). Tests and AOVs. */
 typedef struct lt_is_albedo {
     float E, Ess[3], Esd[3];
     float ss[3], ms[3], d[3]; /* E_ss^F, F_ms (1 - E), diffuse weight * (1 - E_spec_d) */
