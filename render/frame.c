@@ -34,6 +34,9 @@ struct lt_frame {
     /* per draw, per frame: object -> world (3x4 row-major) and the normal matrix (3x3) */
     float *xf;
     lt_raster_draw *rd; /* the raster's view of the draws */
+    float *wv;          /* per frame: world-space position and normal of every vertex, 6 floats each */
+    size_t *voff;       /* first vertex of each draw in wv */
+    size_t wv_cap;
     int xf_cap;
     const lt_render_scene *sc;
     const lt_render_shading *sh;
@@ -88,6 +91,8 @@ void lt_frame_destroy(lt_frame *f)
     lt_free(f->w);
     lt_free(f->xf);
     lt_free(f->rd);
+    lt_free(f->wv);
+    lt_free(f->voff);
     lt_free(f);
 }
 
@@ -163,9 +168,19 @@ static int grow(lt_frame *f, const lt_render_scene *sc)
         float *x = lt_realloc(f->xf, (size_t)sc->ndraws * 21 * sizeof(float));
         if (x) f->xf = x;
         lt_raster_draw *rd = x ? lt_realloc(f->rd, (size_t)sc->ndraws * sizeof *rd) : NULL;
-        if (!rd) return -1;
-        f->rd = rd;
+        if (rd) f->rd = rd;
+        size_t *vo = rd ? lt_realloc(f->voff, (size_t)sc->ndraws * sizeof *vo) : NULL;
+        if (!vo) return -1;
+        f->voff = vo;
         f->xf_cap = sc->ndraws;
+    }
+    size_t nv = 0;
+    for (int i = 0; i < sc->ndraws; i++) nv += sc->draws[i].raster.nv;
+    if (nv > f->wv_cap) {
+        float *v = lt_realloc(f->wv, nv * 6 * sizeof(float));
+        if (!v) return -1;
+        f->wv = v;
+        f->wv_cap = nv;
     }
     size_t need = (size_t)(sc->nmaterials > 0 ? sc->nmaterials : 1);
     for (int i = 0; i < f->nw; i++) {
@@ -233,13 +248,16 @@ static void tile_task(void *ctx, int tile, int wi)
         /* camera ray (nx, ny, -1) -> world, with nx = -tan*aspect + (x + 0.5) sx */
         float bx = R[1] * ny - R[2], by = R[4] * ny - R[5], bz = R[7] * ny - R[8];
         const uint32_t *drow = vis->draw + (size_t)y * W;
+        const float r0 = R[0], r3 = R[3], r6 = R[6], ox = f->tan_half * f->aspect;
+        float *const d0 = w->a[0], *const d1 = w->a[1], *const d2 = w->a[2];
+        int32_t *const pix = w->pix;
         for (int x = x0; x < x1; x++) {
             if (drow[x] != LT_RASTER_NONE) continue;
-            float nx = ((float)x + 0.5f) * sx - f->tan_half * f->aspect;
-            w->a[0][nb] = R[0] * nx + bx;
-            w->a[1][nb] = R[3] * nx + by;
-            w->a[2][nb] = R[6] * nx + bz;
-            w->pix[nb++] = y * W + x;
+            float nx = ((float)x + 0.5f) * sx - ox;
+            d0[nb] = r0 * nx + bx;
+            d1[nb] = r3 * nx + by;
+            d2[nb] = r6 * nx + bz;
+            pix[nb++] = y * W + x;
         }
     }
     if (nb > 0) {
@@ -247,28 +265,38 @@ static void tile_task(void *ctx, int tile, int wi)
         const float *d[3] = {w->a[0], w->a[1], w->a[2]};
         float *o[3] = {w->a[6], w->a[7], w->a[8]};
         lt_si_background(sh->background, nb, d, o);
+        float *const rgba = f->rgba;
+        const float *o0 = o[0], *o1 = o[1], *o2 = o[2];
+        const int32_t *pix = w->pix;
         for (int i = 0; i < nb; i++) {
-            float *px = f->rgba + (size_t)w->pix[i] * 4;
-            px[0] = o[0][i];
-            px[1] = o[1][i];
-            px[2] = o[2][i];
+            float *px = rgba + (size_t)pix[i] * 4;
+            px[0] = o0[i];
+            px[1] = o1[i];
+            px[2] = o2[i];
             px[3] = 1.0f;
-            if (f->depth) f->depth[w->pix[i]] = 1.0f;
-            if (f->normal) memset(f->normal + (size_t)w->pix[i] * 3, 0, 3 * sizeof(float));
         }
+        if (f->depth || f->normal)
+            for (int i = 0; i < nb; i++) {
+                if (f->depth) f->depth[pix[i]] = 1.0f;
+                if (f->normal) memset(f->normal + (size_t)pix[i] * 3, 0, 3 * sizeof(float));
+            }
     }
 
     /* 2. covered pixels, counted per material */
     int nc = 0, nd = 0;
+    const uint32_t *const vdraw = vis->draw;
+    const lt_render_draw *const draws = sc->draws;
+    uint32_t *const count = w->count, *const distinct = w->distinct, *const mat = w->mat;
+    int32_t *const order = w->order;
     for (int y = y0; y < y1; y++)
         for (int x = x0; x < x1; x++) {
             int p = y * W + x;
-            uint32_t d = vis->draw[p];
+            uint32_t d = vdraw[p];
             if (d == LT_RASTER_NONE) continue;
-            uint32_t m = sc->draws[d].material;
-            if (w->count[m]++ == 0) w->distinct[nd++] = m;
-            w->mat[nc] = m;
-            w->order[nc++] = p;
+            uint32_t m = draws[d].material;
+            if (count[m]++ == 0) distinct[nd++] = m;
+            mat[nc] = m;
+            order[nc++] = p;
         }
     /* slots: each material's pixels contiguous; the tail past the last run gets harmless values */
     for (int i = nc; i < nc + PAD; i++) {
@@ -282,27 +310,30 @@ static void tile_task(void *ctx, int tile, int wi)
         w->start[m] = s;
         s += (int32_t)w->count[m];
     }
+    float *const a0 = w->a[0], *const a1 = w->a[1], *const a2 = w->a[2];
+    float *const a3 = w->a[3], *const a4 = w->a[4], *const a5 = w->a[5];
+    const float *const wv = f->wv;
+    const size_t *const voff = f->voff;
+    int32_t *const start = w->start;
     for (int i = 0; i < nc; i++) {
         int p = w->order[i];
         uint32_t m = w->mat[i];
-        int slot = w->start[m]++;
+        int slot = start[m]++;
         uint32_t d = vis->draw[p], t = vis->tri[p];
         const lt_render_draw *dr = &sc->draws[d];
         const uint32_t *ix = dr->raster.indices + 3 * (size_t)t;
         float b1 = vis->b1[p], b2 = vis->b2[p], b0 = 1.0f - b1 - b2;
-        const float *P = dr->raster.positions, *N = dr->normals;
-        const float *p0 = P + 3 * (size_t)ix[0], *p1 = P + 3 * (size_t)ix[1], *p2 = P + 3 * (size_t)ix[2];
-        const float *n0 = N + 3 * (size_t)ix[0], *n1 = N + 3 * (size_t)ix[1], *n2 = N + 3 * (size_t)ix[2];
-        float po[3], no[3];
-        for (int k = 0; k < 3; k++) {
-            po[k] = b0 * p0[k] + b1 * p1[k] + b2 * p2[k];
-            no[k] = b0 * n0[k] + b1 * n1[k] + b2 * n2[k];
-        }
-        const float *M = f->xf + (size_t)d * 21, *Nm = M + 12;
-        for (int k = 0; k < 3; k++) {
-            w->a[k][slot] = M[k * 4] * po[0] + M[k * 4 + 1] * po[1] + M[k * 4 + 2] * po[2] + M[k * 4 + 3];
-            w->a[3 + k][slot] = Nm[k * 3] * no[0] + Nm[k * 3 + 1] * no[1] + Nm[k * 3 + 2] * no[2];
-        }
+        const float *V = wv + voff[d] * 6;
+        const float *v0 = V + 6 * (size_t)ix[0], *v1 = V + 6 * (size_t)ix[1], *v2 = V + 6 * (size_t)ix[2];
+        float r0 = b0 * v0[0] + b1 * v1[0] + b2 * v2[0], r1 = b0 * v0[1] + b1 * v1[1] + b2 * v2[1];
+        float r2 = b0 * v0[2] + b1 * v1[2] + b2 * v2[2], r3 = b0 * v0[3] + b1 * v1[3] + b2 * v2[3];
+        float r4 = b0 * v0[4] + b1 * v1[4] + b2 * v2[4], r5 = b0 * v0[5] + b1 * v1[5] + b2 * v2[5];
+        a0[slot] = r0;
+        a1[slot] = r1;
+        a2[slot] = r2;
+        a3[slot] = r3;
+        a4[slot] = r4;
+        a5[slot] = r5;
         w->pix[slot] = p;
         if (f->depth) f->depth[p] = (float)vis->depth[p] * (1.0f / (float)LT_RASTER_DEPTH_ONE);
         if (f->normal) {
@@ -327,11 +358,14 @@ static void tile_task(void *ctx, int tile, int wi)
         } else {
             shade_is(f, w, (int)m, base, n);
         }
+        float *const rgba = f->rgba;
+        const float *o0 = o[0], *o1 = o[1], *o2 = o[2];
+        const int32_t *pix = w->pix + base;
         for (int i = 0; i < n; i++) {
-            float *px = f->rgba + (size_t)w->pix[base + i] * 4;
-            px[0] = o[0][i];
-            px[1] = o[1][i];
-            px[2] = o[2][i];
+            float *px = rgba + (size_t)pix[i] * 4;
+            px[0] = o0[i];
+            px[1] = o1[i];
+            px[2] = o2[i];
             px[3] = 1.0f;
         }
         base += n;
@@ -343,6 +377,24 @@ static void tile_task(void *ctx, int tile, int wi)
     w->background += (uint64_t)nb;
     int done = atomic_fetch_add(&f->tiles_done, 1) + 1;
     if (wi == 0 && f->progress) f->progress(f->progress_ctx, (double)done / lt_raster_tile_count(f->r));
+}
+
+/* The shading half of the vertex stage: every vertex to world space once per frame, so a pixel
+ * interpolates world attributes directly. Indices >= nv are dropped by the raster, never read. */
+static void world_task(void *ctx, int d, int wk)
+{
+    (void)wk;
+    lt_frame *f = ctx;
+    const lt_render_draw *dr = &f->sc->draws[d];
+    const float *M = f->xf + (size_t)d * 21, *Nm = M + 12;
+    float *o = f->wv + f->voff[d] * 6;
+    for (uint32_t i = 0; i < dr->raster.nv; i++, o += 6) {
+        const float *p = dr->raster.positions + 3 * (size_t)i, *n = dr->normals + 3 * (size_t)i;
+        for (int k = 0; k < 3; k++) {
+            o[k] = M[k * 4] * p[0] + M[k * 4 + 1] * p[1] + M[k * 4 + 2] * p[2] + M[k * 4 + 3];
+            o[3 + k] = Nm[k * 3] * n[0] + Nm[k * 3 + 1] * n[1] + Nm[k * 3 + 2] * n[2];
+        }
+    }
 }
 
 int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shading *sh, lt_pool *pool, char *err,
@@ -385,6 +437,17 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shad
     f->aspect = (float)f->cfg.width / (float)f->cfg.height;
     f->sc = sc;
     f->sh = sh;
+    size_t vo = 0;
+    for (int i = 0; i < sc->ndraws; i++) {
+        f->voff[i] = vo;
+        vo += sc->draws[i].raster.nv;
+    }
+    uint64_t tv = lt_clock_ns();
+    if (pool)
+        lt_pool_for(pool, sc->ndraws, world_task, f);
+    else
+        for (int i = 0; i < sc->ndraws; i++) world_task(f, i, 0);
+    double world_ms = lt_clock_ms_since(tv);
     for (int i = 0; i < f->nw; i++) f->w[i].raster_ns = f->w[i].shade_ns = f->w[i].shaded = f->w[i].background = 0;
     atomic_store(&f->tiles_done, 0);
 
@@ -409,7 +472,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shad
         f->st.shaded += f->w[i].shaded;
         f->st.background += f->w[i].background;
     }
-    f->st.vertex_ms = rs.vertex_ms;
+    f->st.vertex_ms = rs.vertex_ms + world_ms;
     f->st.bin_ms = rs.bin_ms;
     f->st.raster_ms = (double)rn / 1e6 / used;
     f->st.shade_ms = (double)sn / 1e6 / used;
