@@ -18,10 +18,11 @@ typedef struct lt_cli_common {
 /* Option-table entries for the common options; splice into a verb's table with
  * LT_CLI_COMMON_OPTS(&common). */
 #define LT_CLI_COMMON_OPTS(c)                                                                   \
-    {"simd", LT_OPT_CHOICE, &(c)->simd, "B", "SIMD backend: scalar|sse2|avx2|neon (default: best)", \
-     .choices = "scalar|sse2|avx2|neon"},                                                       \
-    {"threads", LT_OPT_INT, &(c)->threads, "N", "worker threads (default: online cores)", .min = 1, .max = 256}, \
-    {"quiet", LT_OPT_FLAG, &(c)->quiet, NULL, "no progress output"}
+    {.name = "simd", .kind = LT_OPT_CHOICE, .dst = &(c)->simd, .metavar = "B",                  \
+     .help = "SIMD backend: scalar|sse2|avx2|neon (default: best)", .choices = "scalar|sse2|avx2|neon"}, \
+    {.name = "threads", .kind = LT_OPT_INT, .dst = &(c)->threads, .metavar = "N",               \
+     .help = "worker threads (default: online cores)", .min = 1, .max = 256},                   \
+    {.name = "quiet", .kind = LT_OPT_FLAG, .dst = &(c)->quiet, .help = "no progress output"}
 
 /* Applies --simd (or LUTRA_SIMD). Returns 0, or prints why to stderr and returns -1. */
 int lt_cli_apply_common(const char *verb, const lt_cli_common *c);
