@@ -340,7 +340,8 @@ static void bin_count(const lt_raster *r, rs_chunk *ch, const lt_rs_tri *t)
 }
 
 /* Sets up one (possibly clipped) triangle; returns 0, or -1 when the chunk's array is full. */
-static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, uint32_t draw, uint32_t tri)
+static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, uint32_t draw, uint32_t tri,
+                     int identity)
 {
     int64_t area = ((int64_t)in[1].X - in[0].X) * ((int64_t)in[2].Y - in[0].Y) -
                    ((int64_t)in[1].Y - in[0].Y) * ((int64_t)in[2].X - in[0].X);
@@ -392,6 +393,9 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, u
         const sv *tmp = v[1];
         v[1] = v[2];
         v[2] = tmp;
+        int ts = s[1];
+        s[1] = s[2];
+        s[2] = ts;
         a2 = -a2;
     }
     lt_rs_tri *t = &ch->tris[ch->ntris];
@@ -435,12 +439,27 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, u
     /* barycentric planes: n = sum_k q_k * E_k / area, with q = (b1, b2, 1) / w of vertex k */
     double inv = 1.0 / (double)a2;
     double n[3][3] = {{0}};
+    double pl[3][3];
     for (int k = 0; k < 3; k++) {
-        double q[3] = {v[k]->b1 * v[k]->iw, v[k]->b2 * v[k]->iw, v[k]->iw};
-        for (int m = 0; m < 3; m++) {
-            n[m][0] += q[m] * eo[k];
-            n[m][1] += q[m] * (-16.0 * (double)t->dy[k]);
-            n[m][2] += q[m] * (16.0 * (double)t->dx[k]);
+        pl[k][0] = eo[k];
+        pl[k][1] = -16.0 * (double)t->dy[k];
+        pl[k][2] = 16.0 * (double)t->dx[k];
+    }
+    if (identity) {
+        /* unclipped: b1 and b2 are input vertices 1 and 2, so n1 and n2 have one term each (the
+         * general sum below adds only exact zeros to it, so both give the same bits) */
+        for (int k = 0; k < 3; k++) {
+            int m = s[k] - 1; /* input vertex s[k] sits at canonical position k */
+            for (int j = 0; j < 3; j++) {
+                if (m >= 0) n[m][j] = v[k]->iw * pl[k][j];
+                n[2][j] += v[k]->iw * pl[k][j];
+            }
+        }
+    } else {
+        for (int k = 0; k < 3; k++) {
+            double q[3] = {v[k]->b1 * v[k]->iw, v[k]->b2 * v[k]->iw, v[k]->iw};
+            for (int m = 0; m < 3; m++)
+                for (int j = 0; j < 3; j++) n[m][j] += q[m] * pl[k][j];
         }
     }
     for (int j = 0; j < 3; j++) {
@@ -507,7 +526,7 @@ static int clip_tri(const lt_raster *r, rs_chunk *ch, const rs_vert *const vin[3
     }
     for (int i = 1; i + 1 < n; i++) {
         sv t3[3] = {s[0], s[i], s[i + 1]};
-        if (setup_tri(r, ch, t3, cull, draw, tri) != 0) return -1;
+        if (setup_tri(r, ch, t3, cull, draw, tri, 0) != 0) return -1;
     }
     return 0;
 }
@@ -552,6 +571,17 @@ static void setup_task(void *ctx, int ci, int worker)
             ch->st.clipped++;
             rc = clip_tri(r, ch, vv, clip, dr->cull_back, (uint32_t)d, t);
         } else {
+            /* cull before copying anything: about half of a closed mesh goes here */
+            int64_t area = ((int64_t)vv[1]->X - vv[0]->X) * ((int64_t)vv[2]->Y - vv[0]->Y) -
+                           ((int64_t)vv[1]->Y - vv[0]->Y) * ((int64_t)vv[2]->X - vv[0]->X);
+            if (area == 0) {
+                ch->st.degenerate++;
+                continue;
+            }
+            if (dr->cull_back && area > 0) {
+                ch->st.culled++;
+                continue;
+            }
             sv s[3];
             for (int k = 0; k < 3; k++) {
                 s[k].X = vv[k]->X;
@@ -561,7 +591,7 @@ static void setup_task(void *ctx, int ci, int worker)
                 s[k].b1 = k == 1;
                 s[k].b2 = k == 2;
             }
-            rc = setup_tri(r, ch, s, dr->cull_back, (uint32_t)d, t);
+            rc = setup_tri(r, ch, s, dr->cull_back, (uint32_t)d, t, 1);
         }
         if (rc != 0) return; /* array full: the caller grows it and runs the chunk again */
     }
