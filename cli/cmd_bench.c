@@ -1,9 +1,9 @@
 /* cli/cmd_bench.c: `lutra bench`: benchmarks as programs, medians over frames after warm-up.
  *
- * Stages are a table (`stages[]`): today only "raster" (vertex, bin and raster into the
- * visibility buffer). A full-frame stage (raster + shade) slots in beside it with its own run
- * function and becomes the default; the scene set-up, the sweep over backends x tile sizes x
- * threads and the report are shared. */
+ * Stages: "frame" (the default: whole frames through cli/session.h, every path x threads x
+ * backend, round-robin, optionally against the llvmpipe peer) is cli/cmd_bench_frame.c;
+ * "raster" (vertex, bin and raster into the visibility buffer, per backend x tile x threads) is
+ * the table `stages[]` here. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -212,14 +212,24 @@ static int parse_int_list(const char *verb, const char *opt, const char *s, int 
     return n;
 }
 
+int lt_bench_frame_main(int argc, char **argv); /* cli/cmd_bench_frame.c */
+
 int lt_cmd_bench(int argc, char **argv)
 {
+    /* --stage frame (the default) lives in cmd_bench_frame.c; --stage raster is below. */
+    int raster_stage = 0;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--stage=raster") == 0 || (strcmp(argv[i], "--stage") == 0 && i + 1 < argc &&
+                                                       strcmp(argv[i + 1], "raster") == 0))
+            raster_stage = 1;
+    }
+    if (!raster_stage) return lt_bench_frame_main(argc, argv);
     const char *verb = argv[0];
     const char *stage = "raster", *scenes = "chart32,chart128,dragon", *threads = "1,2", *tiles = "32,64";
     const char *backends = "all", *data = NULL;
     int frames = 15, warmup = 3, w = 1280, h = 720, quiet = 0;
     static const lt_verb_info v = {
-        "bench", "[--stage raster] [--scenes LIST] [--backends LIST] [--threads LIST] [--tiles LIST] [--frames N]",
+        "bench --stage raster", "--stage raster [--scenes LIST] [--backends LIST] [--threads LIST] [--tiles LIST] [--frames N]",
         "Measures throughput with medians over --frames frames after --warmup frames, for every\n"
         "combination of scene, SIMD backend, tile size and thread count. Stage 'raster' reports\n"
         "vertex/bin/raster ms per frame, triangles/s and Mpixel/s (viewport pixels resolved into the\n"
