@@ -259,6 +259,40 @@ static void test_load_dispatch(void **state)
     unlink(p2);
 }
 
+/* Random byte damage to valid files: every result is a mesh or a message, never a crash (run
+ * under ASan/UBSan by the sanitizer build). */
+static void test_mutations(void **state)
+{
+    (void)state;
+    uint64_t x = 12345;
+    unsigned char bin[1024], buf[1024];
+    size_t nb = ply_binary(bin, 0);
+    const char *obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/1/1 4/2/1\nf -1 -2 -3\n";
+    const char *ascii = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    static const unsigned char junk[] = {'0', '9', '-', '/', ' ', '\n', 0, 0xff, 'e', 'x', 200, 3};
+    for (int it = 0; it < 3000; it++) {
+        int kind = it % 3;
+        const unsigned char *src = kind == 0 ? bin : (const unsigned char *)(kind == 1 ? obj : ascii);
+        size_t n = kind == 0 ? nb : strlen((const char *)src);
+        memcpy(buf, src, n);
+        int edits = 1 + it % 4;
+        for (int e = 0; e < edits; e++) {
+            x = x * 6364136223846793005ull + 1442695040888963407ull;
+            buf[(x >> 33) % n] = junk[(x >> 20) % sizeof junk];
+        }
+        lt_mesh m;
+        int rc = kind == 1 ? lt_mesh_parse_obj("m.obj", (const char *)buf, n, &m, err, sizeof err)
+                           : lt_mesh_parse_ply("m.ply", buf, n, &m, err, sizeof err);
+        if (rc == 0) {
+            for (uint32_t i = 0; i < 3 * m.nt; i++) assert_true(m.indices[i] < m.nv);
+            lt_mesh_free(&m);
+        } else {
+            assert_true(strlen(err) > 0);
+        }
+    }
+}
+
 static void test_uv_sphere(void **state)
 {
     (void)state;
@@ -298,6 +332,7 @@ int main(void)
         cmocka_unit_test(test_ply),
         cmocka_unit_test(test_ply_file),
         cmocka_unit_test(test_load_dispatch),
+        cmocka_unit_test(test_mutations),
         cmocka_unit_test(test_uv_sphere),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
