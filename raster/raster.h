@@ -88,7 +88,9 @@ lt_raster *lt_raster_create(const lt_raster_config *cfg, char *err, unsigned lon
 void lt_raster_destroy(lt_raster *r);
 
 /* Vertex transform, clipping, snapping and binning. pool may be NULL (runs on this thread).
- * Returns 0, or -1 when memory for the frame cannot be had (nothing is rastered then). */
+ * draws[i].positions and .indices must stay valid during the call only. Picks the SIMD kernel
+ * from lt_simd_active() for the tiles of this frame. Returns 0, or -1 when memory for the frame
+ * cannot be had (the frame then rasters as empty). */
 int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_draw *draws, int ndraws,
                     lt_pool *pool);
 
@@ -100,7 +102,8 @@ void lt_raster_tile_rect(const lt_raster *r, int tile, int *x0, int *y0, int *x1
 /* Rasterizes one tile into the visibility buffer: safe to call concurrently for different tiles
  * with different worker indices in 0..workers-1, after lt_raster_setup has returned. */
 void lt_raster_tile(lt_raster *r, int tile, int worker);
-/* Every tile on the pool (NULL: this thread). Sets stats.raster_ms. */
+/* Every tile on the pool (NULL: this thread). Sets stats.raster_ms. A pool with more threads than
+ * config.workers has scratch slots for runs on this thread instead. */
 void lt_raster_run(lt_raster *r, lt_pool *pool);
 
 const lt_raster_vis *lt_raster_vis_get(const lt_raster *r);
