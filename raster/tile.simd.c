@@ -15,15 +15,7 @@
 
 static inline int32_t wrap32(int64_t v) { return (int32_t)(uint32_t)(uint64_t)v; }
 
-static inline int popcount4(int m)
-{
-    int n = 0;
-    while (m) {
-        m &= m - 1;
-        n++;
-    }
-    return n;
-}
+static inline int popcount4(int m) { return __builtin_popcount((unsigned)m); }
 
 typedef struct edge32 {
     int32_t e, sx, sy; /* value at the block origin, step per +x pixel, per +y pixel */
