@@ -197,17 +197,20 @@ static void test_extremes_finite(void **state)
     fixture_make(&f, m, 2, 1.0f);
     /* an environment with the extreme values a sanitized map can hold */
     for (int i = 0; i < 32 * 16 * 3; i++) f.env.rgb[i] = (i % 7 == 0) ? 3.4e38f : (i % 5 == 0) ? 65504.0f : (i % 3 == 0) ? 0.0f : 1e-30f;
-    for (int p = LT_PATH_SI_F32; p <= LT_PATH_SI_U8; p++)
+    /* one table set per path holds all 36 materials; the two spheres step through them in pairs */
+    f.sc.nmaterials = n;
+    for (int p = LT_PATH_SI_F32; p <= LT_PATH_SI_U8; p++) {
+        lt_si_tables t;
+        build(&t, &f, (lt_render_path)p, NULL);
         for (int k = 0; k < n; k += 2) {
-            f.sc.materials = m + k;
-            lt_si_tables t;
-            build(&t, &f, (lt_render_path)p, NULL);
+            f.draws[0].material = (uint32_t)k;
+            f.draws[1].material = (uint32_t)k + 1;
             lt_frame *fr = render(&f, &t, (lt_render_path)p, NULL);
             assert_finite(fr);
             lt_frame_destroy(fr);
-            lt_si_free(&t);
-            if (p != LT_PATH_SI_F32 && p != LT_PATH_SI_U8 && k > 8) break; /* f16/u16 share the f32/u8 code paths */
         }
+        lt_si_free(&t);
+    }
     fixture_free(&f);
 }
 
