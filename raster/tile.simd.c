@@ -15,7 +15,14 @@
 
 static inline int32_t wrap32(int64_t v) { return (int32_t)(uint32_t)(uint64_t)v; }
 
-static inline int popcount4(int m) { return __builtin_popcount((unsigned)m); }
+/* Bits set in a lane mask of at most 8 bits, branch-free (no popcnt in the SSE2/NEON baselines) */
+static inline int popcount4(int m)
+{
+    unsigned x = (unsigned)m;
+    x = x - ((x >> 1) & 0x55u);
+    x = (x & 0x33u) + ((x >> 2) & 0x33u);
+    return (int)((x + (x >> 4)) & 0x0fu);
+}
 
 typedef struct edge32 {
     int32_t e, sx, sy; /* value at the block origin, step per +x pixel, per +y pixel */
