@@ -124,7 +124,7 @@ int lt_cmd_render(int argc, char **argv)
     lt_cli_common c = {0};
     const lt_opt opts[] = {
         {"scene", LT_OPT_STRING, &scene_s, "NAME|FILE", "chart (default), bunny, dragon, extremes, or a scene file", .dst2 = NULL},
-        {"path", LT_OPT_CHOICE, &path_s, "P", "shading path (default si-u16)", .choices = "is|fis|si-f32|si-f16|si-u16|si-u8", .dst2 = NULL},
+        {"path", LT_OPT_CHOICE, &path_s, "P", "shading path (default si-u16)", .choices = "is|fis|si-f32|si-f16|si-u16|si-u8|si-fixed", .dst2 = NULL},
         {"spp", LT_OPT_INT, &spp, "N", "samples per pixel for is and fis (default 16)", .min = 1, .max = 1 << 20},
         {"model", LT_OPT_CHOICE, &model_s, "M", "diffuse lobe: reduced (default) or original (is, fis)",
          .choices = "reduced|original"},

@@ -9,6 +9,7 @@
 #include "platform/clock.h"
 #include "platform/mem.h"
 #include "render/fis.h"
+#include "render/si_fixed.h"
 
 #define PAD 16 /* SoA arrays hold a multiple of 16 entries: the widest SIMD chunk */
 
@@ -46,9 +47,10 @@ struct lt_frame {
     void (*progress)(void *ctx, double done);
     void *progress_ctx;
     lt_frame_stats st;
+    lt_sifx_frame *fx; /* si-fixed: integer tables, vertices and scratch */
 };
 
-static const char *const path_names[LT_PATH_COUNT] = {"is", "fis", "si-f32", "si-f16", "si-u16", "si-u8"};
+static const char *const path_names[LT_PATH_COUNT] = {"is", "fis", "si-f32", "si-f16", "si-u16", "si-u8", "si-fixed"};
 
 const char *lt_render_path_name(lt_render_path p) { return (unsigned)p < LT_PATH_COUNT ? path_names[p] : "?"; }
 int lt_render_path_parse(const char *s)
@@ -57,12 +59,13 @@ int lt_render_path_parse(const char *s)
         if (s && strcmp(s, path_names[i]) == 0) return i;
     return -1;
 }
-int lt_render_path_is_si(lt_render_path p) { return p >= LT_PATH_SI_F32 && p <= LT_PATH_SI_U8; }
+int lt_render_path_is_si(lt_render_path p) { return p >= LT_PATH_SI_F32 && p <= LT_PATH_SI_FIXED; }
 lt_tab_format lt_render_path_dfmt(lt_render_path p)
 {
     switch (p) {
     case LT_PATH_SI_F16: return LT_TAB_F16;
-    case LT_PATH_SI_U16: return LT_TAB_U16;
+    case LT_PATH_SI_U16:
+    case LT_PATH_SI_FIXED: return LT_TAB_U16;
     case LT_PATH_SI_U8: return LT_TAB_U8;
     default: return LT_TAB_F32;
     }
@@ -93,6 +96,7 @@ void lt_frame_destroy(lt_frame *f)
     lt_free(f->rd);
     lt_free(f->wv);
     lt_free(f->voff);
+    lt_sifx_frame_free(f->fx);
     lt_free(f);
 }
 
@@ -238,6 +242,14 @@ static void tile_task(void *ctx, int tile, int wi)
     int x0, y0, x1, y1;
     lt_raster_tile_rect(f->r, tile, &x0, &y0, &x1, &y1);
     const int W = f->cfg.width;
+    if (sh->path == LT_PATH_SI_FIXED) { /* integer shading of the whole tile (render/si_fixed.h) */
+        lt_sifx_tile(f->fx, wi, vis, sc, f->voff, x0, y0, x1, y1, f->rgba, f->depth, f->normal, &w->shaded, &w->background);
+        w->raster_ns += t1 - t0;
+        w->shade_ns += lt_clock_ns() - t1;
+        int done = atomic_fetch_add(&f->tiles_done, 1) + 1;
+        if (wi == 0 && f->progress) f->progress(f->progress_ctx, (double)done / lt_raster_tile_count(f->r));
+        return;
+    }
 
     /* 1. background pixels: primary-ray directions, then the environment */
     int nb = 0;
@@ -448,6 +460,9 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shad
     else
         for (int i = 0; i < sc->ndraws; i++) world_task(f, i, 0);
     double world_ms = lt_clock_ms_since(tv);
+    if (sh->path == LT_PATH_SI_FIXED &&
+        lt_sifx_frame_begin(&f->fx, sh->si, sc, f->wv, vo, f->nw, f->cfg.tile_size, f->cfg.width, f->cfg.height, err, errn) != 0)
+        return -1;
     for (int i = 0; i < f->nw; i++) f->w[i].raster_ns = f->w[i].shade_ns = f->w[i].shaded = f->w[i].background = 0;
     atomic_store(&f->tiles_done, 0);
 

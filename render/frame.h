@@ -36,6 +36,7 @@ typedef enum lt_render_path {
     LT_PATH_SI_F16,
     LT_PATH_SI_U16,
     LT_PATH_SI_U8,
+    LT_PATH_SI_FIXED, /* integer-only shading from the si-u16 tables (render/si_fixed.h) */
     LT_PATH_COUNT
 } lt_render_path;
 
