@@ -287,19 +287,22 @@ int lt_cmd_render(int argc, char **argv)
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
-    progress pg = {!c.quiet && isatty(2) && !lt_render_path_is_si(path), 0, frames, -1};
+    progress pg = {!c.quiet && isatty(2) && !lt_render_path_is_si(path), 0, frames + (frames > 1), -1};
     if (pg.on) lt_frame_set_progress(fr, progress_cb, &pg);
     ms = lt_malloc((size_t)frames * sizeof *ms);
     if (!ms) goto done;
     lt_frame_stats st = {0}, acc = {0};
-    for (int i = 0; i < frames; i++) {
-        pg.frame = i;
+    /* with --frames N > 1, one warm-up frame first (caches, page faults), not counted */
+    int warm = frames > 1 ? 1 : 0;
+    for (int i = -warm; i < frames; i++) {
+        pg.frame = i + warm;
         if (lt_frame_render(fr, &rs, &sh, pool, err, sizeof err) != 0) {
             if (pg.on) fputc('\n', stderr);
             lt_cli_error(VERB, "%s", err);
             goto done;
         }
         st = lt_frame_stats_get(fr);
+        if (i < 0) continue;
         ms[i] = st.total_ms;
         acc.vertex_ms += st.vertex_ms;
         acc.bin_ms += st.bin_ms;
@@ -345,7 +348,7 @@ int lt_cmd_render(int argc, char **argv)
     double med = frames % 2 ? ms[frames / 2] : 0.5 * (ms[frames / 2 - 1] + ms[frames / 2]);
     printf("%s %dx%d %s %s %d thread%s: %.2f ms/frame", sc.name, sc.width, sc.height, lt_render_path_name(path),
            lt_simd_name(lt_simd_active()), lt_pool_threads(pool), lt_pool_threads(pool) == 1 ? "" : "s", med);
-    if (frames > 1) printf(" (median of %d, min %.2f, max %.2f)", frames, ms[0], ms[frames - 1]);
+    if (frames > 1) printf(" (median of %d after 1 warm-up, min %.2f, max %.2f)", frames, ms[0], ms[frames - 1]);
     printf("\n");
     if (!c.quiet) {
         double k = 1.0 / frames;
