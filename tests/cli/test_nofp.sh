@@ -9,13 +9,17 @@
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 CHECK="$SRC/scripts/check_nofp.sh"
 OBJ=$(dirname "$LUTRA")/obj
-NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o"
+NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o $OBJ/render/*.nofp.o"
 
 n=0
 for f in $NOFP_OBJS; do [ -e "$f" ] && n=$((n + 1)); done
 if [ "$n" -lt 2 ]; then fail "nofp: kernel objects exist" "none under $OBJ/fixedpoint"
 else expect_out "nofp: fixedpoint SIMD and nofp objects ($n)" "free of floating-point" sh "$CHECK" $NOFP_OBJS
 fi
+# si-fixed: the per-pixel kernel unit must exist in this build (render/si_fixed_px.nofp.c)
+if [ -e "$OBJ/render/si_fixed_px.nofp.o" ]; then
+  expect_out "nofp: si-fixed per-pixel kernels (render/si_fixed_px.nofp.o)" "free of floating-point" sh "$CHECK" "$OBJ/render/si_fixed_px.nofp.o"
+else fail "nofp: si-fixed kernel object exists" "no $OBJ/render/si_fixed_px.nofp.o"; fi
 
 # negative control, native
 printf 'float lt_nofp_probe(float a, float b) { return a * b + 1.0f; }\nint lt_nofp_int(int a) { return a * 3; }\n' > "$T/probe.c"
@@ -36,6 +40,11 @@ cross() { # name compiler flags...
   if "$ccx" "$@" -O2 -c "$T/probe.c" -o "$T/probe-$name.o" 2>/dev/null; then
     expect_fail "nofp: checker rejects $name float code" "floating-point instructions" sh "$CHECK" "$T/probe-$name.o"
   else skip "nofp: $name negative control" "$ccx failed"; fi
+  gro=""; [ "$name" = aarch64 ] && gro=-mgeneral-regs-only
+  if "$ccx" "$@" $gro -I"$SRC" -std=c11 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L \
+       -c "$SRC/render/si_fixed_px.nofp.c" -o "$T/sifx-$name.o" 2>"$T/cc.err"; then
+    expect_out "nofp: si-fixed per-pixel kernels ($name${gro:+, $gro})" "free of floating-point" sh "$CHECK" "$T/sifx-$name.o"
+  else fail "nofp: compile render/si_fixed_px.nofp.c for $name"; sed 's/^/  | /' "$T/cc.err" | head -5; fi
   case "$name" in i386) return ;; esac
   if "$ccx" "$@" -I"$SRC" -std=c11 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -DLT_HAVE_NEON=1 \
        -DLT_SIMD_BACKEND=neon -DLT_SIMD_BACKEND_NEON=1 -c "$SRC/fixedpoint/fx.simd.c" -o "$T/fx-$name.o" 2>"$T/cc.err"; then
