@@ -1,0 +1,164 @@
+/* bench/cross_render.c: a core-only renderer for the low-end targets (scripts/cross-render.sh).
+ * Links only liblutra.a (no OpenEXR): the chart from render/si_fixed_chart.h under the procedural
+ * studio environment. Renders si-fixed on every SIMD backend available (they must agree bit for
+ * bit) and si-u16, and prints checksums (FNV-1a of the float RGBA bytes), statistics and memory:
+ *
+ *   cross_render [--size WxH] [--env-size WxH] [--lspec N] [--samples N] [--write-u16 FILE]
+ *                [--compare-u16 FILE] [--path P]
+ *
+ * --write-u16 stores the si-u16 image (raw little-endian float RGBA); --compare-u16 reads such a
+ * file (from the x86-64 run) and prints the difference. --path renders only P once (for
+ * instruction counts). Memory figures are platform/mem.h's accounting (lt_mem_get_stats). */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "platform/mem.h"
+#include "platform/simd_backend.h"
+#include "render/frame.h"
+#include "render/metrics.h"
+#include "render/si_fixed.h"
+#include "render/si_fixed_chart.h"
+#include "tables/env_image.h"
+#include "tables/env_studio.h"
+
+static uint64_t fnv1a(const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    uint64_t h = 1469598103934665603ull;
+    for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 1099511628211ull;
+    return h;
+}
+
+static int render(lt_frame *fr, const lt_sifx_chart *ch, const lt_si_tables *si, lt_render_path p)
+{
+    char err[256];
+    lt_render_shading sh = {p, si, &si->lspec, NULL, NULL, 1, 0};
+    if (lt_frame_render(fr, &ch->scene, &sh, NULL, err, sizeof err) != 0) {
+        fprintf(stderr, "render %s: %s\n", lt_render_path_name(p), err);
+        return -1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    int w = 320, h = 180, ew = 256, eh = 128, lspec = 64, samples = 32, segments = 32;
+    const char *write_u16 = NULL, *cmp_u16 = NULL, *only = NULL;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--size") && i + 1 < argc) sscanf(argv[++i], "%dx%d", &w, &h);
+        else if (!strcmp(argv[i], "--env-size") && i + 1 < argc) sscanf(argv[++i], "%dx%d", &ew, &eh);
+        else if (!strcmp(argv[i], "--lspec") && i + 1 < argc) lspec = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--samples") && i + 1 < argc) samples = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--segments") && i + 1 < argc) segments = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--write-u16") && i + 1 < argc) write_u16 = argv[++i];
+        else if (!strcmp(argv[i], "--compare-u16") && i + 1 < argc) cmp_u16 = argv[++i];
+        else if (!strcmp(argv[i], "--path") && i + 1 < argc) only = argv[++i];
+        else {
+            fprintf(stderr, "cross_render: unknown argument '%s'\n", argv[i]);
+            return 2;
+        }
+    }
+    char err[256];
+    lt_sifx_chart ch;
+    lt_image env = {0};
+    if (lt_sifx_chart_make(&ch, segments, w, h) != 0 || lt_env_studio_make(&env, ew, eh) != 0) {
+        fprintf(stderr, "cross_render: out of memory\n");
+        return 1;
+    }
+    size_t m0 = lt_mem_get_stats().current;
+    lt_mem_reset_peak();
+    lt_si_tables si;
+    lt_si_opts o = {LT_TAB_U16, (lt_lfmt)-1, lspec, samples, 0, NULL};
+    if (lt_si_build(&si, &env, ch.mats, 49, &o, err, sizeof err) != 0) {
+        fprintf(stderr, "cross_render: %s\n", err);
+        return 1;
+    }
+    size_t m_si = lt_mem_get_stats().current - m0;
+    lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = w, .height = h, .workers = 1}, err, sizeof err);
+    if (!fr) {
+        fprintf(stderr, "cross_render: %s\n", err);
+        return 1;
+    }
+    size_t n = (size_t)w * h * 4;
+    int rc = 0;
+    if (only) {
+        int p = lt_render_path_parse(only);
+        if (p < 0 || !lt_render_path_is_si((lt_render_path)p)) {
+            fprintf(stderr, "cross_render: --path: an si path\n");
+            return 2;
+        }
+        if (p != LT_PATH_SI_U16 && p != LT_PATH_SI_FIXED) {
+            lt_si_free(&si);
+            o.dfmt = lt_render_path_dfmt((lt_render_path)p);
+            if (lt_si_build(&si, &env, ch.mats, 49, &o, err, sizeof err) != 0) return 1;
+        }
+        if (render(fr, &ch, &si, (lt_render_path)p) != 0) return 1;
+        lt_frame_stats st = lt_frame_stats_get(fr);
+        printf("%s %dx%d: %llu shaded, %llu background px\n", only, w, h, (unsigned long long)st.shaded,
+               (unsigned long long)st.background);
+    } else {
+        float *fx = malloc(n * sizeof(float));
+        uint64_t hfx = 0;
+        lt_simd_backend keep = lt_simd_active();
+        for (int b = 0; b < LT_SIMD_COUNT; b++) {
+            if (!lt_simd_available((lt_simd_backend)b)) continue;
+            lt_simd_set((lt_simd_backend)b);
+            if (render(fr, &ch, &si, LT_PATH_SI_FIXED) != 0) return 1;
+            uint64_t hb = fnv1a(lt_frame_rgba(fr), n * sizeof(float));
+            printf("si-fixed %s fnv1a %016llx\n", lt_simd_name((lt_simd_backend)b), (unsigned long long)hb);
+            if (!hfx) {
+                hfx = hb;
+                memcpy(fx, lt_frame_rgba(fr), n * sizeof(float));
+            } else if (hb != hfx) {
+                printf("FAIL si-fixed differs between backends\n");
+                rc = 1;
+            }
+        }
+        lt_simd_set(keep);
+        size_t peak = lt_mem_get_stats().peak;
+        printf("si-fixed fnv1a %016llx\n", (unsigned long long)hfx);
+        printf("mem: si-u16 tables %zu B, si-fixed frame peak %zu B (tables + frame + integer tables)\n", m_si, peak);
+        if (render(fr, &ch, &si, LT_PATH_SI_U16) != 0) return 1;
+        const float *u = lt_frame_rgba(fr);
+        uint8_t *mask = malloc((size_t)w * h);
+        const uint32_t *d = lt_frame_draw(fr);
+        for (int i = 0; i < w * h; i++) mask[i] = d[i] != 0xffffffffu;
+        double mean[3] = {0, 0, 0};
+        for (int i = 0; i < w * h; i++)
+            for (int c = 0; c < 3; c++) mean[c] += u[4 * i + c] / (double)(w * h);
+        printf("si-u16 fnv1a %016llx mean %.6f %.6f %.6f\n", (unsigned long long)fnv1a(u, n * sizeof(float)), mean[0],
+               mean[1], mean[2]);
+        lt_metrics m;
+        lt_metrics_compare(fx, u, w, h, 4, mask, &m, NULL);
+        printf("si-fixed vs si-u16: PSNR %.2f dB RMSE %.3e max %.3e (%llu covered px)\n", m.psnr, m.rmse, m.max,
+               (unsigned long long)m.pixels);
+        if (write_u16) {
+            FILE *f = fopen(write_u16, "wb");
+            if (!f || fwrite(u, sizeof(float), n, f) != n) rc = 1;
+            if (f) fclose(f);
+        }
+        if (cmp_u16) {
+            float *r = malloc(n * sizeof(float));
+            FILE *f = fopen(cmp_u16, "rb");
+            if (!f || fread(r, sizeof(float), n, f) != n) {
+                printf("FAIL cannot read %s\n", cmp_u16);
+                rc = 1;
+            } else {
+                lt_metrics_compare(u, r, w, h, 4, mask, &m, NULL);
+                printf("si-u16 vs x86-64 si-u16: PSNR %.2f dB RMSE %.3e max %.3e\n", m.psnr, m.rmse, m.max);
+            }
+            if (f) fclose(f);
+            free(r);
+        }
+        free(mask);
+        free(fx);
+    }
+    lt_frame_destroy(fr);
+    lt_si_free(&si);
+    lt_image_free(&env);
+    lt_sifx_chart_free(&ch);
+    return rc;
+}

@@ -1,0 +1,52 @@
+#!/bin/sh
+# Renders chart at 320x180 with si-fixed and si-u16 on a target under qemu-user (or natively) with
+# the core-only program bench/cross_render.c, and compares with the x86-64 build:
+#   - si-fixed: FNV-1a of the float RGBA output must equal x86-64's (bit-identical), and every
+#     SIMD backend on the target must agree (the program checks that itself);
+#   - si-u16 (float): PSNR (peak 1, covered pixels) against x86-64's image >= 60 dB (stated
+#     tolerance, docs/si-fixed.md).
+# Usage: scripts/cross-render.sh TARGET CC "RUN"   (TARGET aarch64 | armv7 | i386 | x86_64)
+# Called by scripts/cross-test.sh for each target. Builds into ${CROSS_RENDER_BUILD:-build}/cross-TARGET
+# (the same library cross-test builds) and ${CROSS_RENDER_BUILD:-build}/cross-x86_64 for the reference.
+set -u
+cd "$(dirname "$0")/.." || exit 1
+t=${1:?target}; cc=${2:?compiler}; run=${3:-}
+B=${CROSS_RENDER_BUILD:-build}
+case $t in
+  aarch64) af="-mcpu=cortex-a53" ;;
+  armv7) af="-mcpu=cortex-a7 -mfpu=neon-vfpv4 -mfloat-abi=hard" ;;
+  i386) af="-msse2 -mfpmath=sse" ;;
+  x86_64) af="" ;;
+  *) echo "cross-render: unknown target '$t'" >&2; exit 2 ;;
+esac
+ARGS="--size 320x180"
+build() { # target cc flags -> prints the program path
+  bt=$1; bcc=$2; shift 2
+  make --no-print-directory -j2 BUILD="$B/cross-$bt" CC="$bcc" WERROR="${CROSS_WERROR:-0}" lib >/dev/null 2>"$B.cross-render.err" || {
+    echo "cross-render: building liblutra for $bt failed:" >&2; tail -5 "$B.cross-render.err" >&2; return 1; }
+  "$bcc" -std=c11 -O2 -ffp-contract=off -fno-strict-aliasing -D_POSIX_C_SOURCE=200809L -I. "$@" \
+    bench/cross_render.c "$B/cross-$bt/liblutra.a" -lpthread -lm -o "$B/cross-$bt/cross_render" 2>"$B.cross-render.err" || {
+    echo "cross-render: compiling bench/cross_render.c for $bt failed:" >&2; tail -5 "$B.cross-render.err" >&2; return 1; }
+}
+mkdir -p "$B"
+echo "== cross-render $t (chart 320x180, si-fixed and si-u16)"
+ref="$B/cross-x86_64/cross_render.out"
+if [ ! -s "$ref" ] || [ "$B/cross-x86_64/cross_render" -ot bench/cross_render.c ] || [ -n "$(find render fixedpoint -newer "$ref" -name '*.c' 2>/dev/null | head -1)" ]; then
+  build x86_64 cc || exit 1
+  "$B/cross-x86_64/cross_render" $ARGS --write-u16 "$B/cross-x86_64/siu16.f32" >"$ref" 2>&1 || { cat "$ref"; echo "FAIL cross-render x86_64 reference"; exit 1; }
+fi
+want=$(sed -n 's/^si-fixed fnv1a \([0-9a-f]*\)$/\1/p' "$ref")
+if [ "$t" = x86_64 ]; then cat "$ref"; echo "PASS cross-render x86_64 si-fixed $want"; exit 0; fi
+build "$t" "$cc" $af || exit 1
+out=$($run "$B/cross-$t/cross_render" $ARGS --compare-u16 "$B/cross-x86_64/siu16.f32" 2>&1); rc=$?
+echo "$out" | sed 's/^/  /'
+got=$(echo "$out" | sed -n 's/^si-fixed fnv1a \([0-9a-f]*\)$/\1/p')
+status=0
+if [ $rc -ne 0 ]; then echo "FAIL cross-render $t: exit $rc"; status=1; fi
+if [ -n "$got" ] && [ "$got" = "$want" ]; then echo "PASS cross-render $t si-fixed bit-identical to x86-64 ($got)"
+else echo "FAIL cross-render $t si-fixed ${got:-none} != x86-64 $want"; status=1; fi
+psnr=$(echo "$out" | sed -n 's/^si-u16 vs x86-64 si-u16: PSNR \([^ ]*\) dB.*/\1/p')
+if [ -n "$psnr" ] && awk -v p="$psnr" 'BEGIN { exit !(p == "inf" || p >= 60) }'; then
+  echo "PASS cross-render $t si-u16 within tolerance of x86-64 (PSNR $psnr dB >= 60)"
+else echo "FAIL cross-render $t si-u16 PSNR ${psnr:-none} against x86-64 (need >= 60 dB)"; status=1; fi
+exit $status
