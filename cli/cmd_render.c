@@ -118,7 +118,7 @@ int lt_cmd_render(int argc, char **argv)
         "si-u16). docs/render.md has the pipeline, the tables and the timings.",
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
     const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
-    const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL;
+    const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL;
     int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0;
     double exposure = 0.0;
     lt_cli_common c = {0};
@@ -142,6 +142,8 @@ int lt_cmd_render(int argc, char **argv)
          .choices = "rgb565|rgba8888|rgba16f"},
         {"frames", LT_OPT_INT, &frames, "N", "render N frames and report the median ms (default 1)", .min = 1, .max = 10000},
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096},
+        {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format f32|f16|rgb9e5 (default: the path's, docs/render.md)",
+         .choices = "f32|f16|rgb9e5"},
         {"lspec-size", LT_OPT_INT, &lspec, "N", "L_spec level-0 size (default 256)", .min = 8, .max = 4096},
         LT_MODEL_COMMON_OPTS(&c),
         {0}};
@@ -243,7 +245,7 @@ int lt_cmd_render(int argc, char **argv)
     lt_is_ctx isc = {0};
     uint64_t tprep = lt_clock_ns();
     if (lt_render_path_is_si(path)) {
-        lt_si_opts o = {lt_render_path_dfmt(path), (lt_lfmt)-1, lspec, 0, 0, pool};
+        lt_si_opts o = {lt_render_path_dfmt(path), lfmt_s ? (lt_lfmt)lt_lfmt_parse(lfmt_s) : (lt_lfmt)-1, lspec, 0, 0, pool};
         if (lt_si_build(&si, &env, mats, sc.nmaterials > 0 ? sc.nmaterials : 0, &o, err, sizeof err) != 0) {
             lt_cli_error(VERB, "%s", err);
             goto done;
