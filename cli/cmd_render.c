@@ -119,6 +119,7 @@ int lt_cmd_render(int argc, char **argv)
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
     const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
     const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL;
+    int tile = 0;
     int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0;
     double exposure = 0.0;
     lt_cli_common c = {0};
@@ -144,6 +145,7 @@ int lt_cmd_render(int argc, char **argv)
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096},
         {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format f32|f16|rgb9e5 (default: the path's, docs/render.md)",
          .choices = "f32|f16|rgb9e5"},
+        {"tile", LT_OPT_INT, &tile, "N", "tile size 32 or 64 (default 32)", .min = 32, .max = 64},
         {"lspec-size", LT_OPT_INT, &lspec, "N", "L_spec level-0 size (default 256)", .min = 8, .max = 4096},
         LT_MODEL_COMMON_OPTS(&c),
         {0}};
@@ -283,7 +285,11 @@ int lt_cmd_render(int argc, char **argv)
     }
     double prep_ms = lt_clock_ms_since(tprep);
 
-    lt_frame_config fc = {sc.width, sc.height, 0, lt_pool_threads(pool), aovs};
+    if (tile != 0 && tile != 32 && tile != 64) {
+        lt_cli_error(VERB, "--tile %d: expected 32 or 64", tile);
+        goto done;
+    }
+    lt_frame_config fc = {sc.width, sc.height, tile, lt_pool_threads(pool), aovs};
     fr = lt_frame_create(&fc, err, sizeof err);
     if (!fr) {
         lt_cli_error(VERB, "%s", err);

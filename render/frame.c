@@ -108,7 +108,7 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
         return NULL;
     }
     f->cfg = *cfg;
-    if (f->cfg.tile_size == 0) f->cfg.tile_size = LT_RASTER_DEFAULT_TILE;
+    if (f->cfg.tile_size == 0) f->cfg.tile_size = 32; /* measured ~6% faster than 64 on the chart (docs/render.md) */
     if (f->cfg.workers <= 0) f->cfg.workers = 1;
     lt_raster_config rc = {cfg->width, cfg->height, f->cfg.tile_size, f->cfg.workers, (cfg->aovs & LT_AOV_OVERDRAW) != 0};
     f->r = lt_raster_create(&rc, err, errn);
