@@ -251,48 +251,26 @@ static void tile_task(void *ctx, int tile, int wi)
         return;
     }
 
-    /* 1. background pixels: primary-ray directions, then the environment */
-    int nb = 0;
+    /* 1. background pixels: the environment along the primary rays, in SIMD over the tile's rows */
     const float *R = f->cam_rot;
     const float sx = 2.0f * f->tan_half * f->aspect / (float)W, sy = 2.0f * f->tan_half / (float)f->cfg.height;
-    for (int y = y0; y < y1; y++) {
-        float ny = f->tan_half - ((float)y + 0.5f) * sy;
-        /* camera ray (nx, ny, -1) -> world, with nx = -tan*aspect + (x + 0.5) sx */
-        float bx = R[1] * ny - R[2], by = R[4] * ny - R[5], bz = R[7] * ny - R[8];
-        const uint32_t *drow = vis->draw + (size_t)y * W;
-        const float r0 = R[0], r3 = R[3], r6 = R[6], ox = f->tan_half * f->aspect;
-        float *const d0 = w->a[0], *const d1 = w->a[1], *const d2 = w->a[2];
-        int32_t *const pix = w->pix;
-        for (int x = x0; x < x1; x++) {
-            if (drow[x] != LT_RASTER_NONE) continue;
-            float nx = ((float)x + 0.5f) * sx - ox;
-            d0[nb] = r0 * nx + bx;
-            d1[nb] = r3 * nx + by;
-            d2[nb] = r6 * nx + bz;
-            pix[nb++] = y * W + x;
-        }
+    const float ox = f->tan_half * f->aspect;
+    /* camera ray (nx, ny, -1) with nx = (x + 1/2) sx - ox, ny = tan - (y + 1/2) sy, rotated to world */
+    lt_si_bgrect br = {x0, y0, x1, y1, W, vis->draw, f->rgba, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    for (int i = 0; i < 3; i++) {
+        br.base[i] = -ox * R[i * 3] + f->tan_half * R[i * 3 + 1] - R[i * 3 + 2];
+        br.ystep[i] = -sy * R[i * 3 + 1];
+        br.step[i] = sx * R[i * 3];
     }
-    if (nb > 0) {
-        for (int k = nb; k < ((nb + PAD - 1) / PAD) * PAD; k++) w->a[0][k] = w->a[1][k] = 0, w->a[2][k] = -1;
-        const float *d[3] = {w->a[0], w->a[1], w->a[2]};
-        float *o[3] = {w->a[6], w->a[7], w->a[8]};
-        lt_si_background(sh->background, nb, d, o);
-        float *const rgba = f->rgba;
-        const float *o0 = o[0], *o1 = o[1], *o2 = o[2];
-        const int32_t *pix = w->pix;
-        for (int i = 0; i < nb; i++) {
-            float *px = rgba + (size_t)pix[i] * 4;
-            px[0] = o0[i];
-            px[1] = o1[i];
-            px[2] = o2[i];
-            px[3] = 1.0f;
-        }
-        if (f->depth || f->normal)
-            for (int i = 0; i < nb; i++) {
-                if (f->depth) f->depth[pix[i]] = 1.0f;
-                if (f->normal) memset(f->normal + (size_t)pix[i] * 3, 0, 3 * sizeof(float));
+    int nb = lt_si_background_rows(sh->background, &br);
+    if (nb > 0 && (f->depth || f->normal))
+        for (int y = y0; y < y1; y++)
+            for (int x = x0; x < x1; x++) {
+                int p = y * W + x;
+                if (vis->draw[p] != LT_RASTER_NONE) continue;
+                if (f->depth) f->depth[p] = 1.0f;
+                if (f->normal) memset(f->normal + (size_t)p * 3, 0, 3 * sizeof(float));
             }
-    }
 
     /* 2. covered pixels, counted per material */
     int nc = 0, nd = 0;

@@ -103,6 +103,17 @@ void lt_si_lmap_free(lt_si_lmap *m);
  * The arrays hold at least n rounded up to 16 entries (the tail lanes are computed and ignored). */
 void lt_si_shade(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
                  const float eye[3], float *const out[3]);
+/* A rectangle of the framebuffer for the background pass: the ray through pixel centre
+ * (x + 1/2, y + 1/2) is base + (y + 1/2) ystep + (x + 1/2) step (world, not unit). */
+typedef struct lt_si_bgrect {
+    int x0, y0, x1, y1;      /* [x0, x1) x [y0, y1) */
+    int stride;              /* pixels per row of draw and rgba */
+    const uint32_t *draw;    /* the visibility buffer's draw per pixel (LT_RASTER_NONE = background) */
+    float *rgba;             /* the framebuffer, 4 floats per pixel */
+    float base[3], ystep[3], step[3];
+} lt_si_bgrect;
+/* Writes the environment into every background pixel of the rectangle; returns how many. */
+int lt_si_background_rows(const lt_si_lmap *map, const lt_si_bgrect *r);
 /* Background: n directions d (SoA, need not be unit) -> level 0 of map (the mirror level). */
 void lt_si_background(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
 

@@ -5,7 +5,8 @@
 #define DECL(b)                                                                                                  \
     void lt_si_shade_k_##b(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3], \
                            const float eye[3], float *const out[3]);                                             \
-    void lt_si_background_k_##b(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
+    void lt_si_background_k_##b(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]); \
+    int lt_si_background_rows_k_##b(const lt_si_lmap *map, const lt_si_bgrect *r);
 DECL(scalar)
 #ifdef LT_HAVE_SSE2
 DECL(sse2)
@@ -47,5 +48,21 @@ void lt_si_background(const lt_si_lmap *map, int n, const float *const d[3], flo
     case LT_SIMD_NEON: lt_si_background_k_neon(map, n, d, out); return;
 #endif
     default: lt_si_background_k_scalar(map, n, d, out); return;
+    }
+}
+
+int lt_si_background_rows(const lt_si_lmap *map, const lt_si_bgrect *r)
+{
+    switch (lt_simd_active()) {
+#ifdef LT_HAVE_SSE2
+    case LT_SIMD_SSE2: return lt_si_background_rows_k_sse2(map, r);
+#endif
+#ifdef LT_HAVE_AVX2
+    case LT_SIMD_AVX2: return lt_si_background_rows_k_avx2(map, r);
+#endif
+#ifdef LT_HAVE_NEON
+    case LT_SIMD_NEON: return lt_si_background_rows_k_neon(map, r);
+#endif
+    default: return lt_si_background_rows_k_scalar(map, r);
     }
 }

@@ -16,6 +16,7 @@
 void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
                                const float *const nrm[3], const float eye[3], float *const out[3]);
 void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
+int LT_SIMD_FN(lt_si_background_rows_k)(const lt_si_lmap *map, const lt_si_bgrect *r);
 
 /* Non-negative halves in the low / high 16 bits of each lane (the tables hold no sign or Inf). */
 static inline lt_vf half_lo(lt_vi w)
@@ -246,4 +247,49 @@ void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *c
         lt_vf_storeu(out[1] + i, finite_pos(L.g));
         lt_vf_storeu(out[2] + i, finite_pos(L.b));
     }
+}
+
+/* Background over a rectangle of the framebuffer: chunks of LT_W pixels of a row, skipped when
+ * every pixel is covered; ray directions made in registers (d = base_y + (x + 1/2) step); only the
+ * uncovered lanes are written. Returns the number of pixels written. */
+int LT_SIMD_FN(lt_si_background_rows_k)(const lt_si_lmap *map, const lt_si_bgrect *r)
+{
+    int written = 0;
+    const lt_vi none = lt_vi_set1((int32_t)0xffffffff);
+    const lt_vf sx = lt_vf_set1(r->step[0]), sy = lt_vf_set1(r->step[1]), sz = lt_vf_set1(r->step[2]);
+    float tr[LT_W], tg[LT_W], tb[LT_W];
+    int32_t tm[LT_W];
+    for (int y = r->y0; y < r->y1; y++) {
+        const int32_t *drow = (const int32_t *)r->draw + (size_t)y * r->stride;
+        float *frow = r->rgba + (size_t)y * r->stride * 4;
+        float fy = (float)y + 0.5f;
+        lt_vf bx = lt_vf_set1(r->base[0] + fy * r->ystep[0]);
+        lt_vf by = lt_vf_set1(r->base[1] + fy * r->ystep[1]);
+        lt_vf bz = lt_vf_set1(r->base[2] + fy * r->ystep[2]);
+        for (int x = r->x0; x < r->x1; x += LT_W) {
+            int left = r->x1 - x;
+            lt_vi lane = lt_vi_lt(lt_vi_iota(), lt_vi_set1(left < LT_W ? left : LT_W));
+            lt_vi d = lt_vi_load_mask(drow + x, lane);
+            lt_vi bg = lt_vi_and(lane, lt_vi_eq(d, none));
+            if (!lt_vi_any(bg)) continue;
+            lt_vf fx = lt_vf_add(lt_vi_to_vf(lt_vi_add(lt_vi_iota(), lt_vi_set1(x))), lt_vf_set1(0.5f));
+            lt_vf u, v;
+            octa(lt_vf_fma(fx, sx, bx), lt_vf_fma(fx, sy, by), lt_vf_fma(fx, sz, bz), &u, &v);
+            rgb_v L = bilinear(map, map->off[0], map->n[0], u, v);
+            lt_vf_storeu(tr, finite_pos(L.r));
+            lt_vf_storeu(tg, finite_pos(L.g));
+            lt_vf_storeu(tb, finite_pos(L.b));
+            lt_vi_storeu(tm, bg);
+            for (int i = 0; i < LT_W; i++) {
+                if (!tm[i]) continue;
+                float *px = frow + (size_t)(x + i) * 4;
+                px[0] = tr[i];
+                px[1] = tg[i];
+                px[2] = tb[i];
+                px[3] = 1.0f;
+                written++;
+            }
+        }
+    }
+    return written;
 }
