@@ -101,16 +101,20 @@ void lt_sifx_octa_texel(const int64_t d[3], int32_t N, int32_t *x, int32_t *y)
     *y = texel_of(b, N);
 }
 
-/* Slice q at texel coordinate c (Q16.16): off + rng u in Q2.30, >= 0 */
-static inline int64_t dval(const lt_sifx_mat *mm, int q, int32_t c)
+/* Slice q's value from its fetch u (Q16w): off + rng u in Q2.30, >= 0 */
+static inline int64_t dval(const lt_sifx_mat *mm, int q, int32_t u)
 {
-    int32_t u = lt_fx_lut_fetch(&mm->d[q], &c);
     int64_t v = mm->off30[q] + rnd64((int64_t)mm->rng30[q] * u, 16);
     return v > 0 ? v : 0;
 }
 
 static inline int32_t sat_q16(int64_t x) { return x <= 0 ? 0 : x >= INT32_MAX ? INT32_MAX : (int32_t)x; }
 
+#define CHUNK 64
+
+/* Per chunk of up to CHUNK pixels: the geometry per pixel here (int64, scalar), then the table
+ * and map fetches as arrays on the active SIMD backend's int32 lanes (lt_fx_hdr_bilinear_n,
+ * lt_fx_lut_fetch_n: bit-identical to the scalar fetches on every backend), then the sums. */
 void lt_sifx_shade_px(const lt_sifx_tables *t, int m, int n, const int32_t *vert, const int32_t *tri,
                       const int32_t *b, int32_t *out)
 {
@@ -119,59 +123,87 @@ void lt_sifx_shade_px(const lt_sifx_tables *t, int m, int n, const int32_t *vert
     const int32_t nmu = t->mu_res - 1;
     const lt_fx_hdrmap *map0 = &t->lvl[mm->lvl[0]], *map1 = &t->lvl[mm->lvl[1]];
     const int32_t n0 = t->lvl_n[mm->lvl[0]], n1 = t->lvl_n[mm->lvl[1]];
-    for (int i = 0; i < n; i++) {
-        const int32_t *v0 = vert + 6 * (size_t)tri[3 * i], *v1 = vert + 6 * (size_t)tri[3 * i + 1];
-        const int32_t *v2 = vert + 6 * (size_t)tri[3 * i + 2];
-        const int64_t b1 = b[2 * i], b2 = b[2 * i + 1];
-        int64_t a[6];
-        for (int k = 0; k < 6; k++)
-            a[k] = v0[k] + rnd64(((int64_t)v1[k] - v0[k]) * b1 + ((int64_t)v2[k] - v0[k]) * b2, 30);
-        int64_t vv[3] = {-a[0], -a[1], -a[2]};
-        int32_t v[3] = {0, 0, 1 << 30}, nn[3];
-        norm30(vv, v);
-        if (!norm30(a + 3, nn)) nn[0] = v[0], nn[1] = v[1], nn[2] = v[2];
-        int64_t d = rnd64((int64_t)nn[0] * v[0] + (int64_t)nn[1] * v[1] + (int64_t)nn[2] * v[2], 30);
-        int64_t mu = d < 0 ? 0 : d > ONE30 ? ONE30 : d;
-        int32_t cmu = (int32_t)rnd64(mu * nmu, 14); /* mu (N - 1) in Q16.16 */
-        int64_t acc[3] = {0, 0, 0};
-        if (lobes & LT_SI_LOBE_SS) {
-            int64_t R[3];
-            for (int k = 0; k < 3; k++) R[k] = rnd64(2 * d * nn[k], 30) - v[k];
-            int64_t oa, ob;
-            octa_ab(R, &oa, &ob);
-            int32_t L[3];
-            lt_fx_hdr_bilinear(map0, texel_of(oa, n0), texel_of(ob, n0), L);
-            if (mm->lvl_t > 0) {
-                int32_t L1[3];
-                lt_fx_hdr_bilinear(map1, texel_of(oa, n1), texel_of(ob, n1), L1);
-                for (int c = 0; c < 3; c++) L[c] = lt_fx_lerp(L[c], L1[c], mm->lvl_t);
+    const int two = mm->lvl_t > 0;
+    int32_t cmu[CHUNK], X0[CHUNK], Y0[CHUNK], X1[CHUNK], Y1[CHUNK], L0[3][CHUNK], L1[3][CHUNK], U[CHUNK];
+    int32_t E[2][3][CHUNK];
+    for (int i0 = 0; i0 < n; i0 += CHUNK) {
+        const int k = n - i0 < CHUNK ? n - i0 : CHUNK;
+        for (int j = 0; j < k; j++) {
+            const int i = i0 + j;
+            const int32_t *v0 = vert + 6 * (size_t)tri[3 * i], *v1 = vert + 6 * (size_t)tri[3 * i + 1];
+            const int32_t *v2 = vert + 6 * (size_t)tri[3 * i + 2];
+            const int64_t b1 = b[2 * i], b2 = b[2 * i + 1];
+            int64_t a[6];
+            for (int q = 0; q < 6; q++)
+                a[q] = v0[q] + rnd64(((int64_t)v1[q] - v0[q]) * b1 + ((int64_t)v2[q] - v0[q]) * b2, 30);
+            int64_t vv[3] = {-a[0], -a[1], -a[2]};
+            int32_t v[3] = {0, 0, 1 << 30}, nn[3];
+            norm30(vv, v);
+            if (!norm30(a + 3, nn)) nn[0] = v[0], nn[1] = v[1], nn[2] = v[2];
+            int64_t d = rnd64((int64_t)nn[0] * v[0] + (int64_t)nn[1] * v[1] + (int64_t)nn[2] * v[2], 30);
+            int64_t mu = d < 0 ? 0 : d > ONE30 ? ONE30 : d;
+            cmu[j] = (int32_t)rnd64(mu * nmu, 14); /* mu (N - 1) in Q16.16 */
+            if (lobes & LT_SI_LOBE_SS) {
+                int64_t R[3];
+                for (int q = 0; q < 3; q++) R[q] = rnd64(2 * d * nn[q], 30) - v[q];
+                int64_t oa, ob;
+                octa_ab(R, &oa, &ob);
+                X0[j] = texel_of(oa, n0);
+                Y0[j] = texel_of(ob, n0);
+                X1[j] = texel_of(oa, n1);
+                Y1[j] = texel_of(ob, n1);
             }
-            for (int c = 0; c < 3; c++) acc[c] = rnd64((int64_t)L[c] * dval(mm, c, cmu), 30);
-        }
-        if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
-            const int64_t x = nn[0], y = nn[1], z = nn[2];
-            int64_t p[9];
-            p[0] = ONE30;
-            p[1] = y;
-            p[2] = z;
-            p[3] = x;
-            p[4] = rnd64(x * y, 30);
-            p[5] = rnd64(y * z, 30);
-            p[6] = rnd64(3 * z * z, 30) - ONE30;
-            p[7] = rnd64(x * z, 30);
-            p[8] = rnd64(x * x - y * y, 30);
-            for (int lobe = 0; lobe < 2; lobe++) {
-                if (!(lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
-                for (int c = 0; c < 3; c++) {
-                    const int32_t *co = mm->sh[lobe][c];
-                    int64_t s = 0;
-                    for (int j = 0; j < 9; j++) s += co[j] * p[j];
-                    s = rnd64(s, 30);
-                    if (s > 0) acc[c] += rnd64(s * dval(mm, 3 + 3 * lobe + c, cmu), 30);
+            if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
+                const int64_t x = nn[0], y = nn[1], z = nn[2];
+                int64_t p[9];
+                p[0] = ONE30;
+                p[1] = y;
+                p[2] = z;
+                p[3] = x;
+                p[4] = rnd64(x * y, 30);
+                p[5] = rnd64(y * z, 30);
+                p[6] = rnd64(3 * z * z, 30) - ONE30;
+                p[7] = rnd64(x * z, 30);
+                p[8] = rnd64(x * x - y * y, 30);
+                for (int lobe = 0; lobe < 2; lobe++) {
+                    if (!(lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
+                    for (int c = 0; c < 3; c++) {
+                        const int32_t *co = mm->sh[lobe][c];
+                        int64_t s = 0;
+                        for (int q = 0; q < 9; q++) s += co[q] * p[q];
+                        E[lobe][c][j] = sat_q16(rnd64(s, 30)); /* max(0, .): SH ringing can go negative */
+                    }
                 }
             }
         }
-        for (int c = 0; c < 3; c++) out[3 * i + c] = sat_q16(acc[c]);
+        int64_t acc[3][CHUNK];
+        for (int c = 0; c < 3; c++)
+            for (int j = 0; j < k; j++) acc[c][j] = 0;
+        const int32_t *cm[1] = {cmu};
+        if (lobes & LT_SI_LOBE_SS) {
+            int32_t *o0[3] = {L0[0], L0[1], L0[2]}, *o1[3] = {L1[0], L1[1], L1[2]};
+            lt_fx_hdr_bilinear_n(map0, k, X0, Y0, o0);
+            if (two) {
+                lt_fx_hdr_bilinear_n(map1, k, X1, Y1, o1);
+                for (int c = 0; c < 3; c++)
+                    for (int j = 0; j < k; j++) L0[c][j] = lt_fx_lerp(L0[c][j], L1[c][j], mm->lvl_t);
+            }
+            for (int c = 0; c < 3; c++) {
+                lt_fx_lut_fetch_n(&mm->d[c], k, cm, U);
+                for (int j = 0; j < k; j++) acc[c][j] = rnd64((int64_t)L0[c][j] * dval(mm, c, U[j]), 30);
+            }
+        }
+        for (int lobe = 0; lobe < 2; lobe++) {
+            if (!(lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
+            for (int c = 0; c < 3; c++) {
+                const int q = 3 + 3 * lobe + c;
+                lt_fx_lut_fetch_n(&mm->d[q], k, cm, U);
+                for (int j = 0; j < k; j++)
+                    if (E[lobe][c][j] > 0) acc[c][j] += rnd64((int64_t)E[lobe][c][j] * dval(mm, q, U[j]), 30);
+            }
+        }
+        for (int j = 0; j < k; j++)
+            for (int c = 0; c < 3; c++) out[3 * (i0 + j) + c] = sat_q16(acc[c][j]);
     }
 }
 
