@@ -317,7 +317,11 @@ int lt_cmd_render(int argc, char **argv)
         acc.raster_ms += st.raster_ms;
         acc.shade_ms += st.shade_ms;
     }
-    if (pg.on) fputc('\n', stderr);
+    if (pg.on) {
+        pg.frame = pg.frames - 1;
+        progress_cb(&pg, 1.0);
+        fputc('\n', stderr);
+    }
     /* the same check the tests make: nothing non-finite reaches the framebuffer */
     {
         const float *px = lt_frame_rgba(fr);
