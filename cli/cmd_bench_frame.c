@@ -155,14 +155,14 @@ int lt_bench_frame_main(int argc, char **argv)
         "1 and 2 threads and 32 and 128 segments (lutra's chart at the same segments), and prints\n"
         "the lutra/llvmpipe speed ratio. Stage 'raster' is `lutra bench --stage raster --help`.",
         "lutra bench --paths si-u16,si-u8 --threads 1,2 --frames 10 --peer --json bench.json"};
-    const char *stage = "frame", *scene = "chart", *paths_s = "si-f32,si-f16,si-u16,si-u8", *threads_s = "1,2";
+    const char *stage = "frame", *scene = "chart", *paths_s = "si-f32,si-f16,si-u16,si-u8,si-fixed", *threads_s = "1,2";
     const char *simd_s = "all", *json = NULL, *env = NULL, *seg_s = NULL, *peer_dir = "build/peer";
     int frames = 10, warmup = 2, rounds = 3, peer = 0, spp = 4, w = 0, h = 0, quiet = 0;
     const lt_opt opts[] = {
         {"stage", LT_OPT_CHOICE, &stage, "S", "frame (default) or raster", .choices = "frame|raster"},
         {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
         {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
-        {"paths", LT_OPT_STRING, &paths_s, "LIST", "shading paths (default si-f32,si-f16,si-u16,si-u8)", .dst2 = NULL},
+        {"paths", LT_OPT_STRING, &paths_s, "LIST", "shading paths (default si-f32,si-f16,si-u16,si-u8,si-fixed)", .dst2 = NULL},
         {"spp", LT_OPT_INT, &spp, "N", "samples per pixel of is and fis (default 4)", .min = 1, .max = 65536},
         {"frames", LT_OPT_INT, &frames, "N", "measured frames per configuration (default 10)", .min = 1, .max = 100000},
         {"warmup", LT_OPT_INT, &warmup, "N", "frames per configuration before measuring (default 2)", .min = 0, .max = 1000},
@@ -190,7 +190,7 @@ int lt_bench_frame_main(int argc, char **argv)
         for (int i = 0; i < n; i++) {
             int p = lt_render_path_parse(it[i]);
             if (p < 0) {
-                lt_cli_error(VERB, "--paths: unknown path '%s' (expected is, fis, si-f32, si-f16, si-u16, si-u8)", it[i]);
+                lt_cli_error(VERB, "--paths: unknown path '%s' (expected is, fis, si-f32, si-f16, si-u16, si-u8, si-fixed)", it[i]);
                 return 2;
             }
             paths[np++] = p;

@@ -10,8 +10,10 @@
 
 #include "io/env.h"
 #include "io/exr_write.h"
+#include "io/heatmap.h"
 #include "platform/clock.h"
 #include "platform/mem.h"
+#include "render/si_fixed.h"
 #include "shading/fresnel.h"
 #include "shading/model.h"
 #include "tables/env_dist.h"
@@ -34,6 +36,7 @@ typedef struct si_entry {
     lt_tab_format dfmt;
     int mu_res;
     int own_all;      /* 1: built by lt_si_build (lt_si_free); 0: rebaked D slices over a base's L_spec */
+    size_t fx_bytes;  /* si-fixed's integer tables built from these (0: not counted yet) */
     lt_si_tables t;
 } si_entry;
 
@@ -506,7 +509,27 @@ lt_frame_stats lt_session_stats(const lt_session *s) { return lt_frame_stats_get
 const lt_si_tables *lt_session_si(const lt_session *s) { return s->sel_si; }
 double lt_session_prep_ms(const lt_session *s) { return s->prep_ms; }
 
-size_t lt_session_table_bytes(const lt_session *s) { return s->sel_si ? lt_si_bytes(s->sel_si) : 0; }
+/* si-fixed builds its integer tables inside the frame from the si-u16 build; its bytes are those
+ * of lt_sifx_build on the same tables (built once here, only to count them). */
+size_t lt_session_table_bytes(const lt_session *s)
+{
+    if (!s->sel_si) return 0;
+    if (s->sel.path != LT_PATH_SI_FIXED) return lt_si_bytes(s->sel_si);
+    for (int i = 0; i < s->nsi; i++)
+        if (&s->si[i].t == s->sel_si) {
+            si_entry *e = (si_entry *)&s->si[i];
+            if (!e->fx_bytes) {
+                lt_sifx_tables fx;
+                char err[256];
+                if (lt_sifx_build(&fx, &e->t, err, sizeof err) == 0) {
+                    e->fx_bytes = lt_sifx_bytes(&fx);
+                    lt_sifx_free(&fx);
+                }
+            }
+            return e->fx_bytes;
+        }
+    return 0;
+}
 
 const uint8_t *lt_session_mask(lt_session *s)
 {
@@ -631,4 +654,23 @@ int lt_session_reference(lt_session *s, const char *dir, int spp, uint32_t seed,
     lt_io_atomic_write_file(kpath, key, kl + 1, e2, sizeof e2);
     *out = px;
     return 0;
+}
+
+int lt_session_write_heat(const char *exr, const char *png, const float *heat, int w, int h, float vmax, char *err,
+                          size_t errn)
+{
+    if (exr) {
+        lt_exr_channel ch = {"Y", LT_EXR_FLOAT, 0, heat, 4, 0};
+        lt_exr_write_opts o = {"zip", 0};
+        if (lt_io_write_exr(exr, w, h, &ch, 1, &o, err, errn) != 0) return -1;
+    }
+    if (png && lt_io_write_heatmap_png(png, heat, w, h, vmax, 0, err, errn) != 0) return -1;
+    return 0;
+}
+
+const char *lt_session_jnum(char *buf, size_t n, double v)
+{
+    if (isfinite(v)) snprintf(buf, n, "%.6g", v);
+    else snprintf(buf, n, "null");
+    return buf;
 }

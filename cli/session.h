@@ -94,3 +94,11 @@ int lt_session_reference(lt_session *s, const char *dir, int spp, uint32_t seed,
 int lt_session_mkdirs(const char *dir, char *err, size_t errn);
 
 #endif
+
+/* ---- outputs shared by error and report ---- */
+/* Writes heat (w*h floats) as a one-channel float EXR ("Y") and a false-colour PNG with a scale
+ * bar over [0, vmax] (vmax <= 0: the map's maximum). Either path may be NULL. */
+int lt_session_write_heat(const char *exr, const char *png, const float *heat, int w, int h, float vmax, char *err,
+                          size_t errn);
+/* JSON number, or null when not finite (PSNR of identical images is +Inf). buf >= 32 bytes. */
+const char *lt_session_jnum(char *buf, size_t n, double v);

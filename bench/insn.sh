@@ -1,0 +1,39 @@
+#!/bin/sh
+# make bench-insn: instructions per shaded pixel for each shading path, on the scalar build, from
+# callgrind. Stable across machine load (it counts instructions, not time) and a proxy for small
+# in-order CPUs.
+#
+# Method: `lutra render` of the chart at $SIZE (default 160x90), 1 thread, under
+#   valgrind --tool=callgrind --collect-atstart=no --toggle-collect=lt_frame_render
+# so only the frame (vertex, bin, raster, background and shading: everything lt_frame_render runs,
+# callees included) is counted; set-up (scene, tables, L_spec prefilter, is materials) is not. The
+# count is divided by the shaded (covered) pixels the render prints. L_spec is built at 64x64
+# (--lspec-size 64) to keep the uncounted set-up short under valgrind; it does not change the
+# per-pixel instruction path. is and fis run at $SPP (default 4) samples per pixel.
+# Environment: BUILD (default build/scalar), SIZE, SPP, PATHS, ENV (default studio).
+set -eu
+BUILD=${BUILD:-build/scalar}
+SIZE=${SIZE:-160x90}
+SPP=${SPP:-4}
+ENV=${ENV:-studio}
+PATHS=${PATHS:-"si-f32 si-f16 si-u16 si-u8 fis is"}
+command -v valgrind >/dev/null 2>&1 || { echo "bench-insn: valgrind is not installed (apt-get install valgrind)" >&2; exit 1; }
+make --no-print-directory BUILD="$BUILD" SIMD=scalar -j2 "$BUILD/lutra" >/dev/null
+LUTRA=$BUILD/lutra
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+# lutra render --path accepts these; si-fixed joins when the path exists
+if "$LUTRA" render --help 2>&1 | grep -q 'si-fixed'; then PATHS="$PATHS si-fixed"; fi
+echo "instructions per shaded pixel: chart $SIZE, env $ENV, scalar build ($BUILD), 1 thread, is/fis at $SPP spp"
+echo "counted: lt_frame_render and everything it calls (callgrind --toggle-collect), / shaded pixels"
+printf '%-9s %14s %9s %12s\n' path instructions shaded insn/px
+for p in $PATHS; do
+  valgrind --tool=callgrind --collect-atstart=no --toggle-collect=lt_frame_render \
+    --callgrind-out-file="$tmp/cg.$p" "$LUTRA" render --path "$p" --spp "$SPP" --size "$SIZE" --env "$ENV" \
+    --threads 1 --simd scalar --lspec-size 64 -o "$tmp/$p.exr" >"$tmp/out.$p" 2>"$tmp/err.$p" ||
+    { echo "bench-insn: $p failed:"; tail -5 "$tmp/err.$p"; exit 1; }
+  ir=$(sed -n 's/.*Collected : *\([0-9]*\).*/\1/p' "$tmp/err.$p" | tail -1)
+  px=$(sed -n 's/.*; \([0-9]*\) shaded + .*/\1/p' "$tmp/out.$p" | tail -1)
+  [ -n "$ir" ] && [ -n "$px" ] && [ "$px" -gt 0 ] || { echo "bench-insn: $p: no count ($ir) or pixels ($px)"; exit 1; }
+  printf '%-9s %14s %9s %12.0f\n' "$p" "$ir" "$px" "$(awk "BEGIN{print $ir / $px}")"
+done

@@ -1,0 +1,278 @@
+/* cli/cmd_error.c: `lutra error`: image error against a converged `is` reference (cached as EXR),
+ * over covered pixels (render/metrics.h), split into its parts (DESIGN.md section 6), with heat
+ * maps per path (EXR + false-colour PNG with a scale bar). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cmd_model.h"
+#include "cli/common.h"
+#include "cli/session.h"
+#include "io/tonemap.h"
+#include "platform/mem.h"
+#include "platform/simd_backend.h"
+#include "render/metrics.h"
+
+#define VERB "error"
+
+typedef struct img {
+    char name[48];   /* "si-u16", "is-1024-original", ... */
+    float *px;       /* w*h*4 */
+    double ms;
+    size_t bytes;
+} img;
+
+static int render_into(lt_session *s, const lt_session_shade *sh, img *out, const char *name, char *err, size_t errn)
+{
+    lt_session_times t;
+    if (lt_session_select(s, sh, err, errn) != 0 || lt_session_render(s, 1, &t, err, errn) != 0) return -1;
+    size_t n = (size_t)lt_session_width(s) * (size_t)lt_session_height(s) * 4;
+    out->px = lt_malloc(n * sizeof(float));
+    if (!out->px) return snprintf(err, errn, "out of memory"), -1;
+    memcpy(out->px, lt_session_rgba(s), n * sizeof(float));
+    out->ms = t.total[0];
+    out->bytes = lt_session_table_bytes(s);
+    snprintf(out->name, sizeof out->name, "%s", name);
+    return 0;
+}
+
+typedef struct part {
+    const char *what;
+    const float *a, *b;
+    const char *an, *bn;
+} part;
+
+typedef struct cmp_row {
+    char what[64], a[48], b[48];
+    lt_metrics m;
+} cmp_row;
+
+static void print_row(const cmp_row *r)
+{
+    printf("%-14s %-18s %-18s %10.3e %8.2f %10.3e %10.3e\n", r->what, r->a, r->b, r->m.rmse, r->m.psnr, r->m.max, r->m.p99);
+}
+
+static void json_metrics(lt_text *j, const lt_metrics *m)
+{
+    char b[4][40];
+    lt_text_printf(j, "\"pixels\": %llu, \"rmse\": %s, \"psnr\": %s, \"max\": %s, \"p99\": %s",
+                   (unsigned long long)m->pixels, lt_session_jnum(b[0], 40, m->rmse), lt_session_jnum(b[1], 40, m->psnr),
+                   lt_session_jnum(b[2], 40, m->max), lt_session_jnum(b[3], 40, m->p99));
+}
+
+int lt_cmd_error(int argc, char **argv)
+{
+    static const lt_verb_info v = {
+        VERB, "[--scene S] [--env E] [--reference-spp N] [--paths LIST] [--out DIR] [--json FILE] [--size WxH]",
+        "Renders every path once and measures its error against an `is` reference at\n"
+        "--reference-spp samples (rendered once, cached as EXR in --cache under a key of scene,\n"
+        "environment (path, size, mtime), spp, seed, model, size and code version; \"cached\" or\n"
+        "\"rendered\" is printed). Metrics over covered pixels: RMSE, PSNR (peak 1), max and 99th\n"
+        "percentile absolute error. The parts: si-f32 vs reference (split-sum error); si-f16, si-u16,\n"
+        "si-u8 vs si-f32 (quantization); si-fixed vs si-u16 (arithmetic, once that path exists);\n"
+        "is --model original vs reduced at the reference spp (the paper's table reduction); the\n"
+        "reference against a second seed (its own noise). Heat maps of |error| (mean over RGB) per\n"
+        "path: DIR/<path>-err.exr and a false-colour DIR/<path>-err.png with a scale bar.",
+        "lutra error --env ../shared/data/envmaps/venice_sunset_1k.hdr --json out/error/error.json"};
+    const char *scene = "chart", *env = NULL, *paths_s = "is,fis,si-f32,si-f16,si-u16,si-u8", *out = "out/error";
+    const char *json = NULL, *cache = NULL;
+    int refspp = 256, spp = 16, w = 640, h = 360, no_noise = 0, segments = 0, lspec = 0;
+    lt_cli_common c = {0};
+    const lt_opt opts[] = {
+        {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
+        {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
+        {"reference-spp", LT_OPT_INT, &refspp, "N", "samples per pixel of the is reference (default 256)", .min = 1,
+         .max = 1 << 20},
+        {"paths", LT_OPT_STRING, &paths_s, "LIST", "paths compared with the reference (default every path)", .dst2 = NULL},
+        {"spp", LT_OPT_INT, &spp, "N", "samples per pixel of is and fis in --paths (default 16)", .min = 1, .max = 1 << 20},
+        {"size", LT_OPT_SIZE, &w, "WxH", "image size (default 640x360)", .dst2 = &h},
+        {"segments", LT_OPT_INT, &segments, "N", "chart sphere segments (default 32)", .min = 4, .max = 4096},
+        {"lspec-size", LT_OPT_INT, &lspec, "N", "si L_spec level-0 size (default 256)", .min = 8, .max = 4096},
+        {"out", LT_OPT_STRING, &out, "DIR", "images and heat maps (default out/error)", .shortname = 'o'},
+        {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
+        {"json", LT_OPT_STRING, &json, "FILE", "write the figures as JSON", .dst2 = NULL},
+        {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
+        LT_CLI_COMMON_OPTS(&c),
+        {0}};
+    int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
+    if (rc) return rc > 0 ? 0 : 2;
+    if (lt_cli_apply_common(VERB, &c) != 0) return 2;
+    if (!cache) cache = "out/cache";
+    int paths[LT_PATH_COUNT + 4], np = 0;
+    {
+        char buf[256], *it[16];
+        snprintf(buf, sizeof buf, "%s", paths_s);
+        int n = lt_opts_split(buf, it, 16);
+        if (n <= 0) return lt_cli_error(VERB, "--paths: expected a list such as 'si-u16,is'"), 2;
+        for (int i = 0; i < n; i++) {
+            int p = lt_render_path_parse(it[i]);
+            if (p < 0) return lt_cli_error(VERB, "--paths: unknown path '%s'", it[i]), 2;
+            paths[np++] = p;
+        }
+    }
+    char err[2048];
+    if (lt_session_mkdirs(out, err, sizeof err) != 0) return lt_cli_error(VERB, "%s", err), 1;
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL};
+    lt_session *s = lt_session_open(&so, err, sizeof err);
+    if (!s) return lt_cli_error(VERB, "%s", err), 1;
+    int W = lt_session_width(s), H = lt_session_height(s);
+    size_t npx = (size_t)W * H;
+    int status = 1, nimg = 0;
+    img imgs[24];
+    memset(imgs, 0, sizeof imgs);
+    float *ref = NULL, *ref2 = NULL, *orig = NULL, *heat = lt_malloc(npx * sizeof(float));
+    cmp_row rows[40];
+    int nrows = 0;
+    lt_text js = {0};
+    char refpath[4300], b2[4300];
+    int cached = 0, cached2 = 0, cached3 = 0;
+    if (!heat) goto done;
+    if (!c.quiet) {
+        printf("lutra error: %s %dx%d under %s, reference is %d spp (seed 1), %s, %d threads\n", lt_session_scene(s)->name,
+               W, H, lt_session_env_spec(s), refspp, lt_simd_name(lt_simd_active()), lt_session_threads(s));
+        fflush(stdout);
+    }
+    /* the references: is reduced (seed 1), its second seed, is original */
+    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
+        goto fail;
+    printf("reference: %s %s\n", cached ? "cached" : "rendered", refpath);
+    fflush(stdout);
+    if (!no_noise) {
+        if (lt_session_reference(s, cache, refspp, 2, LT_MODEL_REDUCED, &ref2, &cached2, b2, sizeof b2, err, sizeof err) != 0)
+            goto fail;
+        printf("reference, second seed: %s %s\n", cached2 ? "cached" : "rendered", b2);
+    }
+    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_ORIGINAL, &orig, &cached3, b2, sizeof b2, err, sizeof err) != 0)
+        goto fail;
+    printf("reference, original model: %s %s\n", cached3 ? "cached" : "rendered", b2);
+    fflush(stdout);
+    /* the renders: every path asked for, plus the si paths the parts need */
+    int need[LT_PATH_COUNT + 4];
+    memset(need, 0, sizeof need);
+    for (int i = 0; i < np; i++) need[paths[i]] = 1;
+    for (int p = 0; p < LT_PATH_COUNT; p++)
+        if (lt_render_path_is_si((lt_render_path)p)) need[p] = 1;
+    int fixed = lt_render_path_parse("si-fixed");
+    int idx[LT_PATH_COUNT + 4];
+    for (int p = 0; p < LT_PATH_COUNT; p++) {
+        idx[p] = -1;
+        if (!need[p]) continue;
+        lt_session_shade sh = {(lt_render_path)p, spp, 1, LT_MODEL_REDUCED, 0};
+        if (render_into(s, &sh, &imgs[nimg], lt_render_path_name((lt_render_path)p), err, sizeof err) != 0) goto fail;
+        idx[p] = nimg++;
+    }
+    const uint8_t *mask = lt_session_mask(s);
+#define IMG(p) (idx[p] >= 0 ? imgs[idx[p]].px : NULL)
+    /* the parts */
+    part parts[12];
+    int npart = 0;
+    char refname[48], ref2name[48], origname[48];
+    snprintf(refname, sizeof refname, "is-%d", refspp);
+    snprintf(ref2name, sizeof ref2name, "is-%d-seed2", refspp);
+    snprintf(origname, sizeof origname, "is-%d-original", refspp);
+    parts[npart++] = (part){"split-sum", IMG(LT_PATH_SI_F32), ref, "si-f32", refname};
+    parts[npart++] = (part){"quantization", IMG(LT_PATH_SI_F16), IMG(LT_PATH_SI_F32), "si-f16", "si-f32"};
+    parts[npart++] = (part){"quantization", IMG(LT_PATH_SI_U16), IMG(LT_PATH_SI_F32), "si-u16", "si-f32"};
+    parts[npart++] = (part){"quantization", IMG(LT_PATH_SI_U8), IMG(LT_PATH_SI_F32), "si-u8", "si-f32"};
+    if (fixed >= 0 && fixed < LT_PATH_COUNT + 4 && idx[fixed] >= 0)
+        parts[npart++] = (part){"arithmetic", IMG(fixed), IMG(LT_PATH_SI_U16), "si-fixed", "si-u16"};
+    parts[npart++] = (part){"reduction", orig, ref, origname, refname};
+    if (ref2) parts[npart++] = (part){"ref-noise", ref2, ref, ref2name, refname};
+    printf("\n%-14s %-18s %-18s %10s %8s %10s %10s\n", "part", "image", "against", "RMSE", "PSNR", "max", "p99");
+    for (int i = 0; i < npart; i++) {
+        cmp_row *r = &rows[nrows];
+        snprintf(r->what, sizeof r->what, "%s", parts[i].what);
+        snprintf(r->a, sizeof r->a, "%s", parts[i].an);
+        snprintf(r->b, sizeof r->b, "%s", parts[i].bn);
+        if (lt_metrics_compare(parts[i].a, parts[i].b, W, H, 4, mask, &r->m, heat) != 0) {
+            snprintf(err, sizeof err, "%s vs %s: a compared value is not finite", r->a, r->b);
+            goto fail;
+        }
+        char pe[4200], pp[4200];
+        snprintf(pe, sizeof pe, "%s/part-%s-vs-%s.exr", out, r->a, r->b);
+        snprintf(pp, sizeof pp, "%s/part-%s-vs-%s.png", out, r->a, r->b);
+        if (lt_session_write_heat(pe, pp, heat, W, H, 0, err, sizeof err) != 0) goto fail;
+        print_row(r);
+        nrows++;
+    }
+    if (ref2)
+        printf("reference noise: the two seeds differ by RMSE %.3e, so one reference carries about %.3e (RMSE / sqrt 2)\n",
+               rows[nrows - 1].m.rmse, rows[nrows - 1].m.rmse / sqrt(2.0));
+    /* each path vs the reference, on one common heat scale (the largest p99) */
+    int first_path_row = nrows;
+    float vmax = 0;
+    for (int i = 0; i < np; i++) {
+        cmp_row *r = &rows[nrows++];
+        const img *im = &imgs[idx[paths[i]]];
+        snprintf(r->what, sizeof r->what, "vs-reference");
+        snprintf(r->a, sizeof r->a, "%s", im->name);
+        snprintf(r->b, sizeof r->b, "%s", refname);
+        if (lt_metrics_compare(im->px, ref, W, H, 4, mask, &r->m, NULL) != 0) {
+            snprintf(err, sizeof err, "%s: a compared value is not finite", im->name);
+            goto fail;
+        }
+        if (r->m.p99 > vmax) vmax = (float)r->m.p99;
+    }
+    printf("\n%-8s %5s %10s %10s %8s %10s %10s %10s\n", "path", "spp", "ms", "bytes", "PSNR", "RMSE", "max", "p99");
+    for (int i = 0; i < np; i++) {
+        cmp_row *r = &rows[first_path_row + i];
+        const img *im = &imgs[idx[paths[i]]];
+        lt_metrics_compare(im->px, ref, W, H, 4, mask, &r->m, heat);
+        char pe[4200], pp[4200], pi[4200];
+        snprintf(pe, sizeof pe, "%s/%s-err.exr", out, im->name);
+        snprintf(pp, sizeof pp, "%s/%s-err.png", out, im->name);
+        snprintf(pi, sizeof pi, "%s/%s.png", out, im->name);
+        if (lt_session_write_heat(pe, pp, heat, W, H, vmax, err, sizeof err) != 0 ||
+            lt_tonemap_write_png(pi, im->px, W, H, 0, 0.0, err, sizeof err) != 0)
+            goto fail;
+        printf("%-8s %5d %10.2f %10zu %8.2f %10.3e %10.3e %10.3e\n", im->name,
+               lt_render_path_is_si((lt_render_path)paths[i]) ? 0 : spp, im->ms, im->bytes, r->m.psnr, r->m.rmse, r->m.max,
+               r->m.p99);
+    }
+    {
+        char pi[4200];
+        snprintf(pi, sizeof pi, "%s/reference.png", out);
+        if (lt_tonemap_write_png(pi, ref, W, H, 0, 0.0, err, sizeof err) != 0) goto fail;
+    }
+    printf("heat maps: %s/<path>-err.{exr,png} (|error| mean over RGB, common scale 0..%.3g = the largest p99), "
+           "%s/part-*.png (own scale)\n",
+           out, vmax, out);
+    if (json) {
+        lt_text_printf(&js, "{\n  \"scene\": \"%s\", \"env\": \"%s\", \"width\": %d, \"height\": %d, \"version\": \"%s+%s\",\n",
+                       lt_session_scene(s)->name, lt_session_env_spec(s), W, H, LT_VERSION, LT_GITREV);
+        lt_text_printf(&js, "  \"reference\": {\"path\": \"is\", \"spp\": %d, \"seed\": 1, \"cached\": %s, \"file\": \"%s\"},\n",
+                       refspp, cached ? "true" : "false", refpath);
+        lt_text_printf(&js, "  \"parts\": [\n");
+        for (int i = 0; i < first_path_row; i++) {
+            lt_text_printf(&js, "    {\"part\": \"%s\", \"image\": \"%s\", \"against\": \"%s\", ", rows[i].what, rows[i].a,
+                           rows[i].b);
+            json_metrics(&js, &rows[i].m);
+            lt_text_printf(&js, "}%s\n", i + 1 < first_path_row ? "," : "");
+        }
+        lt_text_printf(&js, "  ],\n  \"paths\": [\n");
+        for (int i = 0; i < np; i++) {
+            const img *im = &imgs[idx[paths[i]]];
+            lt_text_printf(&js, "    {\"path\": \"%s\", \"spp\": %d, \"ms\": %.3f, \"table_bytes\": %zu, ", im->name,
+                           lt_render_path_is_si((lt_render_path)paths[i]) ? 0 : spp, im->ms, im->bytes);
+            json_metrics(&js, &rows[first_path_row + i].m);
+            lt_text_printf(&js, ", \"heat_exr\": \"%s-err.exr\", \"heat_png\": \"%s-err.png\", \"image\": \"%s.png\"}%s\n",
+                           im->name, im->name, im->name, i + 1 < np ? "," : "");
+        }
+        lt_text_printf(&js, "  ]\n}\n");
+        if (lt_text_write(VERB, &js, json) != 0) goto done;
+    }
+    status = 0;
+    goto done;
+fail:
+    lt_cli_error(VERB, "%s", err);
+done:
+    lt_text_free(&js);
+    for (int i = 0; i < nimg; i++) lt_free(imgs[i].px);
+    lt_free(ref);
+    lt_free(ref2);
+    lt_free(orig);
+    lt_free(heat);
+    lt_session_close(s);
+    return status;
+}
