@@ -204,7 +204,8 @@ int lt_session_set_threads(lt_session *s, int threads, char *err, size_t errn)
  * resolution sweep rebakes the D slices here with the same model functions and the same layout
  * (render/si_build.c: uniform mu nodes t/(N-1); f32 [q][N] floats, f16/u16 [q][N-1] words holding
  * nodes i and i+1, u8 [q/2][N-1] words) over the L_spec and SH of a 32-node build. At N = 32 this
- * reproduces lt_si_build's D slices bit for bit (tests/cli/test_measure.sh checks the image). It
+ * reproduces lt_si_build's D slices and decode constants bit for bit (checked for chart and extremes in
+ * every format; docs/measuring.md). It
  * goes away once lt_si_opts grows a mu_res. */
 
 #define KMS_S_FLOOR 0.05
