@@ -31,7 +31,7 @@ build() { # target cc flags -> prints the program path
 mkdir -p "$B"
 echo "== cross-render $t (chart 320x180, si-fixed and si-u16)"
 ref="$B/cross-x86_64/cross_render.out"
-if [ ! -s "$ref" ] || [ "$B/cross-x86_64/cross_render" -ot bench/cross_render.c ] || [ -n "$(find render fixedpoint -newer "$ref" -name '*.c' 2>/dev/null | head -1)" ]; then
+if [ ! -s "$ref" ] || [ "$B/cross-x86_64/cross_render" -ot bench/cross_render.c ] || [ -n "$(find platform fixedpoint shading tables raster render bench -newer "$ref" \( -name '*.c' -o -name '*.h' \) 2>/dev/null | head -1)" ]; then
   build x86_64 cc || exit 1
   "$B/cross-x86_64/cross_render" $ARGS --write-u16 "$B/cross-x86_64/siu16.f32" >"$ref" 2>&1 || { cat "$ref"; echo "FAIL cross-render x86_64 reference"; exit 1; }
 fi
