@@ -26,6 +26,10 @@ expect_out "path fis" "^chart 64x36 fis " "$LUTRA" render $F --path fis --spp 4 
 expect_out "is original model" "^chart 48x27 is " "$LUTRA" render $F --path is --model original --spp 1 --size 48x27 --quiet -o "$T/iso.exr"
 expect_out "scalar backend" "si-u16 scalar 1 thread" "$LUTRA" render $F --simd scalar --threads 1 --size 96x64 --quiet -o "$T/sc.exr"
 expect_out "extremes scene" "^extremes " "$LUTRA" render $F --scene extremes --path si-u8 --size 96x64 --quiet -o "$T/ex.exr"
+# finite everywhere: lutra render refuses to write a framebuffer holding a NaN or Inf (exit 1)
+for p in si-f32 si-f16 si-u16 is fis; do
+  expect_out "extremes finite on $p" "^extremes 48x27 $p " "$LUTRA" render $F --scene extremes --path "$p" --spp 1 --size 48x27 --quiet -o "$T/ex-$p.exr"
+done
 expect_out "frames median" "median of 3" "$LUTRA" render $F --frames 3 --size 96x64 -o "$T/fr.exr"
 expect_out "tables bytes reported" "tables: [0-9.]+ KB \\(D slices" "$LUTRA" render $F --size 96x64 -o "$T/tb.exr"
 
