@@ -75,7 +75,7 @@ int lt_cmd_error(int argc, char **argv)
         "reference against a second seed (its own noise). Heat maps of |error| (mean over RGB) per\n"
         "path: DIR/<path>-err.exr and a false-colour DIR/<path>-err.png with a scale bar.",
         "lutra error --env ../shared/data/envmaps/venice_sunset_1k.hdr --json out/error/error.json"};
-    const char *scene = "chart", *env = NULL, *paths_s = "is,fis,si-f32,si-f16,si-u16,si-u8", *out = "out/error";
+    const char *scene = "chart", *env = NULL, *paths_s = NULL, *out = "out/error";
     const char *json = NULL, *cache = NULL;
     int refspp = 256, spp = 16, w = 640, h = 360, no_noise = 0, segments = 0, lspec = 0;
     lt_cli_common c = {0};
@@ -100,7 +100,9 @@ int lt_cmd_error(int argc, char **argv)
     if (lt_cli_apply_common(VERB, &c) != 0) return 2;
     if (!cache) cache = "out/cache";
     int paths[LT_PATH_COUNT + 4], np = 0;
-    {
+    if (!paths_s) /* every path the renderer has (si-fixed included once it exists) */
+        for (int p = 0; p < LT_PATH_COUNT; p++) paths[np++] = p;
+    else {
         char buf[256], *it[16];
         snprintf(buf, sizeof buf, "%s", paths_s);
         int n = lt_opts_split(buf, it, 16);
@@ -192,7 +194,9 @@ int lt_cmd_error(int argc, char **argv)
         char pe[4200], pp[4200];
         snprintf(pe, sizeof pe, "%s/part-%s-vs-%s.exr", out, r->a, r->b);
         snprintf(pp, sizeof pp, "%s/part-%s-vs-%s.png", out, r->a, r->b);
-        if (lt_session_write_heat(pe, pp, heat, W, H, 0, err, sizeof err) != 0) goto fail;
+        /* scale: twice the p99 (a few sun-glint pixels would otherwise flatten the map; they saturate) */
+        float pv = (float)(2.0 * r->m.p99);
+        if (lt_session_write_heat(pe, pp, heat, W, H, pv > 0 ? pv : 0, err, sizeof err) != 0) goto fail;
         print_row(r);
         nrows++;
     }
@@ -236,7 +240,7 @@ int lt_cmd_error(int argc, char **argv)
         if (lt_tonemap_write_png(pi, ref, W, H, 0, 0.0, err, sizeof err) != 0) goto fail;
     }
     printf("heat maps: %s/<path>-err.{exr,png} (|error| mean over RGB, common scale 0..%.3g = the largest p99), "
-           "%s/part-*.png (own scale)\n",
+           "%s/part-*.png (each 0..2 x its p99)\n",
            out, vmax, out);
     if (json) {
         lt_text_printf(&js, "{\n  \"scene\": \"%s\", \"env\": \"%s\", \"width\": %d, \"height\": %d, \"version\": \"%s+%s\",\n",

@@ -46,7 +46,7 @@ for k in ("scene", "env", "width", "height", "reference", "parts", "paths"):
 assert j["reference"]["cached"] is True and j["reference"]["spp"] == 2
 parts = {p["part"] for p in j["parts"]}
 assert {"split-sum", "quantization", "reduction", "ref-noise"} <= parts, parts
-assert len(j["paths"]) == 6, len(j["paths"])
+assert len(j["paths"]) >= 6, len(j["paths"])
 for p in j["parts"] + j["paths"]:
     for k in ("pixels", "rmse", "psnr", "max", "p99"):
         assert k in p, k
