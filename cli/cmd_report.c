@@ -50,18 +50,21 @@ static int parse_ints(const char *opt, const char *s, int *out, int max, int lo,
 /* The spp at which a path's PSNR reaches target, interpolating PSNR linearly in log2 spp between
  * measured points (sorted by spp); ms at that spp interpolated in log-log. Returns 1 when reached
  * (spp_out, ms_out), 0 when not within the measured spp, -1 when already above at the first point. */
-static int equal_error(const conf *c, const int *ix, int n, double target, double *spp_out, double *ms_out)
+static double score(const conf *c, int by_p99) { return by_p99 ? -c->m.p99 : c->m.psnr; }
+
+static int equal_error(const conf *c, const int *ix, int n, double target, int by_p99, double *spp_out, double *ms_out)
 {
     if (n == 0) return 0;
-    if (c[ix[0]].m.psnr >= target) {
+    if (score(&c[ix[0]], by_p99) >= target) {
         *spp_out = c[ix[0]].spp;
         *ms_out = c[ix[0]].med;
         return -1;
     }
     for (int i = 0; i + 1 < n; i++) {
         const conf *a = &c[ix[i]], *b = &c[ix[i + 1]];
-        if (b->m.psnr >= target && b->m.psnr > a->m.psnr) {
-            double t = (target - a->m.psnr) / (b->m.psnr - a->m.psnr);
+        double sa = score(a, by_p99), sb = score(b, by_p99);
+        if (sb >= target && sb > sa) {
+            double t = (target - sa) / (sb - sa);
             double ls = log2(a->spp) + t * (log2(b->spp) - log2(a->spp));
             *spp_out = exp2(ls);
             *ms_out = exp(log(a->med) + t * (log(b->med) - log(a->med)));
@@ -336,28 +339,32 @@ int lt_cmd_report(int argc, char **argv)
     int u16 = -1;
     for (int i = 0; i < nc; i++)
         if (cf[i].path == LT_PATH_SI_U16 && (cf[i].res == LT_SI_MU_RES || u16 < 0)) u16 = i;
-    char eq[2][512];
-    for (int k = 0; k < 2; k++) {
-        int p = k ? LT_PATH_FIS : LT_PATH_IS, ix[16], n = 0;
+    char eq[4][512];
+    for (int k = 0; k < 4; k++) {
+        int p = k & 1 ? LT_PATH_FIS : LT_PATH_IS, ix[16], n = 0, by = k >= 2;
+        const char *mn = by ? "p99" : "PSNR";
+        double tgt = u16 >= 0 ? score(&cf[u16], by) : 0, shown = by ? -tgt : tgt;
+        const char *unit = by ? "" : " dB";
         for (int i = 0; i < nc && n < 16; i++)
             if (cf[i].path == p) ix[n++] = i;
         double sp = 0, ms = 0;
         if (u16 < 0) snprintf(eq[k], sizeof eq[k], "%s: no si-u16 configuration in the sweep", lt_render_path_name(p));
         else {
-            int r = equal_error(cf, ix, n, cf[u16].m.psnr, &sp, &ms);
+            int r = equal_error(cf, ix, n, tgt, by, &sp, &ms);
             if (r > 0)
-                snprintf(eq[k], sizeof eq[k], "%s reaches si-u16's PSNR %.2f dB at %.1f spp (log-spp interpolation), "
+                snprintf(eq[k], sizeof eq[k], "%s reaches si-u16's %s %.4g%s at %.1f spp (log-spp interpolation), "
                          "%.1f ms per frame: %.1fx si-u16's %.2f ms",
-                         lt_render_path_name(p), cf[u16].m.psnr, sp, ms, ms / cf[u16].med, cf[u16].med);
+                         lt_render_path_name(p), mn, shown, unit, sp, ms, ms / cf[u16].med, cf[u16].med);
             else if (r < 0)
-                snprintf(eq[k], sizeof eq[k], "%s is already at or above si-u16's PSNR %.2f dB at %d spp (%.1f ms: %.1fx)",
-                         lt_render_path_name(p), cf[u16].m.psnr, (int)sp, ms, ms / cf[u16].med);
+                snprintf(eq[k], sizeof eq[k], "%s is already at or better than si-u16's %s %.4g%s at %d spp (%.1f ms: %.1fx "
+                         "si-u16's %.2f ms)",
+                         lt_render_path_name(p), mn, shown, unit, (int)sp, ms, ms / cf[u16].med, cf[u16].med);
             else
-                snprintf(eq[k], sizeof eq[k], "%s does not reach si-u16's PSNR %.2f dB within %d spp (best %.2f dB at %d spp, "
+                snprintf(eq[k], sizeof eq[k], "%s does not reach si-u16's %s %.4g%s within %d spp (%.4g at %d spp, "
                          "%.1f ms: %.1fx si-u16's %.2f ms)",
-                         lt_render_path_name(p), cf[u16].m.psnr, n ? cf[ix[n - 1]].spp : 0, n ? cf[ix[n - 1]].m.psnr : NAN,
-                         n ? cf[ix[n - 1]].spp : 0, n ? cf[ix[n - 1]].med : NAN, n ? cf[ix[n - 1]].med / cf[u16].med : NAN,
-                         cf[u16].med);
+                         lt_render_path_name(p), mn, shown, unit, n ? cf[ix[n - 1]].spp : 0,
+                         n ? (by ? cf[ix[n - 1]].m.p99 : cf[ix[n - 1]].m.psnr) : NAN, n ? cf[ix[n - 1]].spp : 0,
+                         n ? cf[ix[n - 1]].med : NAN, n ? cf[ix[n - 1]].med / cf[u16].med : NAN, cf[u16].med);
         }
         printf("equal error: %s\n", eq[k]);
     }
@@ -378,7 +385,10 @@ int lt_cmd_report(int argc, char **argv)
                           "peak 1. ms: median of %d frame(s), round-robin.</p>\n",
                    lt_session_scene(s)->name, W, H, lt_session_env_spec(s), refspp, cached ? "cached" : "rendered", LT_VERSION,
                    LT_GITREV, lt_simd_name(lt_simd_active()), lt_session_threads(s), frames);
-    lt_text_printf(&html, "<h2>Equal error</h2>\n<ul>\n<li>%s</li>\n<li>%s</li>\n</ul>\n", eq[0], eq[1]);
+    lt_text_printf(&html, "<h2>Equal error</h2>\n<ul>\n<li>%s</li>\n<li>%s</li>\n<li>%s</li>\n<li>%s</li>\n</ul>\n"
+                          "<p>By PSNR (RMSE: dominated by the few largest errors, e.g. mirror images of a sun) and by the "
+                          "99th-percentile error (the bulk of the pixels).</p>\n",
+                   eq[0], eq[1], eq[2], eq[3]);
     lt_text_printf(&html, "<h2>Speed against error</h2>\n<p><img src=\"pareto.svg\" alt=\"Pareto plot\"></p>\n");
     lt_text_printf(&html, "<h2>Trade table</h2>\n<p><a href=\"trade.csv\">trade.csv</a>; bold: on the Pareto front.</p>\n"
                           "<table>\n<tr><th>config</th><th>path</th><th>spp</th><th>res</th><th>table bytes</th><th>frames</th>"
