@@ -115,7 +115,8 @@ int lt_cmd_render(int argc, char **argv)
         "the SIMD backend. With no output named it writes out/<scene>.exr (half) and\n"
         "out/<scene>.png (tone-mapped). Paths: is (Monte Carlo reference), fis (filtered importance\n"
         "sampling), si-f32|si-f16|si-u16|si-u8 (Split Integral tables in that format; the default\n"
-        "si-u16). docs/render.md has the pipeline, the tables and the timings.",
+        "si-u16), si-fixed (integers only per pixel, from the si-u16 tables: docs/si-fixed.md).\n"
+        "docs/render.md has the pipeline, the tables and the timings.",
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
     const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
     const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL;
