@@ -4,11 +4,13 @@
  * bit) and si-u16, and prints checksums (FNV-1a of the float RGBA bytes), statistics and memory:
  *
  *   cross_render [--size WxH] [--env-size WxH] [--lspec N] [--samples N] [--write-u16 FILE]
- *                [--compare-u16 FILE] [--path P]
+ *                [--compare-u16 FILE] [--path P] [--save-tables FILE] [--load-tables FILE]
  *
  * --write-u16 stores the si-u16 image (raw little-endian float RGBA); --compare-u16 reads such a
  * file (from the x86-64 run) and prints the difference. --path renders only P once (for
- * instruction counts). Memory figures are platform/mem.h's accounting (lt_mem_get_stats). */
+ * instruction counts). --save-tables writes the si-u16 tables this run built; --load-tables
+ * shades si-fixed (every backend) from such a file too and prints its checksum: the per-pixel
+ * determinism independent of the float table build. Memory figures are platform/mem.h's accounting (lt_mem_get_stats). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -32,6 +34,67 @@ static uint64_t fnv1a(const void *p, size_t n)
     return h;
 }
 
+/* The si-u16 tables as raw bytes (every field 4 bytes wide, the same layout on every target), so
+ * a target can shade the very tables x86-64 built (the way a small device would ship them). */
+static void put32(FILE *f, uint32_t v) { fwrite(&v, 4, 1, f); }
+static uint32_t get32(FILE *f)
+{
+    uint32_t v = 0;
+    if (fread(&v, 4, 1, f) != 1) v = 0xffffffffu;
+    return v;
+}
+static int tables_save(const lt_si_tables *t, const char *path)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f) return -1;
+    put32(f, 0x53494658u);
+    put32(f, (uint32_t)t->nmat), put32(f, (uint32_t)t->mu_res), put32(f, (uint32_t)t->dfmt), put32(f, (uint32_t)t->lobes);
+    put32(f, (uint32_t)t->d_bytes);
+    fwrite(t->mat, sizeof *t->mat, (size_t)t->nmat, f);
+    fwrite(t->d, 1, t->d_bytes, f);
+    const lt_si_lmap *l = &t->lspec;
+    put32(f, (uint32_t)l->fmt), put32(f, (uint32_t)l->levels), put32(f, (uint32_t)l->bytes);
+    fwrite(l->off, 4, LT_LMAP_MAX_LEVELS, f), fwrite(l->n, 4, LT_LMAP_MAX_LEVELS, f), fwrite(l->s, 4, LT_LMAP_MAX_LEVELS, f);
+    fwrite(l->data, 1, l->bytes, f);
+    return fclose(f) == 0 ? 0 : -1;
+}
+static int tables_load(lt_si_tables *t, const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return -1;
+    int ok = get32(f) == 0x53494658u && (int)get32(f) == t->nmat && (int)get32(f) == t->mu_res &&
+             get32(f) == (uint32_t)t->dfmt;
+    t->lobes = (int)get32(f);
+    size_t db = get32(f);
+    ok = ok && fread(t->mat, sizeof *t->mat, (size_t)t->nmat, f) == (size_t)t->nmat;
+    void *d = ok ? lt_malloc_aligned(db + 64, 64) : NULL;
+    ok = ok && d && fread(d, 1, db, f) == db;
+    lt_si_lmap *l = &t->lspec;
+    uint32_t fmt = get32(f), lv = get32(f), lb = get32(f);
+    ok = ok && lv <= LT_LMAP_MAX_LEVELS && fread(l->off, 4, LT_LMAP_MAX_LEVELS, f) == LT_LMAP_MAX_LEVELS &&
+         fread(l->n, 4, LT_LMAP_MAX_LEVELS, f) == LT_LMAP_MAX_LEVELS && fread(l->s, 4, LT_LMAP_MAX_LEVELS, f) == LT_LMAP_MAX_LEVELS;
+    void *ld = ok ? lt_malloc_aligned((size_t)lb + 64, 64) : NULL;
+    ok = ok && ld && fread(ld, 1, lb, f) == lb;
+    fclose(f);
+    if (!ok) {
+        if (d) lt_free_aligned(d);
+        if (ld) lt_free_aligned(ld);
+        return -1;
+    }
+    memset((char *)d + db, 0, 64);
+    memset((char *)ld + lb, 0, 64);
+    lt_free_aligned(t->d);
+    t->d = d;
+    t->d_bytes = db;
+    lt_free_aligned(l->data);
+    l->data = ld;
+    l->bytes = lb;
+    l->fmt = (lt_lfmt)fmt;
+    l->levels = (int)lv;
+    t->build_ms += 1.0; /* a different build for the frame's si-fixed cache */
+    return 0;
+}
+
 static int render(lt_frame *fr, const lt_sifx_chart *ch, const lt_si_tables *si, lt_render_path p)
 {
     char err[256];
@@ -46,7 +109,7 @@ static int render(lt_frame *fr, const lt_sifx_chart *ch, const lt_si_tables *si,
 int main(int argc, char **argv)
 {
     int w = 320, h = 180, ew = 256, eh = 128, lspec = 64, samples = 32, segments = 32;
-    const char *write_u16 = NULL, *cmp_u16 = NULL, *only = NULL;
+    const char *write_u16 = NULL, *cmp_u16 = NULL, *only = NULL, *save_t = NULL, *load_t = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--size") && i + 1 < argc) sscanf(argv[++i], "%dx%d", &w, &h);
         else if (!strcmp(argv[i], "--env-size") && i + 1 < argc) sscanf(argv[++i], "%dx%d", &ew, &eh);
@@ -56,6 +119,8 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--write-u16") && i + 1 < argc) write_u16 = argv[++i];
         else if (!strcmp(argv[i], "--compare-u16") && i + 1 < argc) cmp_u16 = argv[++i];
         else if (!strcmp(argv[i], "--path") && i + 1 < argc) only = argv[++i];
+        else if (!strcmp(argv[i], "--save-tables") && i + 1 < argc) save_t = argv[++i];
+        else if (!strcmp(argv[i], "--load-tables") && i + 1 < argc) load_t = argv[++i];
         else {
             fprintf(stderr, "cross_render: unknown argument '%s'\n", argv[i]);
             return 2;
@@ -102,6 +167,11 @@ int main(int argc, char **argv)
     } else {
         float *fx = malloc(n * sizeof(float));
         uint64_t hfx = 0;
+        /* where a difference between targets comes from: the tables, or the shading */
+        uint64_t ht = fnv1a(si.d, si.d_bytes) ^ 3 * fnv1a(si.lspec.data, si.lspec.bytes);
+        for (int m = 0; m < si.nmat; m++) ht = ht * 31 + fnv1a(&si.mat[m], sizeof si.mat[m]);
+        printf("si-u16 tables fnv1a %016llx (D %016llx, L_spec %016llx)\n", (unsigned long long)ht,
+               (unsigned long long)fnv1a(si.d, si.d_bytes), (unsigned long long)fnv1a(si.lspec.data, si.lspec.bytes));
         lt_simd_backend keep = lt_simd_active();
         for (int b = 0; b < LT_SIMD_COUNT; b++) {
             if (!lt_simd_available((lt_simd_backend)b)) continue;
@@ -120,6 +190,16 @@ int main(int argc, char **argv)
         lt_simd_set(keep);
         size_t peak = lt_mem_get_stats().peak;
         printf("si-fixed fnv1a %016llx\n", (unsigned long long)hfx);
+        {
+            uint64_t hc = 1469598103934665603ull, hb = hc;
+            const uint32_t *dr = lt_frame_draw(fr);
+            for (int i = 0; i < w * h; i++) {
+                uint64_t x = fnv1a(fx + 4 * (size_t)i, 16);
+                if (dr[i] != 0xffffffffu) hc = hc * 1099511628211ull ^ x;
+                else hb = hb * 1099511628211ull ^ x;
+            }
+            printf("si-fixed covered %016llx background %016llx\n", (unsigned long long)hc, (unsigned long long)hb);
+        }
         printf("mem: si-u16 tables %zu B, si-fixed frame peak %zu B (tables + frame + integer tables)\n", m_si, peak);
         if (render(fr, &ch, &si, LT_PATH_SI_U16) != 0) return 1;
         const float *u = lt_frame_rgba(fr);
@@ -131,6 +211,35 @@ int main(int argc, char **argv)
             for (int c = 0; c < 3; c++) mean[c] += u[4 * i + c] / (double)(w * h);
         printf("si-u16 fnv1a %016llx mean %.6f %.6f %.6f\n", (unsigned long long)fnv1a(u, n * sizeof(float)), mean[0],
                mean[1], mean[2]);
+        if (save_t && tables_save(&si, save_t) != 0) {
+            printf("FAIL cannot write %s\n", save_t);
+            rc = 1;
+        }
+        if (load_t) { /* si-fixed from x86-64's tables, on every backend */
+            lt_si_tables st;
+            memset(&st, 0, sizeof st);
+            if (lt_si_build(&st, &env, ch.mats, 49, &o, err, sizeof err) != 0 || tables_load(&st, load_t) != 0) {
+                printf("FAIL cannot load %s\n", load_t);
+                rc = 1;
+            } else {
+                uint64_t h0 = 0;
+                for (int b = 0; b < LT_SIMD_COUNT; b++) {
+                    if (!lt_simd_available((lt_simd_backend)b)) continue;
+                    lt_simd_set((lt_simd_backend)b);
+                    if (render(fr, &ch, &st, LT_PATH_SI_FIXED) != 0) return 1;
+                    uint64_t hb = fnv1a(lt_frame_rgba(fr), n * sizeof(float));
+                    if (!h0) h0 = hb;
+                    else if (hb != h0) {
+                        printf("FAIL si-fixed (x86-64 tables) differs between backends\n");
+                        rc = 1;
+                    }
+                }
+                lt_simd_set(keep);
+                printf("si-fixed x86-64-tables fnv1a %016llx\n", (unsigned long long)h0);
+            }
+            lt_si_free(&st);
+            if (render(fr, &ch, &si, LT_PATH_SI_U16) != 0) return 1; /* u again */
+        }
         lt_metrics m;
         lt_metrics_compare(fx, u, w, h, 4, mask, &m, NULL);
         printf("si-fixed vs si-u16: PSNR %.2f dB RMSE %.3e max %.3e (%llu covered px)\n", m.psnr, m.rmse, m.max,
