@@ -67,6 +67,7 @@ struct lt_raster {
     int nchunks;
     rs_worker *ws;
     lt_rs_kernel_fn kernel; /* chosen in lt_raster_setup, on the caller's thread */
+    lt_rs_resolve_fn resolve;
     lt_raster_vis vis;
     lt_raster_stats st;
     /* the frame being set up */
@@ -77,6 +78,7 @@ struct lt_raster {
 };
 
 static lt_rs_kernel_fn kernel_for(lt_simd_backend b);
+static lt_rs_resolve_fn resolve_for(lt_simd_backend b);
 
 /* ---- small helpers ---- */
 
@@ -632,6 +634,7 @@ int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_d
     uint64_t t0 = lt_clock_ns();
     memset(&r->st, 0, sizeof r->st);
     r->kernel = kernel_for(lt_simd_active());
+    r->resolve = resolve_for(lt_simd_active());
     for (int i = 0; i < r->cfg.workers; i++) r->ws[i].fragments = 0;
     r->draws = draws;
     r->ndraws = ndraws < 0 ? 0 : ndraws;
@@ -761,7 +764,21 @@ static lt_rs_kernel_fn kernel_for(lt_simd_backend b)
     }
 }
 
-static float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+static lt_rs_resolve_fn resolve_for(lt_simd_backend b)
+{
+    switch (b) {
+#ifdef LT_HAVE_SSE2
+    case LT_SIMD_SSE2: return lt_rs_resolve_sse2;
+#endif
+#ifdef LT_HAVE_AVX2
+    case LT_SIMD_AVX2: return lt_rs_resolve_avx2;
+#endif
+#ifdef LT_HAVE_NEON
+    case LT_SIMD_NEON: return lt_rs_resolve_neon;
+#endif
+    default: return lt_rs_resolve_scalar;
+    }
+}
 
 void lt_raster_tile(lt_raster *r, int tile, int worker)
 {
@@ -791,54 +808,16 @@ void lt_raster_tile(lt_raster *r, int tile, int worker)
 
     /* resolve: ids, perspective-correct barycentrics and depth for each pixel, once */
     lt_raster_vis *v = &r->vis;
-    uint32_t last = LT_RASTER_NONE;
-    const lt_rs_tri *t = NULL;
-    const size_t W = (size_t)v->width;
-    for (int y = y0; y < y1; y++) {
-        size_t o = (size_t)y * W + (size_t)x0;
-        uint32_t *vd = v->draw + o, *vt = v->tri + o, *vz = v->depth + o;
-        float *vb1 = v->b1 + o, *vb2 = v->b2 + o;
-        const uint32_t *lr = &w->ref[(size_t)(y - y0) * (size_t)T];
-        const int32_t *ld = &w->depth[(size_t)(y - y0) * (size_t)T];
-        const int nx = x1 - x0;
-        for (int i = 0; i < nx; i++) {
-            uint32_t ref = lr[i];
-            if (ref == LT_RASTER_NONE) {
-                /* runs of empty pixels (most of a frame) as plain fills, which vectorize */
-                int j = i + 1;
-                while (j < nx && lr[j] == LT_RASTER_NONE) j++;
-                size_t bytes = (size_t)(j - i) * 4;
-                memset(vd + i, 0xff, bytes); /* LT_RASTER_NONE */
-                memset(vt + i, 0xff, bytes);
-                memset(vb1 + i, 0, bytes);   /* 0.0f */
-                memset(vb2 + i, 0, bytes);
-                memset(vz + i, 0xff, bytes); /* LT_RASTER_DEPTH_CLEAR */
-                i = j - 1;
-                continue;
-            }
-            if (ref != last) {
-                t = &r->chunks[ref >> LT_RS_REF_CHUNK_SHIFT].tris[ref & LT_RS_REF_INDEX_MASK];
-                last = ref;
-            }
-            float fu = (float)(x0 + i - t->ox), fv = (float)(y - t->oy);
-            float n1 = t->n1[0] + t->n1[1] * fu + t->n1[2] * fv;
-            float n2 = t->n2[0] + t->n2[1] * fu + t->n2[2] * fv;
-            float nw = t->nw[0] + t->nw[1] * fu + t->nw[2] * fv;
-            float b1 = 0.0f, b2 = 0.0f;
-            if (nw > 0.0f) {
-                float rw = 1.0f / nw;
-                b1 = clamp01(n1 * rw);
-                b2 = clamp01(n2 * rw);
-            }
-            vd[i] = t->draw;
-            vt[i] = t->tri;
-            vb1[i] = b1;
-            vb2[i] = b2;
-            int32_t z = ld[i];
-            vz[i] = z < 0 ? 0u : z > (int32_t)LT_RASTER_DEPTH_ONE ? LT_RASTER_DEPTH_ONE : (uint32_t)z;
-        }
-        if (w->overdraw) memcpy(&v->overdraw[o], &w->overdraw[(size_t)(y - y0) * (size_t)T], (size_t)nx * sizeof *v->overdraw);
-    }
+    const lt_rs_tri *ctris[MAX_CHUNKS];
+    for (int c = 0; c < r->nchunks; c++) ctris[c] = r->chunks[c].tris;
+    const size_t W = (size_t)v->width, o0 = (size_t)y0 * W + (size_t)x0;
+    lt_rs_resolve_job rj = {T, x0, y0, x1, y1, w->ref, w->depth, ctris,
+                            v->draw + o0, v->tri + o0, v->depth + o0, v->b1 + o0, v->b2 + o0, W};
+    r->resolve(&rj);
+    if (w->overdraw)
+        for (int y = y0; y < y1; y++)
+            memcpy(&v->overdraw[(size_t)y * W + (size_t)x0], &w->overdraw[(size_t)(y - y0) * (size_t)T],
+                   (size_t)(x1 - x0) * sizeof *v->overdraw);
 }
 
 typedef struct { lt_raster *r; } run_ctx;

@@ -50,7 +50,23 @@ typedef struct lt_rs_job {
     uint64_t fragments;    /* out */
 } lt_rs_job;
 
+/* One tile's resolve into the frame's visibility buffer (row stride W). */
+typedef struct lt_rs_resolve_job {
+    int T, x0, y0, x1, y1;
+    const uint32_t *ref;              /* T*T tile buffers */
+    const int32_t *depth;
+    const lt_rs_tri *const *chunk_tris; /* tris of each chunk, indexed by ref >> LT_RS_REF_CHUNK_SHIFT */
+    uint32_t *draw, *tri, *vdepth;    /* at the tile origin */
+    float *b1, *b2;
+    size_t W;
+} lt_rs_resolve_job;
+
 typedef void (*lt_rs_kernel_fn)(lt_rs_job *job);
+typedef void (*lt_rs_resolve_fn)(const lt_rs_resolve_job *job);
+void lt_rs_resolve_scalar(const lt_rs_resolve_job *job);
+void lt_rs_resolve_sse2(const lt_rs_resolve_job *job);
+void lt_rs_resolve_avx2(const lt_rs_resolve_job *job);
+void lt_rs_resolve_neon(const lt_rs_resolve_job *job);
 void lt_rs_kernel_scalar(lt_rs_job *job);
 void lt_rs_kernel_sse2(lt_rs_job *job);
 void lt_rs_kernel_avx2(lt_rs_job *job);

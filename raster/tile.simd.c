@@ -225,3 +225,97 @@ void LT_SIMD_FN(lt_rs_kernel)(lt_rs_job *job)
 {
     for (int i = 0; i < job->ntris; i++) raster_tri(job, job->tris[i], job->refs[i]);
 }
+
+/* ---- resolve: ids, perspective-correct barycentrics and depth, once per pixel ----
+ *
+ * IEEE float mul, add and div lane by lane, in the order of the scalar formula (no fma), so every
+ * backend gives the bits of resolve_px. armv7 NEON flushes denormals in vector arithmetic, so it
+ * keeps the scalar loop. */
+static inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+static inline void resolve_px(const lt_rs_resolve_job *job, size_t o, int x, int y, uint32_t ref, int32_t z)
+{
+    if (ref == 0xffffffffu) {
+        job->draw[o] = job->tri[o] = 0xffffffffu;
+        job->b1[o] = job->b2[o] = 0.0f;
+        job->vdepth[o] = 0xffffffffu;
+        return;
+    }
+    const lt_rs_tri *t = &job->chunk_tris[ref >> LT_RS_REF_CHUNK_SHIFT][ref & LT_RS_REF_INDEX_MASK];
+    float fu = (float)(x - t->ox), fv = (float)(y - t->oy);
+    float n1 = t->n1[0] + t->n1[1] * fu + t->n1[2] * fv;
+    float n2 = t->n2[0] + t->n2[1] * fu + t->n2[2] * fv;
+    float nw = t->nw[0] + t->nw[1] * fu + t->nw[2] * fv;
+    float b1 = 0.0f, b2 = 0.0f;
+    if (nw > 0.0f) {
+        float rw = 1.0f / nw;
+        b1 = clamp01(n1 * rw);
+        b2 = clamp01(n2 * rw);
+    }
+    job->draw[o] = t->draw;
+    job->tri[o] = t->tri;
+    job->b1[o] = b1;
+    job->b2[o] = b2;
+    job->vdepth[o] = z < 0 ? 0u : z > (int32_t)(1u << 30) ? (1u << 30) : (uint32_t)z;
+}
+
+#if defined(LT_SIMD_BACKEND_NEON) && !defined(__aarch64__)
+#define LT_RS_SCALAR_RESOLVE 1
+#endif
+
+#ifndef LT_RS_SCALAR_RESOLVE
+static inline lt_vf vclamp01(lt_vf v)
+{
+    lt_vf zero = lt_vf_zero(), one = lt_vf_set1(1.0f);
+    return lt_vf_select(lt_vf_gt(v, zero), lt_vf_select(lt_vf_lt(v, one), v, one), zero);
+}
+#endif
+
+void LT_SIMD_FN(lt_rs_resolve)(const lt_rs_resolve_job *job)
+{
+    const int T = job->T, nx = job->x1 - job->x0;
+    for (int y = job->y0; y < job->y1; y++) {
+        const size_t ro = (size_t)(y - job->y0) * job->W;
+        const uint32_t *lr = &job->ref[(size_t)(y - job->y0) * (size_t)T];
+        const int32_t *ld = &job->depth[(size_t)(y - job->y0) * (size_t)T];
+        int i = 0;
+#ifndef LT_RS_SCALAR_RESOLVE
+        const lt_vi none = lt_vi_set1(-1), iota = lt_vi_iota();
+        const lt_vi zmax = lt_vi_set1((int32_t)(1u << 30)), zmin = lt_vi_zero();
+        for (; i + LT_W <= nx; i += LT_W) {
+            const size_t o = ro + (size_t)i;
+            lt_vi rv = lt_vi_loadu((const int32_t *)(const void *)(lr + i));
+            lt_vi zv = lt_vi_min(lt_vi_max(lt_vi_loadu(ld + i), zmin), zmax);
+            lt_vi_storeu((int32_t *)(void *)(job->vdepth + o), lt_vi_select(lt_vi_eq(rv, none), none, zv));
+            int todo = ~lt_vi_movemask(lt_vi_eq(rv, none)) & ((1 << LT_W) - 1);
+            lt_vi dv = none, tv = none;
+            lt_vf b1 = lt_vf_zero(), b2 = lt_vf_zero();
+            while (todo) {
+                const uint32_t ref = lr[i + __builtin_ctz((unsigned)todo)];
+                const lt_rs_tri *t = &job->chunk_tris[ref >> LT_RS_REF_CHUNK_SHIFT][ref & LT_RS_REF_INDEX_MASK];
+                lt_vi m = lt_vi_eq(rv, lt_vi_set1((int32_t)ref));
+                todo &= ~lt_vi_movemask(m);
+                lt_vf fu = lt_vi_to_vf(lt_vi_add(iota, lt_vi_set1(job->x0 + i - t->ox)));
+                lt_vf fv = lt_vf_set1((float)(y - t->oy));
+                lt_vf n1 = lt_vf_add(lt_vf_add(lt_vf_set1(t->n1[0]), lt_vf_mul(lt_vf_set1(t->n1[1]), fu)),
+                                     lt_vf_mul(lt_vf_set1(t->n1[2]), fv));
+                lt_vf n2 = lt_vf_add(lt_vf_add(lt_vf_set1(t->n2[0]), lt_vf_mul(lt_vf_set1(t->n2[1]), fu)),
+                                     lt_vf_mul(lt_vf_set1(t->n2[2]), fv));
+                lt_vf nw = lt_vf_add(lt_vf_add(lt_vf_set1(t->nw[0]), lt_vf_mul(lt_vf_set1(t->nw[1]), fu)),
+                                     lt_vf_mul(lt_vf_set1(t->nw[2]), fv));
+                lt_vf rw = lt_vf_div(lt_vf_set1(1.0f), nw);
+                lt_vi ok = lt_vi_and(m, lt_vf_gt(nw, lt_vf_zero()));
+                b1 = lt_vf_select(ok, vclamp01(lt_vf_mul(n1, rw)), lt_vf_select(m, lt_vf_zero(), b1));
+                b2 = lt_vf_select(ok, vclamp01(lt_vf_mul(n2, rw)), lt_vf_select(m, lt_vf_zero(), b2));
+                dv = lt_vi_select(m, lt_vi_set1((int32_t)t->draw), dv);
+                tv = lt_vi_select(m, lt_vi_set1((int32_t)t->tri), tv);
+            }
+            lt_vi_storeu((int32_t *)(void *)(job->draw + o), dv);
+            lt_vi_storeu((int32_t *)(void *)(job->tri + o), tv);
+            lt_vf_storeu(job->b1 + o, b1);
+            lt_vf_storeu(job->b2 + o, b2);
+        }
+#endif
+        for (; i < nx; i++) resolve_px(job, ro + (size_t)i, job->x0 + i, y, lr[i], ld[i]);
+    }
+}
