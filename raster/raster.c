@@ -797,13 +797,8 @@ void lt_raster_tile(lt_raster *r, int tile, int worker)
             n++;
         }
     }
-    const size_t tt = (size_t)T * (size_t)T;
-    /* 0x7f7f7f7f is beyond every depth (at most 2^30 plus rounding); 0xffffffff is LT_RASTER_NONE */
-    memset(w->depth, 0x7f, tt * sizeof *w->depth);
-    memset(w->ref, 0xff, tt * sizeof *w->ref);
-    if (w->overdraw) memset(w->overdraw, 0, tt * sizeof *w->overdraw);
     lt_rs_job job = {T, x0, y0, w->list, w->refs, n, w->depth, w->ref, w->overdraw, 0};
-    if (n) r->kernel(&job);
+    r->kernel(&job); /* clears the tile buffers first */
     w->fragments += job.fragments;
 
     /* resolve: ids, perspective-correct barycentrics and depth for each pixel, once */

@@ -182,6 +182,15 @@ static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
     const int32_t zx = wrap32(t->zx), zy = wrap32(t->zy);
     const lt_vi refv = lt_vi_set1((int32_t)ref);
     const int B = LT_RS_BLOCK;
+    if (w == B - 1 && h == B - 1) {
+        /* one block (most small triangles): the rectangle's classification is the block's */
+        crop ck = {cy0 - y0, cy1 - y0, cx0 - x0, cx1 - x0};
+        if (!partial)
+            block_full(job, x0, y0, z0, zx, zy, refv, ck);
+        else
+            block_partial(job, x0, y0, ed, z0, zx, zy, refv, ck);
+        return;
+    }
     for (int by = y0; by <= y1; by += B) {
         for (int bx = x0; bx <= x1; bx += B) {
             uint32_t ox = (uint32_t)(bx - x0), oy = (uint32_t)(by - y0);
@@ -223,6 +232,17 @@ static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
 
 void LT_SIMD_FN(lt_rs_kernel)(lt_rs_job *job)
 {
+    /* clear: 0x7f7f7f7f is beyond every depth (at most 2^30 plus rounding); 0xffffffff is
+     * LT_RASTER_NONE. Vector stores (T*T is a multiple of LT_W), not memset: its rep stos costs
+     * one instruction per byte in the counts. */
+    const int tt = job->T * job->T;
+    const lt_vi far = lt_vi_set1(0x7f7f7f7f), none = lt_vi_set1(-1), zero = lt_vi_zero();
+    for (int i = 0; i < tt; i += LT_W) {
+        lt_vi_storeu(job->depth + i, far);
+        lt_vi_storeu((int32_t *)(void *)(job->ref + i), none);
+    }
+    if (job->overdraw)
+        for (int i = 0; i < tt; i += LT_W) lt_vi_storeu((int32_t *)(void *)(job->overdraw + i), zero);
     for (int i = 0; i < job->ntris; i++) raster_tri(job, job->tris[i], job->refs[i]);
 }
 
