@@ -182,13 +182,23 @@ static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
     const int32_t zx = wrap32(t->zx), zy = wrap32(t->zy);
     const lt_vi refv = lt_vi_set1((int32_t)ref);
     const int B = LT_RS_BLOCK;
-    if (w == B - 1 && h == B - 1) {
-        /* one block (most small triangles): the rectangle's classification is the block's */
-        crop ck = {cy0 - y0, cy1 - y0, cx0 - x0, cx1 - x0};
-        if (!partial)
-            block_full(job, x0, y0, z0, zx, zy, refv, ck);
-        else
-            block_partial(job, x0, y0, ed, z0, zx, zy, refv, ck);
+    if (cx1 - cx0 < B && cy1 - cy0 < B) {
+        /* the box (lane-aligned in x) fits one block: most small triangles. Rastered as one block
+         * at the box corner rather than up to four screen-aligned ones; every pixel is evaluated
+         * exactly either way, so the coverage and depth are the same. */
+        const uint32_t ox = (uint32_t)(cx0 - x0), oy = (uint32_t)(cy0 - y0);
+        const int32_t zb = (int32_t)((uint32_t)z0 + (uint32_t)zx * ox + (uint32_t)zy * oy);
+        crop ck = {0, cy1 - cy0, 0, cx1 - cx0};
+        if (!partial) {
+            block_full(job, cx0, cy0, zb, zx, zy, refv, ck);
+            return;
+        }
+        edge32 eb[3];
+        for (int k = 0; k < 3; k++) {
+            eb[k] = ed[k];
+            eb[k].e = (int32_t)((uint32_t)ed[k].e + (uint32_t)ed[k].sx * ox + (uint32_t)ed[k].sy * oy);
+        }
+        block_partial(job, cx0, cy0, eb, zb, zx, zy, refv, ck);
         return;
     }
     for (int by = y0; by <= y1; by += B) {
