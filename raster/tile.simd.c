@@ -182,10 +182,11 @@ static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
     const int32_t zx = wrap32(t->zx), zy = wrap32(t->zy);
     const lt_vi refv = lt_vi_set1((int32_t)ref);
     const int B = LT_RS_BLOCK;
-    if (cx1 - cx0 < B && cy1 - cy0 < B) {
-        /* the box (lane-aligned in x) fits one block: most small triangles. Rastered as one block
-         * at the box corner rather than up to four screen-aligned ones; every pixel is evaluated
-         * exactly either way, so the coverage and depth are the same. */
+    if (cx1 - cx0 < 2 * B && cy1 - cy0 < 2 * B) {
+        /* small box (lane-aligned in x, at most 16x16: nearly every chart triangle): one pass
+         * over the box from its corner, without the 8x8 block classification, which costs more
+         * than it saves at this size. Every pixel is evaluated exactly either way, so coverage
+         * and depth are the same; the box lies inside the rectangle, so the 32-bit budget holds. */
         const uint32_t ox = (uint32_t)(cx0 - x0), oy = (uint32_t)(cy0 - y0);
         const int32_t zb = (int32_t)((uint32_t)z0 + (uint32_t)zx * ox + (uint32_t)zy * oy);
         crop ck = {0, cy1 - cy0, 0, cx1 - cx0};
