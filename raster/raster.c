@@ -450,12 +450,13 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, u
     if (identity) {
         /* unclipped: b1 and b2 are input vertices 1 and 2, so n1 and n2 have one term each (the
          * general sum below adds only exact zeros to it, so both give the same bits) */
-        for (int k = 0; k < 3; k++) {
-            int m = s[k] - 1; /* input vertex s[k] sits at canonical position k */
-            for (int j = 0; j < 3; j++) {
-                if (m >= 0) n[m][j] = v[k]->iw * pl[k][j];
-                n[2][j] += v[k]->iw * pl[k][j];
-            }
+        int k1 = s[0] == 1 ? 0 : s[1] == 1 ? 1 : 2, k2 = s[0] == 2 ? 0 : s[1] == 2 ? 1 : 2;
+        const double iw0 = v[0]->iw, iw1 = v[1]->iw, iw2 = v[2]->iw;
+        for (int j = 0; j < 3; j++) {
+            double a[3] = {iw0 * pl[0][j], iw1 * pl[1][j], iw2 * pl[2][j]};
+            n[0][j] = a[k1];
+            n[1][j] = a[k2];
+            n[2][j] = ((0.0 + a[0]) + a[1]) + a[2];
         }
     } else {
         for (int k = 0; k < 3; k++) {
