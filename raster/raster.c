@@ -314,14 +314,22 @@ static void vertex_task(void *ctx, int piece, int worker)
     uint64_t v1 = r->nv_total * (uint64_t)(piece + 1) / (uint64_t)r->vpieces;
     if (v0 >= v1) return;
     int d = draw_of_vertex(r, v0);
-    for (uint64_t v = v0; v < v1; v++) {
+    const float gx = r->gx, gy = r->gy;
+    for (uint64_t v = v0; v < v1;) {
         while (v >= r->vbase[d + 1]) d++;
-        const float *m = &r->mvp[d * 16];
+        /* one draw's run of vertices with its matrix in locals: the stores through o cannot then
+         * force reloads of r's fields every vertex */
+        const uint64_t vend = v1 < r->vbase[d + 1] ? v1 : r->vbase[d + 1];
+        float m[16];
+        memcpy(m, &r->mvp[d * 16], sizeof m);
         const float *p = &r->draws[d].positions[3 * (v - r->vbase[d])];
         rs_vert *o = &r->verts[v];
-        for (int k = 0; k < 4; k++) o->c[k] = m[k] * p[0] + m[4 + k] * p[1] + m[8 + k] * p[2] + m[12 + k];
-        o->oc = outcode(o->c, r->gx, r->gy);
-        if (!(o->oc & (OC_CLIP | OC_NAN))) snap(r, o->c, &o->X, &o->Y, &o->z, &o->iw);
+        for (; v < vend; v++, p += 3, o++) {
+            const float px = p[0], py = p[1], pz = p[2];
+            for (int k = 0; k < 4; k++) o->c[k] = m[k] * px + m[4 + k] * py + m[8 + k] * pz + m[12 + k];
+            o->oc = outcode(o->c, gx, gy);
+            if (!(o->oc & (OC_CLIP | OC_NAN))) snap(r, o->c, &o->X, &o->Y, &o->z, &o->iw);
+        }
     }
 }
 
