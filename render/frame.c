@@ -17,10 +17,9 @@ typedef struct worker {
     /* SoA scratch for one tile, (tile^2 + PAD) entries each */
     float *a[9];      /* p x y z, n x y z, out r g b */
     int32_t *pix;     /* pixel index per slot */
-    uint32_t *mat;    /* material per covered pixel, in tile order */
     int32_t *order;   /* covered pixel indices in tile order */
-    uint32_t *count;  /* per material (ncount), zero between tiles */
-    int32_t *start;   /* per material slot start */
+    uint32_t *count;  /* per draw (ncount), zero between tiles */
+    int32_t *start;   /* per draw slot start */
     uint32_t *distinct;
     size_t ncount;
     uint64_t raster_ns, shade_ns, shaded, background;
@@ -75,7 +74,6 @@ static void worker_free(worker *w)
 {
     for (int i = 0; i < 9; i++) lt_free_aligned(w->a[i]);
     lt_free_aligned(w->pix);
-    lt_free(w->mat);
     lt_free(w->order);
     lt_free(w->count);
     lt_free(w->start);
@@ -128,10 +126,9 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
         worker *w = &f->w[i];
         for (int k = 0; k < 9; k++) ok = ok && (w->a[k] = lt_malloc_aligned(ts * sizeof(float), 64)) != NULL;
         w->pix = lt_malloc_aligned(ts * sizeof(int32_t), 64);
-        w->mat = lt_malloc(ts * sizeof(uint32_t));
         w->order = lt_malloc(ts * sizeof(int32_t));
         w->distinct = lt_malloc(ts * sizeof(uint32_t));
-        ok = ok && w->pix && w->mat && w->order && w->distinct;
+        ok = ok && w->pix && w->order && w->distinct;
     }
     if (!ok) {
         if (err && errn) snprintf(err, errn, "out of memory for a %dx%d frame", cfg->width, cfg->height);
@@ -186,7 +183,7 @@ static int grow(lt_frame *f, const lt_render_scene *sc)
         f->wv = v;
         f->wv_cap = nv;
     }
-    size_t need = (size_t)(sc->nmaterials > 0 ? sc->nmaterials : 1);
+    size_t need = (size_t)(sc->ndraws > 0 ? sc->ndraws : 1); /* the tiles count pixels per draw */
     for (int i = 0; i < f->nw; i++) {
         worker *w = &f->w[i];
         if (w->ncount < need) {
@@ -272,91 +269,85 @@ static void tile_task(void *ctx, int tile, int wi)
                 if (f->normal) memset(f->normal + (size_t)p * 3, 0, 3 * sizeof(float));
             }
 
-    /* 2. covered pixels, counted per material */
+    /* 2. covered pixels, counted per draw (a draw has one material, so each run is shaded with
+     * that material's broadcasts, and the attributes of a run come from one vertex array) */
     int nc = 0, nd = 0;
     const uint32_t *const vdraw = vis->draw;
-    const lt_render_draw *const draws = sc->draws;
-    uint32_t *const count = w->count, *const distinct = w->distinct, *const mat = w->mat;
+    uint32_t *const count = w->count, *const distinct = w->distinct;
     int32_t *const order = w->order;
     for (int y = y0; y < y1; y++)
         for (int x = x0; x < x1; x++) {
             int p = y * W + x;
             uint32_t d = vdraw[p];
             if (d == LT_RASTER_NONE) continue;
-            uint32_t m = draws[d].material;
-            if (count[m]++ == 0) distinct[nd++] = m;
-            mat[nc] = m;
+            if (count[d]++ == 0) distinct[nd++] = d;
             order[nc++] = p;
         }
-    /* slots: each material's pixels contiguous; the tail past the last run gets harmless values */
-    for (int i = nc; i < nc + PAD; i++) {
-        for (int k = 0; k < 6; k++) w->a[k][i] = 0;
-        w->a[5][i] = 1;
-        w->a[2][i] = sc->camera.eye[2] - 1;
-    }
-    int32_t s = 0;
-    for (int k = 0; k < nd; k++) {
-        uint32_t m = w->distinct[k];
-        w->start[m] = s;
-        s += (int32_t)w->count[m];
-    }
-    float *const a0 = w->a[0], *const a1 = w->a[1], *const a2 = w->a[2];
-    float *const a3 = w->a[3], *const a4 = w->a[4], *const a5 = w->a[5];
-    const float *const wv = f->wv;
-    const size_t *const voff = f->voff;
-    int32_t *const start = w->start;
-    for (int i = 0; i < nc; i++) {
-        int p = w->order[i];
-        uint32_t m = w->mat[i];
-        int slot = start[m]++;
-        uint32_t d = vis->draw[p], t = vis->tri[p];
-        const lt_render_draw *dr = &sc->draws[d];
-        const uint32_t *ix = dr->raster.indices + 3 * (size_t)t;
-        float b1 = vis->b1[p], b2 = vis->b2[p], b0 = 1.0f - b1 - b2;
-        const float *V = wv + voff[d] * 6;
-        const float *v0 = V + 6 * (size_t)ix[0], *v1 = V + 6 * (size_t)ix[1], *v2 = V + 6 * (size_t)ix[2];
-        float r0 = b0 * v0[0] + b1 * v1[0] + b2 * v2[0], r1 = b0 * v0[1] + b1 * v1[1] + b2 * v2[1];
-        float r2 = b0 * v0[2] + b1 * v1[2] + b2 * v2[2], r3 = b0 * v0[3] + b1 * v1[3] + b2 * v2[3];
-        float r4 = b0 * v0[4] + b1 * v1[4] + b2 * v2[4], r5 = b0 * v0[5] + b1 * v1[5] + b2 * v2[5];
-        a0[slot] = r0;
-        a1[slot] = r1;
-        a2[slot] = r2;
-        a3[slot] = r3;
-        a4[slot] = r4;
-        a5[slot] = r5;
-        w->pix[slot] = p;
-        if (f->depth) f->depth[p] = (float)vis->depth[p] * (1.0f / (float)LT_RASTER_DEPTH_ONE);
-        if (f->normal) {
-            float *o = f->normal + (size_t)p * 3;
-            float l = sqrtf(w->a[3][slot] * w->a[3][slot] + w->a[4][slot] * w->a[4][slot] + w->a[5][slot] * w->a[5][slot]);
-            for (int k = 0; k < 3; k++) o[k] = l > 0 && isfinite(l) ? w->a[3 + k][slot] / l : 0.0f;
+    int32_t *const start = w->start, *const pix = w->pix;
+    if (nd == 1) { /* one draw in the tile (the usual case): tile order is already sorted */
+        memcpy(pix, order, (size_t)nc * sizeof *pix);
+    } else {
+        int32_t s = 0;
+        for (int k = 0; k < nd; k++) {
+            uint32_t d = distinct[k];
+            start[d] = s;
+            s += (int32_t)count[d];
+        }
+        for (int i = 0; i < nc; i++) {
+            int p = order[i];
+            pix[start[vdraw[p]]++] = p;
         }
     }
-    /* 3. shade each material's run */
+    /* slots: each draw's pixels contiguous, attributes interpolated in SIMD run by run; the tail
+     * past the last run gets harmless values */
+    float *const a[6] = {w->a[0], w->a[1], w->a[2], w->a[3], w->a[4], w->a[5]};
+    for (int32_t k = 0, base = 0; k < nd; k++) {
+        uint32_t d = distinct[k];
+        int n = (int)count[d];
+        float *o[6] = {a[0] + base, a[1] + base, a[2] + base, a[3] + base, a[4] + base, a[5] + base};
+        lt_si_interp(n, pix + base, vis->tri, vis->b1, vis->b2, sc->draws[d].raster.indices, f->wv + f->voff[d] * 6, o);
+        base += n;
+    }
+    for (int i = nc; i < nc + PAD; i++) {
+        for (int k = 0; k < 6; k++) a[k][i] = 0;
+        a[5][i] = 1;
+        a[2][i] = sc->camera.eye[2] - 1;
+    }
+    if (f->depth || f->normal)
+        for (int i = 0; i < nc; i++) {
+            int p = pix[i];
+            if (f->depth) f->depth[p] = (float)vis->depth[p] * (1.0f / (float)LT_RASTER_DEPTH_ONE);
+            if (f->normal) {
+                float *o = f->normal + (size_t)p * 3;
+                float l = sqrtf(a[3][i] * a[3][i] + a[4][i] * a[4][i] + a[5][i] * a[5][i]);
+                for (int k = 0; k < 3; k++) o[k] = l > 0 && isfinite(l) ? a[3 + k][i] / l : 0.0f;
+            }
+        }
+    /* 3. shade each draw's run, written straight into the framebuffer */
     int32_t base = 0;
     for (int k = 0; k < nd; k++) {
-        uint32_t m = w->distinct[k];
-        int n = (int)w->count[m];
-        w->count[m] = 0;
+        uint32_t d = distinct[k];
+        uint32_t m = sc->draws[d].material;
+        int n = (int)count[d];
+        count[d] = 0;
         /* run [base, base + n): the kernels read up to PAD past the end; those slots belong to the
          * next run or the scratch tail, and their results are ignored */
-        const float *pp[3] = {w->a[0] + base, w->a[1] + base, w->a[2] + base};
-        const float *nn[3] = {w->a[3] + base, w->a[4] + base, w->a[5] + base};
-        float *o[3] = {w->a[6] + base, w->a[7] + base, w->a[8] + base};
+        const float *pp[3] = {a[0] + base, a[1] + base, a[2] + base};
+        const float *nn[3] = {a[3] + base, a[4] + base, a[5] + base};
         if (lt_render_path_is_si(sh->path)) {
-            lt_si_shade(sh->si, (int)m, n, pp, nn, sc->camera.eye, o);
+            lt_si_shade_rgba(sh->si, (int)m, n, pp, nn, sc->camera.eye, pix + base, f->rgba);
         } else {
             shade_is(f, w, (int)m, base, n);
-        }
-        float *const rgba = f->rgba;
-        const float *o0 = o[0], *o1 = o[1], *o2 = o[2];
-        const int32_t *pix = w->pix + base;
-        for (int i = 0; i < n; i++) {
-            float *px = rgba + (size_t)pix[i] * 4;
-            px[0] = o0[i];
-            px[1] = o1[i];
-            px[2] = o2[i];
-            px[3] = 1.0f;
+            float *const rgba = f->rgba;
+            const float *o0 = w->a[6] + base, *o1 = w->a[7] + base, *o2 = w->a[8] + base;
+            const int32_t *px_ = pix + base;
+            for (int i = 0; i < n; i++) {
+                float *px = rgba + (size_t)px_[i] * 4;
+                px[0] = o0[i];
+                px[1] = o1[i];
+                px[2] = o2[i];
+                px[3] = 1.0f;
+            }
         }
         base += n;
     }

@@ -103,6 +103,16 @@ void lt_si_lmap_free(lt_si_lmap *m);
  * The arrays hold at least n rounded up to 16 entries (the tail lanes are computed and ignored). */
 void lt_si_shade(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
                  const float eye[3], float *const out[3]);
+/* The same, writing (r, g, b, 1) of slot i straight to rgba + 4 pix[i] for i < n (nothing else). */
+void lt_si_shade_rgba(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
+                      const float eye[3], const int32_t *pix, float *rgba);
+/* Perspective-correct world attributes of n pixels of one draw (any path): out[k][i] =
+ * b0 V[6 i0 + k] + b1 V[6 i1 + k] + b2 V[6 i2 + k] (k < 6: position, normal), with (b1, b2) and the
+ * triangle of pixel pix[i] from the visibility buffer arrays, (i0, i1, i2) = indices[3 tri ..],
+ * b0 = 1 - b1 - b2; evaluated unfused in this order, so bit-identical on every backend. Writes
+ * only slots < n. */
+void lt_si_interp(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,
+                  const uint32_t *indices, const float *V, float *const out[6]);
 /* A rectangle of the framebuffer for the background pass: the ray through pixel centre
  * (x + 1/2, y + 1/2) is base + (y + 1/2) ystep + (x + 1/2) step (world, not unit). */
 typedef struct lt_si_bgrect {

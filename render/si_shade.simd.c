@@ -17,6 +17,10 @@ void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float 
                                const float *const nrm[3], const float eye[3], float *const out[3]);
 void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
 int LT_SIMD_FN(lt_si_background_rows_k)(const lt_si_lmap *map, const lt_si_bgrect *r);
+void LT_SIMD_FN(lt_si_shade_rgba_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
+                                    const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba);
+void LT_SIMD_FN(lt_si_interp_k)(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,
+                                const uint32_t *indices, const float *V, float *const out[6]);
 
 /* Non-negative halves in the low / high 16 bits of each lane (the tables hold no sign or Inf). */
 static inline lt_vf half_lo(lt_vi w)
@@ -163,10 +167,10 @@ static inline lt_vf sh_dot(const float c[9], const lt_vf b[9])
 
 static inline lt_vf finite_pos(lt_vf x) { return lt_vf_min(lt_vf_max(x, lt_vf_zero()), lt_vf_set1(3.0e38f)); }
 
-void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
-                               const float *const nrm[3], const float eye[3], float *const out[3])
+/* One chunk of LT_W pixels of material mm from SoA slots [i, i + LT_W). */
+static inline rgb_v shade_chunk(const lt_si_tables *t, const lt_si_mat *mm, const float *const p[3],
+                                const float *const nrm[3], const float eye[3], int i)
 {
-    const lt_si_mat *mm = &t->mat[m];
     const int lobes = mm->lobes;
     const int N = t->mu_res;
     /* present-slot index of each lobe's first channel */
@@ -175,65 +179,198 @@ void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float 
     const lt_vf ex = lt_vf_set1(eye[0]), ey = lt_vf_set1(eye[1]), ez = lt_vf_set1(eye[2]);
     const lt_vf zero = lt_vf_zero(), one = lt_vf_set1(1.0f);
     const lt_vf lvt = lt_vf_set1(mm->lvl_t);
+    lt_vf vx = lt_vf_sub(ex, lt_vf_loadu(p[0] + i));
+    lt_vf vy = lt_vf_sub(ey, lt_vf_loadu(p[1] + i));
+    lt_vf vz = lt_vf_sub(ez, lt_vf_loadu(p[2] + i));
+    normalize_or(&vx, &vy, &vz, zero, zero, one);
+    lt_vf nx = lt_vf_loadu(nrm[0] + i), ny = lt_vf_loadu(nrm[1] + i), nz = lt_vf_loadu(nrm[2] + i);
+    normalize_or(&nx, &ny, &nz, vx, vy, vz);
+    lt_vf d = lt_vf_fma(nx, vx, lt_vf_fma(ny, vy, lt_vf_mul(nz, vz)));
+    lt_vf mu = lt_vf_clamp(d, zero, one);
+    /* mu slice coordinate */
+    lt_vf x = lt_vf_mul(mu, lt_vf_set1((float)(N - 1)));
+    lt_vf xf = lt_vf_min(lt_vf_floor(x), lt_vf_set1((float)(N - 2)));
+    lt_vi xi = lt_vf_to_vi(xf);
+    lt_vf fr = lt_vf_sub(x, xf);
+    lt_vf acc_r = zero, acc_g = zero, acc_b = zero;
+    if (lobes & LT_SI_LOBE_SS) {
+        lt_vf d2 = lt_vf_add(d, d);
+        lt_vf rx = lt_vf_sub(lt_vf_mul(d2, nx), vx), ry = lt_vf_sub(lt_vf_mul(d2, ny), vy);
+        lt_vf rz = lt_vf_sub(lt_vf_mul(d2, nz), vz);
+        lt_vf u, v;
+        octa(rx, ry, rz, &u, &v);
+        rgb_v L = bilinear(&t->lspec, mm->lvl_off[0], mm->lvl_n[0], u, v);
+        if (mm->lvl_t > 0) {
+            rgb_v L1 = bilinear(&t->lspec, mm->lvl_off[1], mm->lvl_n[1], u, v);
+            L.r = lt_vf_lerp(L.r, L1.r, lvt);
+            L.g = lt_vf_lerp(L.g, L1.g, lvt);
+            L.b = lt_vf_lerp(L.b, L1.b, lvt);
+        }
+        acc_r = lt_vf_mul(L.r, dfetch(t, mm, slot_ss + 0, 0, xi, fr));
+        acc_g = lt_vf_mul(L.g, dfetch(t, mm, slot_ss + 1, 1, xi, fr));
+        acc_b = lt_vf_mul(L.b, dfetch(t, mm, slot_ss + 2, 2, xi, fr));
+    }
+    if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
+        lt_vf b[9];
+        b[0] = lt_vf_set1(0.28209479177387814f);
+        lt_vf k1 = lt_vf_set1(0.48860251190291992f), k2 = lt_vf_set1(1.0925484305920792f);
+        b[1] = lt_vf_mul(k1, ny);
+        b[2] = lt_vf_mul(k1, nz);
+        b[3] = lt_vf_mul(k1, nx);
+        b[4] = lt_vf_mul(k2, lt_vf_mul(nx, ny));
+        b[5] = lt_vf_mul(k2, lt_vf_mul(ny, nz));
+        b[6] = lt_vf_mul(lt_vf_set1(0.31539156525252005f),
+                         lt_vf_sub(lt_vf_mul(lt_vf_set1(3.0f), lt_vf_mul(nz, nz)), one));
+        b[7] = lt_vf_mul(k2, lt_vf_mul(nx, nz));
+        b[8] = lt_vf_mul(lt_vf_set1(0.54627421529603959f), lt_vf_sub(lt_vf_mul(nx, nx), lt_vf_mul(ny, ny)));
+        if (lobes & LT_SI_LOBE_MS) {
+            acc_r = lt_vf_fma(sh_dot(mm->sh[0][0], b), dfetch(t, mm, slot_ms + 0, 3, xi, fr), acc_r);
+            acc_g = lt_vf_fma(sh_dot(mm->sh[0][1], b), dfetch(t, mm, slot_ms + 1, 4, xi, fr), acc_g);
+            acc_b = lt_vf_fma(sh_dot(mm->sh[0][2], b), dfetch(t, mm, slot_ms + 2, 5, xi, fr), acc_b);
+        }
+        if (lobes & LT_SI_LOBE_D) {
+            acc_r = lt_vf_fma(sh_dot(mm->sh[1][0], b), dfetch(t, mm, slot_d + 0, 6, xi, fr), acc_r);
+            acc_g = lt_vf_fma(sh_dot(mm->sh[1][1], b), dfetch(t, mm, slot_d + 1, 7, xi, fr), acc_g);
+            acc_b = lt_vf_fma(sh_dot(mm->sh[1][2], b), dfetch(t, mm, slot_d + 2, 8, xi, fr), acc_b);
+        }
+    }
+rgb_v o = {finite_pos(acc_r), finite_pos(acc_g), finite_pos(acc_b)};
+    return o;
+}
+
+/* Pixels' (r, g, b, 1) interleaved: AVX2 and SSE2 transpose in registers. */
+#if defined(LT_SIMD_BACKEND_AVX2)
+#include <immintrin.h>
+static inline void px_vectors(rgb_v c, __m128 px[8])
+{
+    __m256 a = _mm256_set1_ps(1.0f);
+    __m256 t0 = _mm256_unpacklo_ps(c.r, c.g), t1 = _mm256_unpackhi_ps(c.r, c.g);
+    __m256 t2 = _mm256_unpacklo_ps(c.b, a), t3 = _mm256_unpackhi_ps(c.b, a);
+    __m256 u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+    __m256 u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+    px[0] = _mm256_castps256_ps128(u0);
+    px[1] = _mm256_castps256_ps128(u1);
+    px[2] = _mm256_castps256_ps128(u2);
+    px[3] = _mm256_castps256_ps128(u3);
+    px[4] = _mm256_extractf128_ps(u0, 1);
+    px[5] = _mm256_extractf128_ps(u1, 1);
+    px[6] = _mm256_extractf128_ps(u2, 1);
+    px[7] = _mm256_extractf128_ps(u3, 1);
+}
+/* LT_W contiguous pixels at dst */
+static inline void store_rgba_row(float *dst, rgb_v c)
+{
+    __m256 a = _mm256_set1_ps(1.0f);
+    __m256 t0 = _mm256_unpacklo_ps(c.r, c.g), t1 = _mm256_unpackhi_ps(c.r, c.g);
+    __m256 t2 = _mm256_unpacklo_ps(c.b, a), t3 = _mm256_unpackhi_ps(c.b, a);
+    __m256 u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+    __m256 u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+    _mm256_storeu_ps(dst, _mm256_permute2f128_ps(u0, u1, 0x20));
+    _mm256_storeu_ps(dst + 8, _mm256_permute2f128_ps(u2, u3, 0x20));
+    _mm256_storeu_ps(dst + 16, _mm256_permute2f128_ps(u0, u1, 0x31));
+    _mm256_storeu_ps(dst + 24, _mm256_permute2f128_ps(u2, u3, 0x31));
+}
+/* the first k (<= LT_W) pixels to rgba + 4 pix[j] */
+static inline void store_rgba_scatter(float *rgba, const int32_t *pix, int k, rgb_v c)
+{
+    __m128 px[8];
+    px_vectors(c, px);
+    for (int j = 0; j < k; j++) _mm_storeu_ps(rgba + (size_t)pix[j] * 4, px[j]);
+}
+#elif defined(LT_SIMD_BACKEND_SSE2)
+#include <emmintrin.h>
+static inline void store_rgba_row(float *dst, rgb_v c)
+{
+    __m128 r = c.r, g = c.g, b = c.b, a = _mm_set1_ps(1.0f);
+    _MM_TRANSPOSE4_PS(r, g, b, a);
+    _mm_storeu_ps(dst, r);
+    _mm_storeu_ps(dst + 4, g);
+    _mm_storeu_ps(dst + 8, b);
+    _mm_storeu_ps(dst + 12, a);
+}
+static inline void store_rgba_scatter(float *rgba, const int32_t *pix, int k, rgb_v c)
+{
+    __m128 r = c.r, g = c.g, b = c.b, a = _mm_set1_ps(1.0f);
+    _MM_TRANSPOSE4_PS(r, g, b, a);
+    __m128 px[4] = {r, g, b, a};
+    for (int j = 0; j < k; j++) _mm_storeu_ps(rgba + (size_t)pix[j] * 4, px[j]);
+}
+#else
+static inline void store_rgba_scatter(float *rgba, const int32_t *pix, int k, rgb_v c)
+{
+    float tr[LT_W], tg[LT_W], tb[LT_W];
+    lt_vf_storeu(tr, c.r);
+    lt_vf_storeu(tg, c.g);
+    lt_vf_storeu(tb, c.b);
+    for (int j = 0; j < k; j++) {
+        float *px = rgba + (size_t)pix[j] * 4;
+        px[0] = tr[j];
+        px[1] = tg[j];
+        px[2] = tb[j];
+        px[3] = 1.0f;
+    }
+}
+static inline void store_rgba_row(float *dst, rgb_v c)
+{
+    int32_t seq[LT_W];
+    for (int j = 0; j < LT_W; j++) seq[j] = j;
+    store_rgba_scatter(dst, seq, LT_W, c);
+}
+#endif
+
+void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
+                               const float *const nrm[3], const float eye[3], float *const out[3])
+{
+    const lt_si_mat *mm = &t->mat[m];
     for (int i = 0; i < n; i += LT_W) {
-        lt_vf vx = lt_vf_sub(ex, lt_vf_loadu(p[0] + i));
-        lt_vf vy = lt_vf_sub(ey, lt_vf_loadu(p[1] + i));
-        lt_vf vz = lt_vf_sub(ez, lt_vf_loadu(p[2] + i));
-        normalize_or(&vx, &vy, &vz, zero, zero, one);
-        lt_vf nx = lt_vf_loadu(nrm[0] + i), ny = lt_vf_loadu(nrm[1] + i), nz = lt_vf_loadu(nrm[2] + i);
-        normalize_or(&nx, &ny, &nz, vx, vy, vz);
-        lt_vf d = lt_vf_fma(nx, vx, lt_vf_fma(ny, vy, lt_vf_mul(nz, vz)));
-        lt_vf mu = lt_vf_clamp(d, zero, one);
-        /* mu slice coordinate */
-        lt_vf x = lt_vf_mul(mu, lt_vf_set1((float)(N - 1)));
-        lt_vf xf = lt_vf_min(lt_vf_floor(x), lt_vf_set1((float)(N - 2)));
-        lt_vi xi = lt_vf_to_vi(xf);
-        lt_vf fr = lt_vf_sub(x, xf);
-        lt_vf acc_r = zero, acc_g = zero, acc_b = zero;
-        if (lobes & LT_SI_LOBE_SS) {
-            lt_vf d2 = lt_vf_add(d, d);
-            lt_vf rx = lt_vf_sub(lt_vf_mul(d2, nx), vx), ry = lt_vf_sub(lt_vf_mul(d2, ny), vy);
-            lt_vf rz = lt_vf_sub(lt_vf_mul(d2, nz), vz);
-            lt_vf u, v;
-            octa(rx, ry, rz, &u, &v);
-            rgb_v L = bilinear(&t->lspec, mm->lvl_off[0], mm->lvl_n[0], u, v);
-            if (mm->lvl_t > 0) {
-                rgb_v L1 = bilinear(&t->lspec, mm->lvl_off[1], mm->lvl_n[1], u, v);
-                L.r = lt_vf_lerp(L.r, L1.r, lvt);
-                L.g = lt_vf_lerp(L.g, L1.g, lvt);
-                L.b = lt_vf_lerp(L.b, L1.b, lvt);
-            }
-            acc_r = lt_vf_mul(L.r, dfetch(t, mm, slot_ss + 0, 0, xi, fr));
-            acc_g = lt_vf_mul(L.g, dfetch(t, mm, slot_ss + 1, 1, xi, fr));
-            acc_b = lt_vf_mul(L.b, dfetch(t, mm, slot_ss + 2, 2, xi, fr));
+        rgb_v c = shade_chunk(t, mm, p, nrm, eye, i);
+        lt_vf_storeu(out[0] + i, c.r);
+        lt_vf_storeu(out[1] + i, c.g);
+        lt_vf_storeu(out[2] + i, c.b);
+    }
+}
+
+void LT_SIMD_FN(lt_si_shade_rgba_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
+                                    const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba)
+{
+    const lt_si_mat *mm = &t->mat[m];
+    for (int i = 0; i < n; i += LT_W) {
+        rgb_v c = shade_chunk(t, mm, p, nrm, eye, i);
+        store_rgba_scatter(rgba, pix + i, n - i < LT_W ? n - i : LT_W, c);
+    }
+}
+
+/* Perspective-correct attributes of n pixels of one draw: slot i gets b0 v0 + b1 v1 + b2 v2 of
+ * pixel pix[i] (the scalar reference's operation order, no fusing, so every backend gives the
+ * same bits). Lanes past n are neither read nor written. */
+void LT_SIMD_FN(lt_si_interp_k)(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,
+                                const uint32_t *indices, const float *V, float *const out[6])
+{
+    const lt_vi first = lt_vi_set1(pix[0]);
+    const lt_vf one = lt_vf_set1(1.0f);
+    const lt_vi six = lt_vi_set1(6);
+    const int32_t *ix = (const int32_t *)indices;
+    for (int i = 0; i < n; i += LT_W) {
+        int left = n - i;
+        lt_vi lane = lt_vi_lt(lt_vi_iota(), lt_vi_set1(left < LT_W ? left : LT_W));
+        lt_vi p = lt_vi_select(lane, lt_vi_load_mask(pix + i, lane), first);
+        lt_vi t = lt_vi_gather((const int32_t *)tri, p);
+        lt_vf c1 = lt_vf_gather(b1, p), c2 = lt_vf_gather(b2, p);
+        lt_vf c0 = lt_vf_sub(lt_vf_sub(one, c1), c2);
+        lt_vi t3 = lt_vi_add(lt_vi_add(t, t), t);
+        lt_vi o0 = lt_vi_mullo(lt_vi_gather(ix, t3), six);
+        lt_vi o1 = lt_vi_mullo(lt_vi_gather(ix, lt_vi_add(t3, lt_vi_set1(1))), six);
+        lt_vi o2 = lt_vi_mullo(lt_vi_gather(ix, lt_vi_add(t3, lt_vi_set1(2))), six);
+        for (int k = 0; k < 6; k++) {
+            lt_vi kk = lt_vi_set1(k);
+            lt_vf r = lt_vf_add(lt_vf_mul(c0, lt_vf_gather(V, lt_vi_add(o0, kk))),
+                                lt_vf_mul(c1, lt_vf_gather(V, lt_vi_add(o1, kk))));
+            r = lt_vf_add(r, lt_vf_mul(c2, lt_vf_gather(V, lt_vi_add(o2, kk))));
+            if (left >= LT_W)
+                lt_vf_storeu(out[k] + i, r);
+            else
+                lt_vf_store_mask(out[k] + i, lane, r);
         }
-        if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
-            lt_vf b[9];
-            b[0] = lt_vf_set1(0.28209479177387814f);
-            lt_vf k1 = lt_vf_set1(0.48860251190291992f), k2 = lt_vf_set1(1.0925484305920792f);
-            b[1] = lt_vf_mul(k1, ny);
-            b[2] = lt_vf_mul(k1, nz);
-            b[3] = lt_vf_mul(k1, nx);
-            b[4] = lt_vf_mul(k2, lt_vf_mul(nx, ny));
-            b[5] = lt_vf_mul(k2, lt_vf_mul(ny, nz));
-            b[6] = lt_vf_mul(lt_vf_set1(0.31539156525252005f),
-                             lt_vf_sub(lt_vf_mul(lt_vf_set1(3.0f), lt_vf_mul(nz, nz)), one));
-            b[7] = lt_vf_mul(k2, lt_vf_mul(nx, nz));
-            b[8] = lt_vf_mul(lt_vf_set1(0.54627421529603959f), lt_vf_sub(lt_vf_mul(nx, nx), lt_vf_mul(ny, ny)));
-            if (lobes & LT_SI_LOBE_MS) {
-                acc_r = lt_vf_fma(sh_dot(mm->sh[0][0], b), dfetch(t, mm, slot_ms + 0, 3, xi, fr), acc_r);
-                acc_g = lt_vf_fma(sh_dot(mm->sh[0][1], b), dfetch(t, mm, slot_ms + 1, 4, xi, fr), acc_g);
-                acc_b = lt_vf_fma(sh_dot(mm->sh[0][2], b), dfetch(t, mm, slot_ms + 2, 5, xi, fr), acc_b);
-            }
-            if (lobes & LT_SI_LOBE_D) {
-                acc_r = lt_vf_fma(sh_dot(mm->sh[1][0], b), dfetch(t, mm, slot_d + 0, 6, xi, fr), acc_r);
-                acc_g = lt_vf_fma(sh_dot(mm->sh[1][1], b), dfetch(t, mm, slot_d + 1, 7, xi, fr), acc_g);
-                acc_b = lt_vf_fma(sh_dot(mm->sh[1][2], b), dfetch(t, mm, slot_d + 2, 8, xi, fr), acc_b);
-            }
-        }
-        lt_vf_storeu(out[0] + i, finite_pos(acc_r));
-        lt_vf_storeu(out[1] + i, finite_pos(acc_g));
-        lt_vf_storeu(out[2] + i, finite_pos(acc_b));
     }
 }
 
@@ -276,6 +413,12 @@ int LT_SIMD_FN(lt_si_background_rows_k)(const lt_si_lmap *map, const lt_si_bgrec
             lt_vf u, v;
             octa(lt_vf_fma(fx, sx, bx), lt_vf_fma(fx, sy, by), lt_vf_fma(fx, sz, bz), &u, &v);
             rgb_v L = bilinear(map, map->off[0], map->n[0], u, v);
+            if (lt_vi_all(bg)) { /* the common case: LT_W background pixels in a row */
+                rgb_v c = {finite_pos(L.r), finite_pos(L.g), finite_pos(L.b)};
+                store_rgba_row(frow + (size_t)x * 4, c);
+                written += LT_W;
+                continue;
+            }
             lt_vf_storeu(tr, finite_pos(L.r));
             lt_vf_storeu(tg, finite_pos(L.g));
             lt_vf_storeu(tb, finite_pos(L.b));
