@@ -82,7 +82,9 @@ static lt_rs_resolve_fn resolve_for(lt_simd_backend b);
 
 /* ---- small helpers ---- */
 
-static int64_t floor_div16(int64_t v) { return v >= 0 ? v / 16 : -((-v + 15) / 16); }
+/* floor(v / 16): an arithmetic shift (right shifts of negative values are arithmetic with every
+ * compiler lutra supports, and the tests' golden hash would catch one that is not) */
+static int64_t floor_div16(int64_t v) { return v >> 4; }
 
 static int grow(void **p, size_t *cap, size_t need, size_t elem)
 {
@@ -421,7 +423,7 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, u
     const int64_t cx = 16 * (int64_t)t->ox + LT_RS_HALF, cy = 16 * (int64_t)t->oy + LT_RS_HALF;
     double eo[3];
     for (int k = 0; k < 3; k++) {
-        const sv *a = v[(k + 1) % 3], *b = v[(k + 2) % 3];
+        const sv *a = v[k == 2 ? 0 : k + 1], *b = v[k == 0 ? 2 : k - 1];
         int64_t dx = (int64_t)b->X - a->X, dy = (int64_t)b->Y - a->Y;
         int64_t e = dx * (cy - a->Y) - dy * (cx - a->X); /* exact edge function at the anchor centre */
         int topleft = dy < 0 || (dy == 0 && dx > 0);
