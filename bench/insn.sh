@@ -21,14 +21,16 @@ BUILD=${BUILD:-build/scalar}
 SIZE=${SIZE:-160x90}
 SPP=${SPP:-4}
 ENV=${ENV:-studio}
+[ -n "${PATHS:-}" ] && PATHS_SET=1
 PATHS=${PATHS:-"si-f32 si-f16 si-u16 si-u8 fis is"}
 command -v valgrind >/dev/null 2>&1 || { echo "bench-insn: valgrind is not installed (apt-get install valgrind)" >&2; exit 1; }
 make --no-print-directory BUILD="$BUILD" SIMD=scalar -j2 "$BUILD/lutra" >/dev/null
 LUTRA=$BUILD/lutra
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# lutra render --path accepts these; si-fixed joins when the path exists
-if "$LUTRA" render --help 2>&1 | grep -q 'si-fixed'; then PATHS="$PATHS si-fixed"; fi
+# si-fixed joins when this build has the path
+if [ -z "${PATHS_SET:-}" ] && "$LUTRA" render --path si-fixed --size 8x8 --lspec-size 8 --env studio:64x32 --quiet \
+    -o "$tmp/probe.exr" >/dev/null 2>&1; then PATHS="$PATHS si-fixed"; fi
 echo "instructions per shaded pixel: chart $SIZE, env $ENV, scalar build ($BUILD), 1 thread, is/fis at $SPP spp"
 echo "counted: lt_frame_render and everything it calls (callgrind --toggle-collect), / shaded pixels"
 printf '%-9s %14s %9s %11s %11s\n' path frame_insn shaded frame/px shade/px

@@ -380,7 +380,8 @@ int lt_bench_frame_main(int argc, char **argv)
             }
             printf("\n");
         }
-        printf("targets (DESIGN/issue 7): si-u16 %s 2 threads >= 10x at 32 segments, >= 5x at 128\n", lt_simd_name(best));
+        printf("targets (issue 7): si-u16 on avx2 with 2 threads >= 10x at 32 segments, >= 5x at 128 (ratios above: %s)\n",
+               lt_simd_name(best));
     }
     if (json && lt_text_write(VERB, &js, json) != 0) status = 1;
     else if (!json) lt_text_free(&js);
