@@ -261,7 +261,7 @@ void LT_SIMD_FN(lt_rs_kernel)(lt_rs_job *job)
  *
  * IEEE float mul, add and div lane by lane, in the order of the scalar formula (no fma), so every
  * backend gives the bits of resolve_px. armv7 NEON flushes denormals in vector arithmetic, so it
- * keeps the scalar loop. */
+ * keeps the scalar loop, as does the scalar backend (its emulated selects cost more than they save). */
 static inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
 static inline void resolve_px(const lt_rs_resolve_job *job, size_t o, int x, int y, uint32_t ref, int32_t z)
@@ -290,7 +290,7 @@ static inline void resolve_px(const lt_rs_resolve_job *job, size_t o, int x, int
     job->vdepth[o] = z < 0 ? 0u : z > (int32_t)(1u << 30) ? (1u << 30) : (uint32_t)z;
 }
 
-#if defined(LT_SIMD_BACKEND_NEON) && !defined(__aarch64__)
+#if (defined(LT_SIMD_BACKEND_NEON) && !defined(__aarch64__)) || defined(LT_SIMD_BACKEND_SCALAR)
 #define LT_RS_SCALAR_RESOLVE 1
 #endif
 
