@@ -271,22 +271,21 @@ static void tile_task(void *ctx, int tile, int wi)
 
     /* 2. covered pixels, counted per draw (a draw has one material, so each run is shaded with
      * that material's broadcasts, and the attributes of a run come from one vertex array) */
-    int nc = 0, nd = 0;
     const uint32_t *const vdraw = vis->draw;
     uint32_t *const count = w->count, *const distinct = w->distinct;
     int32_t *const order = w->order;
-    for (int y = y0; y < y1; y++)
-        for (int x = x0; x < x1; x++) {
-            int p = y * W + x;
-            uint32_t d = vdraw[p];
-            if (d == LT_RASTER_NONE) continue;
-            if (count[d]++ == 0) distinct[nd++] = d;
-            order[nc++] = p;
-        }
     int32_t *const start = w->start, *const pix = w->pix;
-    if (nd == 1) { /* one draw in the tile (the usual case): tile order is already sorted */
+    uint32_t one;
+    int nc = lt_si_collect(vdraw, W, x0, y0, x1, y1, order, &one), nd = 0;
+    if (one != LT_RASTER_NONE) { /* one draw in the tile (the usual case): tile order is sorted */
         memcpy(pix, order, (size_t)nc * sizeof *pix);
-    } else {
+        count[one] = (uint32_t)nc;
+        distinct[nd++] = one;
+    } else if (nc > 0) {
+        for (int i = 0; i < nc; i++) {
+            uint32_t d = vdraw[order[i]];
+            if (count[d]++ == 0) distinct[nd++] = d;
+        }
         int32_t s = 0;
         for (int k = 0; k < nd; k++) {
             uint32_t d = distinct[k];

@@ -113,6 +113,10 @@ void lt_si_shade_rgba(const lt_si_tables *t, int m, int n, const float *const p[
  * only slots < n. */
 void lt_si_interp(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,
                   const uint32_t *indices, const float *V, float *const out[6]);
+/* The covered pixels (draw != LT_RASTER_NONE) of [x0, x1) x [y0, y1) in row order, as pixel
+ * indices y stride + x, into order (room for the rectangle's area + 16); returns how many. *one is
+ * their common draw, or LT_RASTER_NONE when they are several (or none). */
+int lt_si_collect(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order, uint32_t *one);
 /* A rectangle of the framebuffer for the background pass: the ray through pixel centre
  * (x + 1/2, y + 1/2) is base + (y + 1/2) ystep + (x + 1/2) step (world, not unit). */
 typedef struct lt_si_bgrect {

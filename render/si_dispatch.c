@@ -10,7 +10,9 @@
     void lt_si_shade_rgba_k_##b(const lt_si_tables *t, int m, int n, const float *const p[3],                  \
                                 const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba); \
     void lt_si_interp_k_##b(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,  \
-                            const uint32_t *indices, const float *V, float *const out[6]);
+                            const uint32_t *indices, const float *V, float *const out[6]);                  \
+    int lt_si_collect_k_##b(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order,  \
+                            uint32_t *one);
 DECL(scalar)
 #ifdef LT_HAVE_SSE2
 DECL(sse2)
@@ -103,5 +105,21 @@ void lt_si_interp(int n, const int32_t *pix, const uint32_t *tri, const float *b
     case LT_SIMD_NEON: lt_si_interp_k_neon(n, pix, tri, b1, b2, indices, V, out); return;
 #endif
     default: lt_si_interp_k_scalar(n, pix, tri, b1, b2, indices, V, out); return;
+    }
+}
+
+int lt_si_collect(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order, uint32_t *one)
+{
+    switch (lt_simd_active()) {
+#ifdef LT_HAVE_SSE2
+    case LT_SIMD_SSE2: return lt_si_collect_k_sse2(draw, stride, x0, y0, x1, y1, order, one);
+#endif
+#ifdef LT_HAVE_AVX2
+    case LT_SIMD_AVX2: return lt_si_collect_k_avx2(draw, stride, x0, y0, x1, y1, order, one);
+#endif
+#ifdef LT_HAVE_NEON
+    case LT_SIMD_NEON: return lt_si_collect_k_neon(draw, stride, x0, y0, x1, y1, order, one);
+#endif
+    default: return lt_si_collect_k_scalar(draw, stride, x0, y0, x1, y1, order, one);
     }
 }

@@ -21,6 +21,8 @@ void LT_SIMD_FN(lt_si_shade_rgba_k)(const lt_si_tables *t, int m, int n, const f
                                     const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba);
 void LT_SIMD_FN(lt_si_interp_k)(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,
                                 const uint32_t *indices, const float *V, float *const out[6]);
+int LT_SIMD_FN(lt_si_collect_k)(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order,
+                                uint32_t *one);
 
 /* Non-negative halves in the low / high 16 bits of each lane (the tables hold no sign or Inf). */
 static inline lt_vf half_lo(lt_vi w)
@@ -435,4 +437,45 @@ int LT_SIMD_FN(lt_si_background_rows_k)(const lt_si_lmap *map, const lt_si_bgrec
         }
     }
     return written;
+}
+
+/* The covered pixels of a rectangle in row order (pixel index y stride + x) into order; returns
+ * how many. *one gets their draw when they all share one, else LT_RASTER_NONE (none covered:
+ * LT_RASTER_NONE too, with 0 returned). */
+int LT_SIMD_FN(lt_si_collect_k)(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order,
+                                uint32_t *one)
+{
+    const lt_vi none = lt_vi_set1((int32_t)0xffffffff);
+    int nc = 0, mixed = 0;
+    uint32_t d0 = 0xffffffffu;
+    lt_vi vd0 = none;
+    for (int y = y0; y < y1; y++) {
+        const int32_t *drow = (const int32_t *)draw + (size_t)y * stride;
+        int rowp = y * stride;
+        for (int x = x0; x < x1; x += LT_W) {
+            int left = x1 - x;
+            lt_vi lane = lt_vi_lt(lt_vi_iota(), lt_vi_set1(left < LT_W ? left : LT_W));
+            lt_vi d = lt_vi_load_mask(drow + x, lane);
+            lt_vi cov = lt_vi_andnot(lt_vi_eq(d, none), lane);
+            int mbits = lt_vi_movemask(cov);
+            if (!mbits) continue;
+            if (d0 == 0xffffffffu) {
+                d0 = (uint32_t)drow[x + __builtin_ctz((unsigned)mbits)];
+                vd0 = lt_vi_set1((int32_t)d0);
+            }
+            if (lt_vi_movemask(lt_vi_andnot(lt_vi_eq(d, vd0), cov))) mixed = 1;
+            if (mbits == (1 << LT_W) - 1) {
+                lt_vi_storeu(order + nc, lt_vi_add(lt_vi_iota(), lt_vi_set1(rowp + x)));
+                nc += LT_W;
+            } else {
+                unsigned mb = (unsigned)mbits;
+                while (mb) {
+                    order[nc++] = rowp + x + __builtin_ctz(mb);
+                    mb &= mb - 1;
+                }
+            }
+        }
+    }
+    *one = mixed ? 0xffffffffu : d0;
+    return nc;
 }
