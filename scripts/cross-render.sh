@@ -24,11 +24,11 @@ esac
 ARGS="--size 320x180"
 build() { # target cc flags -> prints the program path
   bt=$1; bcc=$2; shift 2
-  make --no-print-directory -j2 BUILD="$B/cross-$bt" CC="$bcc" WERROR="${CROSS_WERROR:-0}" lib >/dev/null 2>"$B.cross-render.err" || {
-    echo "cross-render: building liblutra for $bt failed:" >&2; tail -5 "$B.cross-render.err" >&2; return 1; }
+  make --no-print-directory -j2 BUILD="$B/cross-$bt" CC="$bcc" WERROR="${CROSS_WERROR:-0}" lib >/dev/null 2>"$B/cross-render.err" || {
+    echo "cross-render: building liblutra for $bt failed:" >&2; tail -5 "$B/cross-render.err" >&2; return 1; }
   "$bcc" -std=c11 -O2 -ffp-contract=off -fno-strict-aliasing -D_POSIX_C_SOURCE=200809L -I. "$@" \
-    bench/cross_render.c "$B/cross-$bt/liblutra.a" -lpthread -lm -o "$B/cross-$bt/cross_render" 2>"$B.cross-render.err" || {
-    echo "cross-render: compiling bench/cross_render.c for $bt failed:" >&2; tail -5 "$B.cross-render.err" >&2; return 1; }
+    bench/cross_render.c "$B/cross-$bt/liblutra.a" -lpthread -lm -o "$B/cross-$bt/cross_render" 2>"$B/cross-render.err" || {
+    echo "cross-render: compiling bench/cross_render.c for $bt failed:" >&2; tail -5 "$B/cross-render.err" >&2; return 1; }
 }
 mkdir -p "$B"
 echo "== cross-render $t (chart 320x180, si-fixed and si-u16)"
