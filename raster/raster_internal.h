@@ -2,6 +2,7 @@
 #ifndef LT_RASTER_INTERNAL_H
 #define LT_RASTER_INTERNAL_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 /* Snapped window coordinates stay within +-2^30 subpixels (2^26 px): the 64-bit budget of
