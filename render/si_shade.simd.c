@@ -275,6 +275,22 @@ static inline void store_rgba_row(float *dst, rgb_v c)
 /* the first k (<= LT_W) pixels to rgba + 4 pix[j] */
 static inline void store_rgba_scatter(float *rgba, const int32_t *pix, int k, rgb_v c)
 {
+    __m256 a = _mm256_set1_ps(1.0f);
+    __m256 t0 = _mm256_unpacklo_ps(c.r, c.g), t1 = _mm256_unpackhi_ps(c.r, c.g);
+    __m256 t2 = _mm256_unpacklo_ps(c.b, a), t3 = _mm256_unpackhi_ps(c.b, a);
+    __m256 u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+    __m256 u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+    if (k == 8) { /* straight-line: no spill of the eight pixel vectors */
+        _mm_storeu_ps(rgba + (size_t)pix[0] * 4, _mm256_castps256_ps128(u0));
+        _mm_storeu_ps(rgba + (size_t)pix[1] * 4, _mm256_castps256_ps128(u1));
+        _mm_storeu_ps(rgba + (size_t)pix[2] * 4, _mm256_castps256_ps128(u2));
+        _mm_storeu_ps(rgba + (size_t)pix[3] * 4, _mm256_castps256_ps128(u3));
+        _mm_storeu_ps(rgba + (size_t)pix[4] * 4, _mm256_extractf128_ps(u0, 1));
+        _mm_storeu_ps(rgba + (size_t)pix[5] * 4, _mm256_extractf128_ps(u1, 1));
+        _mm_storeu_ps(rgba + (size_t)pix[6] * 4, _mm256_extractf128_ps(u2, 1));
+        _mm_storeu_ps(rgba + (size_t)pix[7] * 4, _mm256_extractf128_ps(u3, 1));
+        return;
+    }
     __m128 px[8];
     px_vectors(c, px);
     for (int j = 0; j < k; j++) _mm_storeu_ps(rgba + (size_t)pix[j] * 4, px[j]);
