@@ -8,9 +8,9 @@
  *               lt_frame_rgba(f), lt_frame_aov_*(f), lt_frame_stats_get(f)
  *
  * Per frame: lt_raster_setup (vertex, clip, bin) once, then one pool task per tile: lt_raster_tile,
- * then that tile's pixels are shaded once from the visibility buffer (deferred): position and
- * normal interpolated perspective-correctly with (b1, b2) and moved to world space, grouped by
- * material, and shaded by the path's kernel; background pixels show the environment (level 0 of
+ * then that tile's pixels are shaded once from the visibility buffer (deferred): grouped by draw
+ * (so by material), position and normal interpolated perspective-correctly with (b1, b2) from the
+ * world-space vertices, and shaded by the path's kernel; background pixels show the environment (level 0 of
  * the octahedral mirror map, bilinear) along the primary ray of DESIGN.md Conventions.
  *
  * Deterministic: every tile writes only its own pixels and every pixel's value is a function of
