@@ -170,8 +170,10 @@ static inline lt_vf sh_dot(const float c[9], const lt_vf b[9])
 static inline lt_vf finite_pos(lt_vf x) { return lt_vf_min(lt_vf_max(x, lt_vf_zero()), lt_vf_set1(3.0e38f)); }
 
 /* One chunk of LT_W pixels of material mm from SoA slots [i, i + LT_W). */
-static inline rgb_v shade_chunk(const lt_si_tables *t, const lt_si_mat *mm, const float *const p[3],
-                                const float *const nrm[3], const float eye[3], int i)
+/* always inlined: as a call it re-made every broadcast per chunk (measured 2.6 % more instructions) */
+static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_tables *t, const lt_si_mat *mm,
+                                                              const float *const p[3], const float *const nrm[3],
+                                                              const float eye[3], int i)
 {
     const int lobes = mm->lobes;
     const int N = t->mu_res;
