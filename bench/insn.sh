@@ -9,7 +9,7 @@
 # callees included) is counted; set-up (scene, tables, L_spec prefilter, is materials) is not. The
 # count is divided by the shaded (covered) pixels the render prints ("frame/px"). "shade/px" is the
 # inclusive count of the path's shading entry alone (callgrind_annotate --inclusive=yes:
-# lt_si_shade, lt_sifx_shade_px, lt_is_shade, lt_fis_shade) over the same pixels: the
+# lt_si_shade_rgba, lt_sifx_shade_px, lt_is_shade, lt_fis_shade) over the same pixels: the
 # per-pixel shading without the raster, the background and the frame's gather. At a small size
 # the frame count is dominated by the vertex stage (47040 triangles), so shade/px is the figure to
 # compare paths by. L_spec is built at 32x32 (--lspec-size 32) to keep the uncounted set-up short
@@ -44,12 +44,12 @@ for p in $PATHS; do
   [ -n "$ir" ] && [ -n "$px" ] && [ "$px" -gt 0 ] || { echo "bench-insn: $p: no count ($ir) or pixels ($px)"; exit 1; }
   case $p in
     si-fixed) fn=lt_sifx_shade_px ;;
-    si-*) fn=lt_si_shade ;;
+    si-*) fn=lt_si_shade_rgba ;; # the frame's si entry: shades and writes RGBA
     fis) fn=lt_fis_shade ;;
     is) fn=lt_is_shade ;;
   esac
   sh_ir=$(callgrind_annotate --inclusive=yes "$tmp/cg.$p" 2>/dev/null | grep -E "[ :]$fn( |$|\[)" | head -1 |
           awk '{gsub(",", "", $1); print $1}')
-  [ -n "$sh_ir" ] || sh_ir=0
+  [ -n "$sh_ir" ] || { echo "bench-insn: $p: no callgrind count for $fn (renamed?)"; exit 1; }
   printf '%-9s %14s %9s %11.0f %11.0f\n' "$p" "$ir" "$px" "$(awk "BEGIN{print $ir / $px}")" "$(awk "BEGIN{print $sh_ir / $px}")"
 done
