@@ -141,10 +141,7 @@ bad:
 static void si_entry_free(si_entry *e)
 {
     if (e->own_all) lt_si_free(&e->t);
-    else {
-        lt_free(e->t.mat);
-        if (e->t.d) lt_free_aligned(e->t.d);
-    }
+    else lt_si_free_d(&e->t);
 }
 
 void lt_session_close(lt_session *s)
@@ -199,173 +196,8 @@ int lt_session_set_threads(lt_session *s, int threads, char *err, size_t errn)
     return 0;
 }
 
-/* ---- si tables at another mu resolution ----
- * lt_si_opts has no mu resolution (render/si_build.c bakes LT_SI_MU_RES = 32 nodes), so the report's
- * resolution sweep rebakes the D slices here with the same model functions and the same layout
- * (render/si_build.c: uniform mu nodes t/(N-1); f32 [q][N] floats, f16/u16 [q][N-1] words holding
- * nodes i and i+1, u8 [q/2][N-1] words) over the L_spec and SH of a 32-node build. At N = 32 this
- * reproduces lt_si_build's D slices and decode constants bit for bit (checked for chart and extremes in
- * every format; docs/measuring.md). It
- * goes away once lt_si_opts grows a mu_res. */
-
-#define KMS_S_FLOOR 0.05
-
-typedef struct rebake_ctx {
-    const lt_material *mats;
-    int nmat, N;
-    const double *svals;
-    double *vals; /* nmat * LT_SI_Q * N */
-    int failed;
-} rebake_ctx;
-
-static double clamp01(double x) { return x > 0 ? (x < 1 ? x : 1) : 0; }
-
-static void rebake_s(void *vctx, int si, int worker)
-{
-    (void)worker;
-    rebake_ctx *bc = vctx;
-    const double s = bc->svals[si];
-    const int N = bc->N;
-    size_t cap = 4096;
-    double *c = lt_malloc(cap * sizeof *c), *w = lt_malloc(cap * sizeof *w);
-    if (!c || !w) goto oom;
-    double gx[LT_GL_N], gw[LT_GL_N];
-    lt_gl_rule(gx, gw);
-    double eavg = 0;
-    for (int j = 0; j < LT_GL_N; j++) {
-        size_t n = lt_tab_nodes(gx[j], s, &c, &w, &cap);
-        if (n == 0) goto oom;
-        double e = 0;
-        for (size_t q = 0; q < n; q++) e += w[q];
-        eavg += 2.0 * gw[j] * gx[j] * e;
-    }
-    if (!(s > 0)) eavg = 1.0;
-    for (int t = 0; t < N; t++) {
-        double mu = (double)t / (N - 1);
-        size_t n = lt_tab_nodes(mu, s, &c, &w, &cap);
-        if (n == 0) goto oom;
-        double E = 0;
-        for (size_t q = 0; q < n; q++) E += w[q];
-        double oneE = s > 0 ? clamp01(1.0 - E) : 0.0;
-        for (int m = 0; m < bc->nmat; m++) {
-            const lt_material *mt = &bc->mats[m];
-            if (clamp01(mt->s) != s) continue;
-            double *v = bc->vals + (size_t)m * LT_SI_Q * N;
-            for (int k = 0; k < 3; k++) {
-                double r = lt_fresnel_clamp_r(mt->r[k]), g = clamp01(mt->g[k]);
-                lt_nk nk = lt_fresnel_nk(r, g), nk0 = lt_fresnel_nk(r, 0.0);
-                double ess = 0, ess0 = 0;
-                for (size_t q = 0; q < n; q++) {
-                    ess += w[q] * lt_fresnel_conductor(nk, c[q]);
-                    ess0 += w[q] * lt_fresnel_conductor(nk0, c[q]);
-                }
-                double fms = lt_model_Fms_ex(lt_model_Favg(r, g), eavg);
-                double fms0 = lt_model_Fms_ex(lt_model_Favg(r, 0.0), eavg);
-                double d0 = clamp01(1.0 - ess0 - fms0 * oneE);
-                v[(0 * 3 + k) * N + t] = clamp01(ess);
-                v[(1 * 3 + k) * N + t] = clamp01(fms * oneE);
-                v[(2 * 3 + k) * N + t] = clamp01(mt->rho[k]) * lt_model_diffuse_weight_d(g) * d0;
-            }
-        }
-    }
-    lt_free(c);
-    lt_free(w);
-    return;
-oom:
-    bc->failed = 1;
-    lt_free(c);
-    lt_free(w);
-}
-
-static uint32_t quant(lt_tab_format f, double x, double off, double scale)
-{
-    double q = scale > 0 ? (x - off) / scale : 0.0;
-    q = clamp01(q);
-    switch (f) {
-    case LT_TAB_F16: return lt_half_from_float((float)x);
-    case LT_TAB_U16: return (uint32_t)floor(q * 65535.0 + 0.5);
-    case LT_TAB_U8: return (uint32_t)floor(q * 255.0 + 0.5);
-    default: return 0;
-    }
-}
-
-static int rebake(lt_si_tables *out, const lt_si_tables *base, const lt_material *mats, int nmat, int N, lt_pool *pool,
-                  char *err, size_t errn)
-{
-    *out = *base; /* L_spec, SH, lobes: shared with base (not owned) */
-    out->mat = NULL;
-    out->d = NULL;
-    out->mu_res = N;
-    lt_si_mat *mm = lt_malloc((size_t)nmat * sizeof *mm);
-    double *vals = lt_malloc((size_t)nmat * LT_SI_Q * (size_t)N * sizeof *vals);
-    double *svals = lt_malloc((size_t)nmat * sizeof *svals);
-    if (!mm || !vals || !svals) goto oom;
-    memcpy(mm, base->mat, (size_t)nmat * sizeof *mm);
-    int ns = 0;
-    for (int m = 0; m < nmat; m++) {
-        double sm = clamp01(mats[m].s);
-        int seen = 0;
-        for (int k = 0; k < ns && !seen; k++) seen = svals[k] == sm;
-        if (!seen) svals[ns++] = sm;
-    }
-    rebake_ctx bc = {mats, nmat, N, svals, vals, 0};
-    lt_pool_for(pool, ns, rebake_s, &bc);
-    if (bc.failed) goto oom;
-    size_t words = 0;
-    for (int m = 0; m < nmat; m++) {
-        int nq = 0;
-        for (int q = 0; q < LT_SI_Q; q++) nq += (mm[m].lobes >> (q / 3)) & 1;
-        mm[m].dbase = (int32_t)words;
-        if (base->dfmt == LT_TAB_F32) words += (size_t)nq * N;
-        else if (base->dfmt == LT_TAB_U8) words += (size_t)((nq + 1) / 2) * (N - 1);
-        else words += (size_t)nq * (N - 1);
-    }
-    out->d_bytes = words * 4;
-    out->d = lt_malloc_aligned(words * 4 + 64, 64);
-    if (!out->d) goto oom;
-    memset(out->d, 0, words * 4 + 64);
-    for (int m = 0; m < nmat; m++) {
-        int slotn = 0;
-        for (int q = 0; q < LT_SI_Q; q++) {
-            if (!((mm[m].lobes >> (q / 3)) & 1)) continue;
-            const double *v = vals + ((size_t)m * LT_SI_Q + q) * N;
-            double lo = v[0], hi = v[0];
-            for (int i = 1; i < N; i++) {
-                lo = v[i] < lo ? v[i] : lo;
-                hi = v[i] > hi ? v[i] : hi;
-            }
-            lt_tab_format f = base->dfmt;
-            int unorm = f == LT_TAB_U16 || f == LT_TAB_U8;
-            double off = unorm ? lo : 0.0, scale = unorm ? hi - lo : 1.0;
-            mm[m].doff[q] = (float)off;
-            mm[m].dscale[q] = (float)(unorm ? scale / (f == LT_TAB_U16 ? 65535.0 : 255.0) : 1.0);
-            if (f == LT_TAB_F32) {
-                float *fl = (float *)out->d + mm[m].dbase + (size_t)slotn * N;
-                for (int i = 0; i < N; i++) fl[i] = (float)v[i];
-            } else if (f == LT_TAB_U8) {
-                uint32_t *wd = (uint32_t *)out->d + mm[m].dbase + (size_t)(slotn / 2) * (N - 1);
-                int sh = (slotn & 1) * 16;
-                for (int i = 0; i < N - 1; i++)
-                    wd[i] |= (quant(f, v[i], off, scale) | quant(f, v[i + 1], off, scale) << 8) << sh;
-            } else {
-                uint32_t *wd = (uint32_t *)out->d + mm[m].dbase + (size_t)slotn * (N - 1);
-                for (int i = 0; i < N - 1; i++) wd[i] = quant(f, v[i], off, scale) | quant(f, v[i + 1], off, scale) << 16;
-            }
-            slotn++;
-        }
-    }
-    out->mat = mm;
-    lt_free(vals);
-    lt_free(svals);
-    return 0;
-oom:
-    lt_free(mm);
-    lt_free(vals);
-    lt_free(svals);
-    out->mat = NULL;
-    out->d = NULL;
-    return fail(err, errn, "%s", "out of memory rebaking the si slices");
-}
+/* ---- si tables at another mu resolution: lt_si_rebuild_d re-bakes the D slices over the
+ * L_spec and SH of the 32-node build, so a resolution sweep does not prefilter L_spec again. */
 
 static const lt_si_tables *si_get(lt_session *s, lt_tab_format f, int N, char *err, size_t errn)
 {
@@ -390,7 +222,7 @@ static const lt_si_tables *si_get(lt_session *s, lt_tab_format f, int N, char *e
         lt_si_opts o = {f, (lt_lfmt)-1, s->o.lspec_size, 0, 0, pool};
         if (lt_si_build(&e->t, &s->env, s->mats, s->sc.nmaterials, &o, err, errn) != 0) return NULL;
         e->own_all = 1;
-    } else if (rebake(&e->t, base, s->mats, s->sc.nmaterials, N, pool, err, errn) != 0)
+    } else if (lt_si_rebuild_d(&e->t, base, s->mats, N, pool, err, errn) != 0)
         return NULL;
     s->prep_ms += lt_clock_ms_since(t0);
     s->nsi++;

@@ -91,6 +91,12 @@ int lt_si_choose_levels(const lt_material *mats, int n);
 int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, int nmat, const lt_si_opts *o,
                 char *err, size_t errn);
 void lt_si_free(lt_si_tables *t);
+/* The D slices of base again at mu_res nodes (the same bake and layout as lt_si_build), for
+ * resolution sweeps: out shares base's L_spec and SH (the lobes stay base's), owns only its
+ * slices, and is freed with lt_si_free_d while base lives. Returns 0 or -1 with why. */
+int lt_si_rebuild_d(lt_si_tables *out, const lt_si_tables *base, const lt_material *mats, int mu_res, lt_pool *pool,
+                    char *err, size_t errn);
+void lt_si_free_d(lt_si_tables *t);
 size_t lt_si_bytes(const lt_si_tables *t); /* D slices + L_spec + SH coefficients */
 
 /* Converts an f32 lt_lmap into the kernel layout in fmt. */

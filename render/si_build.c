@@ -166,7 +166,7 @@ static void bake_roughness(void *vctx, int si, int worker)
         }
     }
     if (!(s > 0)) eavg = 1.0;
-    for (int i = 0; i < nm; i++) {
+    for (int i = 0; bc->A && i < nm; i++) {
         mat_prep *p = &mp[i];
         double fms0[3];
         for (int k = 0; k < 3; k++) fms0[k] = lt_model_Fms_ex(p->favg0[k], eavg);
@@ -231,6 +231,28 @@ oom:
     lt_free(mp);
 }
 
+/* Bakes every material's slices at N mu nodes into vals ([m][q][N]) and, when A is not NULL,
+ * the zonal coefficients of K_ms and K_d: one pool task per distinct roughness. */
+static int bake_slices(const lt_material *mats, int nmat, int N, double *vals, double *A, lt_pool *pool)
+{
+    double *svals = lt_malloc((size_t)nmat * sizeof *svals);
+    if (!svals) return -1;
+    int ns = 0;
+    for (int m = 0; m < nmat; m++) {
+        double sm = mat_s(&mats[m]);
+        int seen = 0;
+        for (int k = 0; k < ns && !seen; k++) seen = svals[k] == sm;
+        if (!seen) svals[ns++] = sm;
+    }
+    bake_ctx bc = {mats, nmat, svals, vals, A, N, 0};
+    if (pool)
+        lt_pool_for(pool, ns, bake_roughness, &bc);
+    else
+        for (int k = 0; k < ns; k++) bake_roughness(&bc, k, 0);
+    lt_free(svals);
+    return bc.failed ? -1 : 0;
+}
+
 static uint32_t quant(lt_tab_format f, double x, double off, double scale)
 {
     double q = scale > 0 ? (x - off) / scale : 0.0;
@@ -241,6 +263,65 @@ static uint32_t quant(lt_tab_format f, double x, double off, double scale)
     case LT_TAB_U8: return (uint32_t)floor(q * 255.0 + 0.5);
     default: return 0;
     }
+}
+
+/* Quantizes the baked slices vals ([m][q][N] doubles) into t->d for the lobes t->mat[] holds.
+ * Word layout: f32 [m][q][N] floats; f16/u16 [m][q][N-1] words (code_i | code_i+1 << 16);
+ * u8 [m][q/2][N-1] words (q even: bytes 0, 1; q odd: bytes 2, 3). Absent lobes take no space. */
+static int quantize_slices(lt_si_tables *t, const double *vals, lt_tab_format dfmt)
+{
+    const int N = t->mu_res;
+    size_t words = 0;
+    for (int m = 0; m < t->nmat; m++) {
+        int nq = 0;
+        for (int q = 0; q < LT_SI_Q; q++) nq += (t->mat[m].lobes >> (q / 3)) & 1;
+        t->mat[m].dbase = (int32_t)words;
+        if (dfmt == LT_TAB_F32) words += (size_t)nq * N;
+        else if (dfmt == LT_TAB_U8) words += (size_t)((nq + 1) / 2) * (N - 1);
+        else words += (size_t)nq * (N - 1);
+    }
+    t->d_bytes = words * 4;
+    t->d = lt_malloc_aligned(words * 4 + 64, 64);
+    if (!t->d) return -1;
+    memset(t->d, 0, words * 4 + 64);
+    for (int m = 0; m < t->nmat; m++) {
+        lt_si_mat *mm = &t->mat[m];
+        int slot = 0;
+        for (int q = 0; q < LT_SI_Q; q++) {
+            if (!((mm->lobes >> (q / 3)) & 1)) {
+                mm->doff[q] = 0;
+                mm->dscale[q] = 0;
+                continue;
+            }
+            const double *v = vals + ((size_t)m * LT_SI_Q + q) * N;
+            double lo = v[0], hi = v[0];
+            for (int i = 1; i < N; i++) {
+                lo = v[i] < lo ? v[i] : lo;
+                hi = v[i] > hi ? v[i] : hi;
+            }
+            int unorm = dfmt == LT_TAB_U16 || dfmt == LT_TAB_U8;
+            double off = unorm ? lo : 0.0, scale = unorm ? hi - lo : 1.0;
+            mm->doff[q] = (float)off;
+            mm->dscale[q] = (float)(unorm ? scale / (dfmt == LT_TAB_U16 ? 65535.0 : 255.0) : 1.0);
+            if (dfmt == LT_TAB_F32) {
+                float *f = (float *)t->d + mm->dbase + (size_t)slot * N;
+                for (int i = 0; i < N; i++) f[i] = (float)v[i];
+            } else if (dfmt == LT_TAB_U8) {
+                uint32_t *wd = (uint32_t *)t->d + mm->dbase + (size_t)(slot / 2) * (N - 1);
+                int sh = (slot & 1) * 16;
+                for (int i = 0; i < N - 1; i++)
+                    wd[i] |= (quant(dfmt, v[i], off, scale) | quant(dfmt, v[i + 1], off, scale) << 8) << sh;
+            } else {
+                uint32_t *wd = (uint32_t *)t->d + mm->dbase + (size_t)slot * (N - 1);
+                for (int i = 0; i < N - 1; i++)
+                    wd[i] = quant(dfmt, v[i], off, scale) | quant(dfmt, v[i + 1], off, scale) << 16;
+            }
+            slot++;
+        }
+        /* The kernel addresses slices by present-slot order: record it by compacting the decode
+         * constants into slot order (absent quantities get scale 0 and are skipped). */
+    }
+    return 0;
 }
 
 void lt_si_free(lt_si_tables *t)
@@ -280,21 +361,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         lt_si_free(t);
         return fail(err, errn, "out of memory");
     }
-    double *svals = lt_malloc((size_t)nmat * sizeof *svals);
-    int ns = 0;
-    for (int m = 0; svals && m < nmat; m++) {
-        double sm = mat_s(&mats[m]);
-        int seen = 0;
-        for (int k = 0; k < ns && !seen; k++) seen = svals[k] == sm;
-        if (!seen) svals[ns++] = sm;
-    }
-    bake_ctx bc = {mats, nmat, svals, vals, A, N, svals == NULL};
-    if (svals && o->pool)
-        lt_pool_for(o->pool, ns, bake_roughness, &bc);
-    else
-        for (int k = 0; k < ns; k++) bake_roughness(&bc, k, 0);
-    lt_free(svals);
-    if (bc.failed) {
+    if (bake_slices(mats, nmat, N, vals, A, o->pool) != 0) {
         lt_free(vals);
         lt_free(A);
         lt_si_free(t);
@@ -314,62 +381,11 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         t->lobes |= lobes;
     }
 
-    /* Quantize. Word layout: f32 [m][q][N] floats; f16/u16 [m][q][N-1] words (code_i | code_i+1 << 16);
-     * u8 [m][q/2][N-1] words (q even: bytes 0, 1; q odd: bytes 2, 3). Absent lobes take no space. */
-    size_t words = 0;
-    for (int m = 0; m < nmat; m++) {
-        int nq = 0;
-        for (int q = 0; q < LT_SI_Q; q++) nq += (t->mat[m].lobes >> (q / 3)) & 1;
-        t->mat[m].dbase = (int32_t)words;
-        if (o->dfmt == LT_TAB_F32) words += (size_t)nq * N;
-        else if (o->dfmt == LT_TAB_U8) words += (size_t)((nq + 1) / 2) * (N - 1);
-        else words += (size_t)nq * (N - 1);
-    }
-    t->d_bytes = words * 4;
-    t->d = lt_malloc_aligned(words * 4 + 64, 64);
-    if (!t->d) {
+    if (quantize_slices(t, vals, o->dfmt) != 0) {
         lt_free(vals);
         lt_free(A);
         lt_si_free(t);
         return fail(err, errn, "out of memory");
-    }
-    memset(t->d, 0, words * 4 + 64);
-    for (int m = 0; m < nmat; m++) {
-        lt_si_mat *mm = &t->mat[m];
-        int slot = 0;
-        for (int q = 0; q < LT_SI_Q; q++) {
-            if (!((mm->lobes >> (q / 3)) & 1)) {
-                mm->doff[q] = 0;
-                mm->dscale[q] = 0;
-                continue;
-            }
-            const double *v = vals + ((size_t)m * LT_SI_Q + q) * N;
-            double lo = v[0], hi = v[0];
-            for (int i = 1; i < N; i++) {
-                lo = v[i] < lo ? v[i] : lo;
-                hi = v[i] > hi ? v[i] : hi;
-            }
-            int unorm = o->dfmt == LT_TAB_U16 || o->dfmt == LT_TAB_U8;
-            double off = unorm ? lo : 0.0, scale = unorm ? hi - lo : 1.0;
-            mm->doff[q] = (float)off;
-            mm->dscale[q] = (float)(unorm ? scale / (o->dfmt == LT_TAB_U16 ? 65535.0 : 255.0) : 1.0);
-            if (o->dfmt == LT_TAB_F32) {
-                float *f = (float *)t->d + mm->dbase + (size_t)slot * N;
-                for (int i = 0; i < N; i++) f[i] = (float)v[i];
-            } else if (o->dfmt == LT_TAB_U8) {
-                uint32_t *wd = (uint32_t *)t->d + mm->dbase + (size_t)(slot / 2) * (N - 1);
-                int sh = (slot & 1) * 16;
-                for (int i = 0; i < N - 1; i++)
-                    wd[i] |= (quant(o->dfmt, v[i], off, scale) | quant(o->dfmt, v[i + 1], off, scale) << 8) << sh;
-            } else {
-                uint32_t *wd = (uint32_t *)t->d + mm->dbase + (size_t)slot * (N - 1);
-                for (int i = 0; i < N - 1; i++)
-                    wd[i] = quant(o->dfmt, v[i], off, scale) | quant(o->dfmt, v[i + 1], off, scale) << 16;
-            }
-            slot++;
-        }
-        /* The kernel addresses slices by present-slot order: record it by compacting the decode
-         * constants into slot order (absent quantities get scale 0 and are skipped). */
     }
     lt_free(vals);
 
@@ -433,5 +449,33 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         mm->lvl_t = ft;
     }
     t->build_ms = lt_clock_ms_since(t0);
+    return 0;
+}
+
+void lt_si_free_d(lt_si_tables *t)
+{
+    lt_free(t->mat);
+    if (t->d) lt_free_aligned(t->d);
+    t->mat = NULL;
+    t->d = NULL;
+}
+
+int lt_si_rebuild_d(lt_si_tables *out, const lt_si_tables *base, const lt_material *mats, int mu_res, lt_pool *pool,
+                    char *err, size_t errn)
+{
+    if (mu_res < 2 || mu_res > 4096) return fail(err, errn, "mu resolution out of 2..4096");
+    *out = *base;
+    out->mu_res = mu_res;
+    out->d = NULL;
+    out->mat = lt_malloc((size_t)base->nmat * sizeof *out->mat);
+    double *vals = lt_malloc((size_t)base->nmat * LT_SI_Q * (size_t)mu_res * sizeof *vals);
+    if (out->mat) memcpy(out->mat, base->mat, (size_t)base->nmat * sizeof *out->mat);
+    if (!out->mat || !vals || bake_slices(mats, base->nmat, mu_res, vals, NULL, pool) != 0 ||
+        quantize_slices(out, vals, base->dfmt) != 0) {
+        lt_free(vals);
+        lt_si_free_d(out);
+        return fail(err, errn, "out of memory rebaking the material slices");
+    }
+    lt_free(vals);
     return 0;
 }

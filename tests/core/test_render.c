@@ -366,12 +366,50 @@ static void test_bad_input(void **state)
     fixture_free(&f);
 }
 
+/* lt_si_rebuild_d: at the build's own resolution it reproduces the build's slices to the bit; at
+ * another it keeps the layout (slice ends are the same mu = 0 and mu = 1 samples). */
+static void test_rebuild_d(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_make(&f, demo_mats, 2, 1.0f);
+    static const lt_render_path paths[] = {LT_PATH_SI_F32, LT_PATH_SI_U16, LT_PATH_SI_U8};
+    for (int p = 0; p < 3; p++) {
+        lt_si_tables base, same, low;
+        char err[256];
+        build(&base, &f, paths[p], NULL);
+        assert_int_equal(lt_si_rebuild_d(&same, &base, f.sc.materials, LT_SI_MU_RES, NULL, err, sizeof err), 0);
+        assert_int_equal(same.d_bytes, base.d_bytes);
+        assert_memory_equal(same.d, base.d, base.d_bytes);
+        assert_memory_equal(same.mat, base.mat, (size_t)base.nmat * sizeof *base.mat);
+        assert_int_equal(lt_si_rebuild_d(&low, &base, f.sc.materials, 8, NULL, err, sizeof err), 0);
+        assert_int_equal(low.mu_res, 8);
+        if (paths[p] == LT_PATH_SI_F32) {
+            assert_int_equal(low.d_bytes * (LT_SI_MU_RES), base.d_bytes * 8);
+            const float *a = base.d, *b = low.d;
+            size_t na = base.d_bytes / 4 / LT_SI_MU_RES;
+            for (size_t q = 0; q < na; q++) {
+                assert_true(a[q * LT_SI_MU_RES] == b[q * 8]);
+                assert_true(a[q * LT_SI_MU_RES + LT_SI_MU_RES - 1] == b[q * 8 + 7]);
+            }
+        } else {
+            assert_int_equal(low.d_bytes * (LT_SI_MU_RES - 1), base.d_bytes * 7);
+        }
+        assert_int_equal(lt_si_rebuild_d(&low, &base, f.sc.materials, 1, NULL, err, sizeof err), -1);
+        lt_si_free_d(&same);
+        lt_si_free_d(&low);
+        lt_si_free(&base);
+    }
+    fixture_free(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_furnace),         cmocka_unit_test(test_extremes_finite),
         cmocka_unit_test(test_lobes_and_bytes), cmocka_unit_test(test_determinism_threads),
         cmocka_unit_test(test_backends),        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_rebuild_d),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
