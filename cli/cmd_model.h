@@ -43,6 +43,9 @@ int lt_model_parse_fixed(const char *verb, const char *s, float fixed[4], int *m
  * Prints why on failure. */
 int lt_model_bake_all(const char *verb, lt_tab t[LT_TQ_COUNT], lt_tab_format f, const int res[4], int remap, lt_pool *pool);
 void lt_model_free_all(lt_tab t[LT_TQ_COUNT]);
+/* The double values of one spec (lt_tab_bake_values), freshly allocated; NULL after saying why
+ * on stderr ("lutra VERB: baking Q failed: ..."). Free with lt_free. */
+double *lt_model_bake_values(const char *verb, const lt_tab_spec *sp, lt_pool *pool);
 /* mkdir -p of one level (DIR may exist). 0 or -1 (message printed). */
 int lt_model_mkdir(const char *verb, const char *dir);
 

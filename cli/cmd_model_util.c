@@ -1,5 +1,6 @@
 /* cli/cmd_model_util.c: helpers shared by the model and table verbs. */
 #include "cli/cmd_model.h"
+#include "platform/mem.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -163,4 +164,18 @@ int lt_model_mkdir(const char *verb, const char *dir)
     }
     lt_cli_error(verb, "cannot create folder %s: %s", dir, strerror(errno));
     return -1;
+}
+
+double *lt_model_bake_values(const char *verb, const lt_tab_spec *sp, lt_pool *pool)
+{
+    char err[600];
+    size_t count = 1;
+    for (int d = 0; d < sp->ndims; d++) count *= (size_t)sp->axis[d].res;
+    double *vals = lt_malloc(count * sizeof *vals);
+    if (!vals || lt_tab_bake_values(sp, vals, pool, err, sizeof err) != 0) {
+        lt_cli_error(verb, "baking %s failed: %s", lt_tab_quantity_name(sp->quantity), vals ? err : "out of memory");
+        lt_free(vals);
+        return NULL;
+    }
+    return vals;
 }

@@ -128,12 +128,8 @@ int lt_cmd_tables_build(int argc, char **argv)
             continue;
         }
         char err[600];
-        size_t count = 1;
-        for (int d = 0; d < sp.ndims; d++) count *= (size_t)sp.axis[d].res;
-        double *vals = lt_malloc(count * sizeof *vals);
-        if (!vals || lt_tab_bake_values(&sp, vals, pool, err, sizeof err) != 0) {
-            lt_cli_error("tables build", "baking %s failed: %s", lt_tab_quantity_name(q), vals ? err : "out of memory");
-            lt_free(vals);
+        double *vals = lt_model_bake_values("tables build", &sp, pool);
+        if (!vals) {
             status = 1;
             break;
         }

@@ -280,15 +280,13 @@ int lt_cmd_tables_error(int argc, char **argv)
             for (int d = 0; d < sp.ndims; d++)
                 if (sp.axis[d].param == LT_P_MU) sp.axis[d].map = strcmp(mumap, "linear") == 0 ? LT_MAP_LINEAR : LT_MAP_SQUARE;
             size_t count = 1;
-            char dims[64] = "", err[512];
+            char dims[64] = "";
             for (int d = 0; d < sp.ndims; d++) {
                 count *= (size_t)sp.axis[d].res;
                 snprintf(dims + strlen(dims), sizeof dims - strlen(dims), "%s%d", d ? "x" : "", sp.axis[d].res);
             }
-            double *vals = lt_malloc(count * sizeof *vals);
-            if (!vals || lt_tab_bake_values(&sp, vals, pool, err, sizeof err) != 0) {
-                lt_cli_error("tables error", "baking %s failed: %s", lt_tab_quantity_name(q), vals ? err : "out of memory");
-                lt_free(vals);
+            double *vals = lt_model_bake_values("tables error", &sp, pool);
+            if (!vals) {
                 status = 1;
                 break;
             }
