@@ -13,20 +13,9 @@
 #define STBIW_MALLOC(sz) lt_malloc(sz)
 #define STBIW_REALLOC(p, newsz) lt_realloc(p, newsz)
 #define STBIW_FREE(p) lt_free(p)
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-prototypes"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#pragma GCC diagnostic ignored "-Wstrict-prototypes"
-#endif
+#include "io/stb_begin.h"
 #include <stb/stb_image_write.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+#include "io/stb_end.h"
 
 typedef struct {
     FILE *f;
