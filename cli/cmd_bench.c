@@ -191,27 +191,6 @@ static const struct {
 
 /* ---- the verb ---- */
 
-static int parse_int_list(const char *verb, const char *opt, const char *s, int *out, int max, int lo, int hi)
-{
-    char buf[256], *items[MAX_LIST];
-    snprintf(buf, sizeof buf, "%s", s);
-    int n = lt_opts_split(buf, items, max);
-    if (n <= 0) {
-        lt_cli_error(verb, "--%s: expected a comma-separated list, got '%s'", opt, s);
-        return -1;
-    }
-    for (int i = 0; i < n; i++) {
-        char *e;
-        long v = strtol(items[i], &e, 10);
-        if (*e || e == items[i] || v < lo || v > hi) {
-            lt_cli_error(verb, "--%s: '%s' is not an integer in %d..%d", opt, items[i], lo, hi);
-            return -1;
-        }
-        out[i] = (int)v;
-    }
-    return n;
-}
-
 int lt_bench_frame_main(int argc, char **argv); /* cli/cmd_bench_frame.c */
 
 int lt_cmd_bench(int argc, char **argv)
@@ -256,8 +235,8 @@ int lt_cmd_bench(int argc, char **argv)
         lt_cli_error(verb, "--size: at most %dx%d", LT_RASTER_MAX_SIZE, LT_RASTER_MAX_SIZE);
         return 2;
     }
-    if ((cfg.nthreads = parse_int_list(verb, "threads", threads, cfg.threads, MAX_LIST, 1, 256)) < 0) return 2;
-    if ((cfg.ntiles = parse_int_list(verb, "tiles", tiles, cfg.tiles, MAX_LIST, 32, 64)) < 0) return 2;
+    if ((cfg.nthreads = lt_opts_ints(verb, "threads", threads, cfg.threads, MAX_LIST, 1, 256)) < 0) return 2;
+    if ((cfg.ntiles = lt_opts_ints(verb, "tiles", tiles, cfg.tiles, MAX_LIST, 32, 64)) < 0) return 2;
     for (int i = 0; i < cfg.ntiles; i++)
         if (cfg.tiles[i] != 32 && cfg.tiles[i] != 64) {
             lt_cli_error(verb, "--tiles: %d is not a tile size (expected 32 or 64)", cfg.tiles[i]);

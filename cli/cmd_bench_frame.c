@@ -40,22 +40,6 @@ static int parse_list(const char *opt, const char *s, char **items, char *buf, s
     return n;
 }
 
-static int parse_ints(const char *opt, const char *s, int *out, int lo, int hi)
-{
-    char buf[256], *it[MAXL];
-    int n = parse_list(opt, s, it, buf, sizeof buf);
-    for (int i = 0; i < n; i++) {
-        char *e;
-        long v = strtol(it[i], &e, 10);
-        if (*e || e == it[i] || v < lo || v > hi) {
-            lt_cli_error(VERB, "--%s: '%s' is not an integer in %d..%d", opt, it[i], lo, hi);
-            return -1;
-        }
-        out[i] = (int)v;
-    }
-    return n;
-}
-
 /* ---- the peer ---- */
 
 static int peer_paths(char *src, size_t sn, char *bin, size_t bn, const char *dir)
@@ -196,8 +180,8 @@ int lt_bench_frame_main(int argc, char **argv)
             paths[np++] = p;
         }
     }
-    if ((nt = parse_ints("threads", threads_s, thr, 1, 256)) < 0) return 2;
-    if ((nseg = parse_ints("segments", seg_s ? seg_s : peer ? "32,128" : "32", segs, 4, 4096)) < 0) return 2;
+    if ((nt = lt_opts_ints(VERB, "threads", threads_s, thr, MAXL, 1, 256)) < 0) return 2;
+    if ((nseg = lt_opts_ints(VERB, "segments", seg_s ? seg_s : peer ? "32,128" : "32", segs, MAXL, 4, 4096)) < 0) return 2;
     if (strcmp(simd_s, "all") == 0) {
         for (int b = 0; b < LT_SIMD_COUNT; b++)
             if (lt_simd_available((lt_simd_backend)b)) simd[nsimd++] = (lt_simd_backend)b;
@@ -269,7 +253,7 @@ int lt_bench_frame_main(int argc, char **argv)
         if (c->path < 0) continue;
         lt_session *s = sess[c->seg_i];
         lt_simd_set(c->simd);
-        lt_session_shade sh = {(lt_render_path)c->path, spp, 1, LT_MODEL_REDUCED, 0};
+        lt_session_shade sh = {.path = (lt_render_path)c->path, .spp = spp, .seed = 1, .model = LT_MODEL_REDUCED, .mu_res = 0};
         if (lt_session_set_threads(s, c->threads, err, sizeof err) != 0 || lt_session_select(s, &sh, err, sizeof err) != 0 ||
             lt_session_render(s, warmup, NULL, err, sizeof err) != 0) {
             lt_cli_error(VERB, "%s %s: %s", lt_session_scene(s)->name, lt_render_path_name(sh.path), err);
@@ -298,7 +282,7 @@ int lt_bench_frame_main(int argc, char **argv)
             }
             lt_session *s = sess[c->seg_i];
             lt_simd_set(c->simd);
-            lt_session_shade sh = {(lt_render_path)c->path, spp, 1, LT_MODEL_REDUCED, 0};
+            lt_session_shade sh = {.path = (lt_render_path)c->path, .spp = spp, .seed = 1, .model = LT_MODEL_REDUCED, .mu_res = 0};
             lt_session_times tm;
             if (lt_session_set_threads(s, c->threads, err, sizeof err) != 0 || lt_session_select(s, &sh, err, sizeof err) != 0 ||
                 lt_session_render(s, 1, NULL, err, sizeof err) != 0 || lt_session_render(s, per, &tm, err, sizeof err) != 0) {

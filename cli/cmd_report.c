@@ -31,22 +31,6 @@ typedef struct conf {
     int pareto;
 } conf;
 
-static int parse_ints(const char *opt, const char *s, int *out, int max, int lo, int hi)
-{
-    char buf[256], *it[16];
-    snprintf(buf, sizeof buf, "%s", s);
-    int n = lt_opts_split(buf, it, max < 16 ? max : 16);
-    if (n <= 0) return lt_cli_error(VERB, "--%s: expected a comma-separated list, got '%s'", opt, s), -1;
-    for (int i = 0; i < n; i++) {
-        char *e;
-        long v = strtol(it[i], &e, 10);
-        if (*e || e == it[i] || v < lo || v > hi)
-            return lt_cli_error(VERB, "--%s: '%s' is not an integer in %d..%d", opt, it[i], lo, hi), -1;
-        out[i] = (int)v;
-    }
-    return n;
-}
-
 /* The spp at which a path's PSNR reaches target, interpolating PSNR linearly in log2 spp between
  * measured points (sorted by spp); ms at that spp interpolated in log-log. Returns 1 when reached
  * (spp_out, ms_out), 0 when not within the measured spp, -1 when already above at the first point. */
@@ -166,8 +150,8 @@ int lt_cmd_report(int argc, char **argv)
     if (!lut_samples) lut_samples = quick ? 200 : 2000;
     if (!cache) cache = "out/cache";
     int spps[16], nspp, ress[16], nres;
-    if ((nspp = parse_ints("spp-list", spp_s ? spp_s : quick ? "1,4" : "1,4,16,64,256", spps, 16, 1, 1 << 20)) < 0) return 2;
-    if ((nres = parse_ints("res-list", res_s ? res_s : quick ? "8,32" : "8,16,32,64", ress, 16, 2, 4096)) < 0) return 2;
+    if ((nspp = lt_opts_ints(VERB, "spp-list", spp_s ? spp_s : quick ? "1,4" : "1,4,16,64,256", spps, 16, 1, 1 << 20)) < 0) return 2;
+    if ((nres = lt_opts_ints(VERB, "res-list", res_s ? res_s : quick ? "8,32" : "8,16,32,64", ress, 16, 2, 4096)) < 0) return 2;
 
     char err[2048];
     if (lt_session_mkdirs(out, err, sizeof err) != 0) return lt_cli_error(VERB, "%s", err), 1;
@@ -216,7 +200,7 @@ int lt_cmd_report(int argc, char **argv)
     fflush(stdout);
     /* the image frame of every configuration (is/fis use seed 2: independent of the reference) */
     for (int i = 0; i < nc; i++) {
-        lt_session_shade sh = {(lt_render_path)cf[i].path, cf[i].spp, 2, LT_MODEL_REDUCED, cf[i].res};
+        lt_session_shade sh = {.path = (lt_render_path)cf[i].path, .spp = cf[i].spp, .seed = 2, .model = LT_MODEL_REDUCED, .mu_res = cf[i].res};
         lt_session_times t;
         if (lt_session_select(s, &sh, err, sizeof err) != 0 || lt_session_render(s, 1, &t, err, sizeof err) != 0) goto fail;
         cf[i].ms[cf[i].n++] = t.total[0];
@@ -235,7 +219,7 @@ int lt_cmd_report(int argc, char **argv)
     for (int r = 0; r < frames; r++)
         for (int i = 0; i < nc; i++) {
             if (!lt_render_path_is_si((lt_render_path)cf[i].path) && cf[i].ms[0] > 2000.0) continue;
-            lt_session_shade sh = {(lt_render_path)cf[i].path, cf[i].spp, 2, LT_MODEL_REDUCED, cf[i].res};
+            lt_session_shade sh = {.path = (lt_render_path)cf[i].path, .spp = cf[i].spp, .seed = 2, .model = LT_MODEL_REDUCED, .mu_res = cf[i].res};
             lt_session_times t;
             /* si-fixed converts its tables inside the frame whenever they change: one uncounted frame */
             int warm = cf[i].path == LT_PATH_SI_FIXED;

@@ -199,6 +199,27 @@ void lt_opts_help(const lt_verb_info *v, const lt_opt *opts)
     if (v->example) printf("\nexample:\n  %s\n", v->example);
 }
 
+int lt_opts_ints(const char *verb, const char *opt, const char *s, int *out, int max, int lo, int hi)
+{
+    char buf[256], *items[32];
+    snprintf(buf, sizeof buf, "%s", s);
+    int n = lt_opts_split(buf, items, max < 32 ? max : 32);
+    if (n <= 0) {
+        fprintf(stderr, "lutra %s: --%s: expected a comma-separated list, got '%s'\n", verb, opt, s);
+        return -1;
+    }
+    for (int i = 0; i < n; i++) {
+        char *e;
+        long v = strtol(items[i], &e, 10);
+        if (*e || e == items[i] || v < lo || v > hi) {
+            fprintf(stderr, "lutra %s: --%s: '%s' is not an integer in %d..%d\n", verb, opt, items[i], lo, hi);
+            return -1;
+        }
+        out[i] = (int)v;
+    }
+    return n;
+}
+
 int lt_opts_split(char *s, char **items, int max)
 {
     int n = 0;

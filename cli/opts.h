@@ -52,6 +52,9 @@ void lt_opts_help(const lt_verb_info *verb, const lt_opt *opts);
 
 /* Comma-separated list helper: splits s (modified in place) into at most max items. */
 int lt_opts_split(char *s, char **items, int max);
+/* A comma-separated list of integers in lo..hi into out (at most max, <= 32): returns the count,
+ * or -1 after printing "lutra VERB: --OPT: ..." naming the bad item. */
+int lt_opts_ints(const char *verb, const char *opt, const char *s, int *out, int max, int lo, int hi);
 /* Edit distance, for "did you mean". */
 int lt_opts_distance(const char *a, const char *b);
 

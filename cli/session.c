@@ -35,6 +35,7 @@ typedef struct slot {
 typedef struct si_entry {
     lt_tab_format dfmt;
     int mu_res;
+    int lspec_size;   /* L_spec level-0 size it was built with (resolved: never 0) */
     int own_all;      /* 1: built by lt_si_build (lt_si_free); 0: rebaked D slices over a base's L_spec */
     size_t fx_bytes;  /* si-fixed's integer tables built from these (0: not counted yet) */
     lt_si_tables t;
@@ -151,7 +152,7 @@ void lt_session_close(lt_session *s)
         lt_frame_destroy(s->slots[i].frame);
         if (s->slots[i].pool) lt_pool_destroy(s->slots[i].pool);
     }
-    for (int i = s->nsi - 1; i >= 0; i--) si_entry_free(&s->si[i]);
+    lt_session_drop_si(s);
     if (s->is_ready) {
         lt_env_pyramid_free(&s->pyr);
         if (s->dist.p_uv) lt_env_dist_free(&s->dist);
@@ -199,27 +200,28 @@ int lt_session_set_threads(lt_session *s, int threads, char *err, size_t errn)
 /* ---- si tables at another mu resolution: lt_si_rebuild_d re-bakes the D slices over the
  * L_spec and SH of the 32-node build, so a resolution sweep does not prefilter L_spec again. */
 
-static const lt_si_tables *si_get(lt_session *s, lt_tab_format f, int N, char *err, size_t errn)
+static const lt_si_tables *si_get(lt_session *s, lt_tab_format f, int N, int L, char *err, size_t errn)
 {
     for (int i = 0; i < s->nsi; i++)
-        if (s->si[i].dfmt == f && s->si[i].mu_res == N) return &s->si[i].t;
+        if (s->si[i].dfmt == f && s->si[i].mu_res == N && s->si[i].lspec_size == L) return &s->si[i].t;
     if (s->nsi >= MAX_SI - 1) {
-        fail(err, errn, "%s", "too many table variants in one session");
+        fail(err, errn, "%s", "too many table variants in one session (lt_session_drop_si frees them)");
         return NULL;
     }
     const lt_si_tables *base = NULL;
     if (N != LT_SI_MU_RES) {
-        base = si_get(s, f, LT_SI_MU_RES, err, errn);
+        base = si_get(s, f, LT_SI_MU_RES, L, err, errn);
         if (!base) return NULL;
     }
     si_entry *e = &s->si[s->nsi];
     memset(e, 0, sizeof *e);
     e->dfmt = f;
     e->mu_res = N;
+    e->lspec_size = L;
     uint64_t t0 = lt_clock_ns();
     lt_pool *pool = s->slots[s->cur].pool;
     if (!base) {
-        lt_si_opts o = {f, (lt_lfmt)-1, s->o.lspec_size, 0, 0, pool};
+        lt_si_opts o = {f, (lt_lfmt)-1, L, 0, 0, pool};
         if (lt_si_build(&e->t, &s->env, s->mats, s->sc.nmaterials, &o, err, errn) != 0) return NULL;
         e->own_all = 1;
     } else if (lt_si_rebuild_d(&e->t, base, s->mats, N, pool, err, errn) != 0)
@@ -227,6 +229,17 @@ static const lt_si_tables *si_get(lt_session *s, lt_tab_format f, int N, char *e
     s->prep_ms += lt_clock_ms_since(t0);
     s->nsi++;
     return &e->t;
+}
+
+void lt_session_drop_si(lt_session *s)
+{
+    for (int i = s->nsi - 1; i >= 0; i--) si_entry_free(&s->si[i]);
+    s->nsi = 0;
+    if (s->sel_si) { /* the selection pointed into what was freed: nothing is selected now */
+        s->sel_si = NULL;
+        s->sel.path = LT_PATH_COUNT;
+        memset(&s->sh, 0, sizeof s->sh);
+    }
 }
 
 static int is_prepare(lt_session *s, char *err, size_t errn)
@@ -278,7 +291,9 @@ int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size
         if (sel.model != LT_MODEL_REDUCED)
             return fail(err, errn, "%s", "the si paths render the reduced model only (original: is or fis)");
         if (sel.mu_res < 2 || sel.mu_res > 4096) return fail(err, errn, "%s", "mu resolution out of 2..4096");
-        const lt_si_tables *t = si_get(s, lt_render_path_dfmt(sel.path), sel.mu_res, err, errn);
+        if (sel.lspec_size <= 0) sel.lspec_size = s->o.lspec_size > 0 ? s->o.lspec_size : 256;
+        if (sel.lspec_size < 8 || sel.lspec_size > 4096) return fail(err, errn, "%s", "L_spec size out of 8..4096");
+        const lt_si_tables *t = si_get(s, lt_render_path_dfmt(sel.path), sel.mu_res, sel.lspec_size, err, errn);
         if (!t) return -1;
         s->sh.si = t;
         s->sh.background = &t->lspec;
@@ -464,7 +479,7 @@ int lt_session_reference(lt_session *s, const char *dir, int spp, uint32_t seed,
     }
     lt_image_free(&img);
     lt_session_shade keep = s->sel;
-    lt_session_shade sh = {LT_PATH_IS, spp, seed, model, 0};
+    lt_session_shade sh = {.path = LT_PATH_IS, .spp = spp, .seed = seed, .model = model, .mu_res = 0};
     if (lt_session_select(s, &sh, err, errn) != 0 || lt_session_render(s, 1, NULL, err, errn) != 0) {
         lt_free(px);
         return -1;

@@ -41,6 +41,7 @@ typedef struct lt_session_shade {
     uint32_t seed;       /* is / fis (0 is a valid seed) */
     lt_model_kind model; /* is / fis diffuse lobe (si: reduced only) */
     int mu_res;          /* si: D-slice nodes along mu (0: LT_SI_MU_RES = 32) */
+    int lspec_size;      /* si: L_spec level-0 size (0: the session's lspec_size) */
 } lt_session_shade;
 
 /* Times of the frames of one lt_session_render call, in ms (arrays of `frames`). */
@@ -58,6 +59,9 @@ void lt_session_close(lt_session *s);
 int lt_session_set_threads(lt_session *s, int threads, char *err, size_t errn);
 /* Selects (building on first use) what sh->path needs. Returns 0 or -1 with why. */
 int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size_t errn);
+/* Frees every si table built so far (a sweep over L_spec sizes would otherwise keep them all);
+ * the selection is cleared when it was one of them. */
+void lt_session_drop_si(lt_session *s);
 /* Renders `frames` frames (>= 0; 0 renders nothing) with the selected shading. times may be NULL. */
 int lt_session_render(lt_session *s, int frames, lt_session_times *times, char *err, size_t errn);
 

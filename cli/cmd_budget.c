@@ -1,0 +1,243 @@
+/* cli/cmd_budget.c: `lutra budget`: the smallest table and environment set that keeps an image
+ * within a PSNR target. Sweeps the si paths (each its D-table and L-map format) over L_spec
+ * level-0 sizes and mu resolutions, and measures every image against two references: the is
+ * reference (the model itself; cached as in `lutra error`) and the converged split-sum (si-f32
+ * with the largest tables of the sweep), so the floor the split-sum approximation sets is apart
+ * from what the tables cost. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cmd_model.h"
+#include "cli/common.h"
+#include "cli/session.h"
+#include "platform/mem.h"
+#include "platform/simd_backend.h"
+#include "render/metrics.h"
+
+#define VERB "budget"
+#define MAXL 16
+#define MAXROWS 512
+
+typedef struct row {
+    int path, lspec, res;
+    size_t bytes;
+    lt_metrics vs_ref, vs_conv;
+} row;
+
+typedef struct sweep {
+    int paths[LT_PATH_COUNT], np;
+    int lspec[MAXL], nl;
+    int res[MAXL], nr;
+    int conv_lspec, conv_res;
+} sweep;
+
+/* Renders the selected configuration once into a copy (lt_malloc). */
+static float *render_copy(lt_session *s, const lt_session_shade *sh, char *err, size_t errn)
+{
+    if (lt_session_select(s, sh, err, errn) != 0 || lt_session_render(s, 1, NULL, err, errn) != 0) return NULL;
+    size_t n = (size_t)lt_session_width(s) * (size_t)lt_session_height(s) * 4;
+    float *o = lt_malloc(n * sizeof(float));
+    if (!o) return snprintf(err, errn, "out of memory"), NULL;
+    memcpy(o, lt_session_rgba(s), n * sizeof(float));
+    return o;
+}
+
+static int parse_paths(const char *s, sweep *w)
+{
+    char buf[256], *it[LT_PATH_COUNT];
+    snprintf(buf, sizeof buf, "%s", s);
+    int n = lt_opts_split(buf, it, LT_PATH_COUNT);
+    if (n <= 0) return lt_cli_error(VERB, "--paths: expected a list such as 'si-u16,si-fixed'"), -1;
+    for (int i = 0; i < n; i++) {
+        int p = lt_render_path_parse(it[i]);
+        if (p < 0 || !lt_render_path_is_si((lt_render_path)p))
+            return lt_cli_error(VERB, "--paths: '%s' is not a si path (si-f32, si-f16, si-u16, si-u8, si-fixed)", it[i]), -1;
+        w->paths[w->np++] = p;
+    }
+    return 0;
+}
+
+static void row_name(const row *r, char *b, size_t n)
+{
+    snprintf(b, n, "%s L%d r%d", lt_render_path_name((lt_render_path)r->path), r->lspec, r->res);
+}
+
+/* Every configuration of the sweep, L_spec size outermost (its tables are dropped after it). */
+static int run_sweep(lt_session *s, const sweep *w, const float *ref, const float *conv, row *rows, int *nrows, int quiet,
+                     char *err, size_t errn)
+{
+    int W = lt_session_width(s), H = lt_session_height(s);
+    const uint8_t *mask = lt_session_mask(s);
+    for (int l = 0; l < w->nl; l++) {
+        for (int p = 0; p < w->np; p++)
+            for (int r = 0; r < w->nr && *nrows < MAXROWS; r++) {
+                row *o = &rows[(*nrows)++];
+                memset(o, 0, sizeof *o);
+                o->path = w->paths[p], o->lspec = w->lspec[l], o->res = w->res[r];
+                lt_session_shade sh = {.path = (lt_render_path)o->path, .model = LT_MODEL_REDUCED, .mu_res = o->res,
+                                       .lspec_size = o->lspec};
+                float *img = render_copy(s, &sh, err, errn);
+                if (!img) return -1;
+                o->bytes = lt_session_table_bytes(s);
+                int bad = lt_metrics_compare(img, ref, W, H, 4, mask, &o->vs_ref, NULL) != 0 ||
+                          lt_metrics_compare(img, conv, W, H, 4, mask, &o->vs_conv, NULL) != 0;
+                lt_free(img);
+                if (bad) return snprintf(err, errn, "non-finite pixels or out of memory comparing images"), -1;
+                if (!quiet) {
+                    char nm[64];
+                    row_name(o, nm, sizeof nm);
+                    printf("%-22s %10zu %9.2f %9.2f %10.3e\n", nm, o->bytes, o->vs_ref.psnr, o->vs_conv.psnr, o->vs_ref.p99);
+                    fflush(stdout);
+                }
+            }
+        lt_session_drop_si(s);
+    }
+    return 0;
+}
+
+/* The row with the fewest bytes whose PSNR (against ref, or against conv) reaches target, among
+ * the rows of `path` (-1: any path); -1 when none. *best: the row of the highest PSNR. */
+static int smallest(const row *rows, int n, int path, int against_conv, double target, int *best)
+{
+    int k = -1;
+    *best = -1;
+    for (int i = 0; i < n; i++) {
+        if (path >= 0 && rows[i].path != path) continue;
+        double q = against_conv ? rows[i].vs_conv.psnr : rows[i].vs_ref.psnr;
+        if (*best < 0 || q > (against_conv ? rows[*best].vs_conv.psnr : rows[*best].vs_ref.psnr)) *best = i;
+        if (q >= target && (k < 0 || rows[i].bytes < rows[k].bytes)) k = i;
+    }
+    return k;
+}
+
+static void summary(const row *rows, int n, const sweep *w, double target, double floor_db)
+{
+    static const char *what[2] = {"the is reference", "the converged split-sum"};
+    for (int a = 0; a < 2; a++) {
+        printf("\nsmallest set with PSNR >= %.1f dB against %s:\n", target, what[a]);
+        for (int p = -1; p < w->np; p++) {
+            int best, k = smallest(rows, n, p < 0 ? -1 : w->paths[p], a, target, &best);
+            char nm[64];
+            const char *label = p < 0 ? "any path" : lt_render_path_name((lt_render_path)w->paths[p]);
+            if (k >= 0) {
+                row_name(&rows[k], nm, sizeof nm);
+                printf("  %-9s %-22s %10zu bytes  %.2f dB\n", label, nm, rows[k].bytes,
+                       a ? rows[k].vs_conv.psnr : rows[k].vs_ref.psnr);
+            } else if (best >= 0) {
+                row_name(&rows[best], nm, sizeof nm);
+                printf("  %-9s none; the best is %s at %.2f dB\n", label, nm, a ? rows[best].vs_conv.psnr : rows[best].vs_ref.psnr);
+            }
+        }
+    }
+    if (floor_db < target)
+        printf("\nThe converged split-sum itself is %.2f dB from the is reference: no table set can pass %.1f dB against\n"
+               "it, because the error is the split-sum approximation, not the tables (docs/si-fixed.md).\n",
+               floor_db, target);
+}
+
+static int write_csv(const char *path, const row *rows, int n)
+{
+    lt_text t = {0};
+    lt_text_printf(&t, "path,lspec,mu_res,bytes,psnr_ref,rmse_ref,p99_ref,psnr_conv,rmse_conv,p99_conv\n");
+    for (int i = 0; i < n; i++) {
+        const row *r = &rows[i];
+        lt_text_printf(&t, "%s,%d,%d,%zu,%.4f,%.6e,%.6e,%.4f,%.6e,%.6e\n", lt_render_path_name((lt_render_path)r->path),
+                       r->lspec, r->res, r->bytes, r->vs_ref.psnr, r->vs_ref.rmse, r->vs_ref.p99, r->vs_conv.psnr,
+                       r->vs_conv.rmse, r->vs_conv.p99);
+    }
+    return lt_text_write(VERB, &t, path);
+}
+
+static int max_of(const int *v, int n)
+{
+    int m = v[0];
+    for (int i = 1; i < n; i++) m = v[i] > m ? v[i] : m;
+    return m;
+}
+
+int lt_cmd_budget(int argc, char **argv)
+{
+    static const lt_verb_info v = {
+        VERB, "[--scene S] [--env E] [--size WxH] [--target-db DB] [--paths LIST] [--lspec-list LIST] [--res-list LIST]",
+        "The smallest table and environment set that keeps PSNR (peak 1, covered pixels) at --target-db\n"
+        "or better. Renders every si path of --paths at every L_spec level-0 size of --lspec-list and\n"
+        "every mu resolution of --res-list, and compares each image with the is reference at\n"
+        "--reference-spp (cached as in `lutra error`) and with the converged split-sum: si-f32 at\n"
+        "--converged-lspec and --converged-res (default: the largest of the lists). Bytes are the\n"
+        "path's whole set: D slices, L_spec in the path's format and the SH coefficients (si-fixed:\n"
+        "its integer set). Prints each configuration, then the smallest set per path against each\n"
+        "reference; --csv writes every row.",
+        "lutra budget --env ../shared/data/envmaps/venice_sunset_1k.hdr --csv out/budget.csv"};
+    const char *scene = "chart", *env = NULL, *cache = "out/cache", *csv = NULL;
+    const char *paths_s = "si-u8,si-u16,si-f16,si-f32,si-fixed", *lspec_s = "16,32,64,128,256,512,1024", *res_s = "8,16,32,64";
+    int w = 320, h = 180, refspp = 256, segments = 0, conv_l = 0, conv_r = 0;
+    double target = 40;
+    lt_cli_common c = {0};
+    const lt_opt opts[] = {
+        {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
+        {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
+        {"size", LT_OPT_SIZE, &w, "WxH", "image size (default 320x180)", .dst2 = &h},
+        {"segments", LT_OPT_INT, &segments, "N", "chart sphere segments (default 32)", .min = 4, .max = 4096},
+        {"reference-spp", LT_OPT_INT, &refspp, "N", "is reference samples (default 256)", .min = 1, .max = 1 << 20},
+        {"target-db", LT_OPT_DOUBLE, &target, "DB", "the PSNR to keep (default 40)", .min = 0, .max = 200},
+        {"paths", LT_OPT_STRING, &paths_s, "LIST", "si paths (default si-u8,si-u16,si-f16,si-f32,si-fixed)", .dst2 = NULL},
+        {"lspec-list", LT_OPT_STRING, &lspec_s, "LIST", "L_spec level-0 sizes (default 16,32,...,1024)", .dst2 = NULL},
+        {"res-list", LT_OPT_STRING, &res_s, "LIST", "mu resolutions of the D slices (default 8,16,32,64)", .dst2 = NULL},
+        {"converged-lspec", LT_OPT_INT, &conv_l, "N", "L_spec size of the converged split-sum", .min = 8, .max = 4096},
+        {"converged-res", LT_OPT_INT, &conv_r, "N", "mu resolution of the converged split-sum", .min = 2, .max = 4096},
+        {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
+        {"csv", LT_OPT_STRING, &csv, "FILE", "write every configuration as CSV", .dst2 = NULL},
+        LT_CLI_COMMON_OPTS(&c),
+        {0}};
+    int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
+    if (rc) return rc > 0 ? 0 : 2;
+    if (lt_cli_apply_common(VERB, &c) != 0) return 2;
+    sweep sw = {0};
+    if (parse_paths(paths_s, &sw) != 0) return 2;
+    if ((sw.nl = lt_opts_ints(VERB, "lspec-list", lspec_s, sw.lspec, MAXL, 8, 4096)) < 0) return 2;
+    if ((sw.nr = lt_opts_ints(VERB, "res-list", res_s, sw.res, MAXL, 2, 4096)) < 0) return 2;
+    sw.conv_lspec = conv_l ? conv_l : max_of(sw.lspec, sw.nl);
+    sw.conv_res = conv_r ? conv_r : max_of(sw.res, sw.nr);
+
+    char err[2048], refpath[4300];
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL};
+    lt_session *s = lt_session_open(&so, err, sizeof err);
+    if (!s) return lt_cli_error(VERB, "%s", err), 1;
+    int W = lt_session_width(s), H = lt_session_height(s), cached = 0, nrows = 0, status = 1;
+    float *ref = NULL, *conv = NULL;
+    row *rows = lt_calloc(MAXROWS, sizeof *rows);
+    if (!rows) goto fail_oom;
+    printf("lutra budget: %s %dx%d under %s, target %.1f dB, %d configurations, %s, %d threads\n",
+           lt_session_scene(s)->name, W, H, lt_session_env_spec(s), target, sw.np * sw.nl * sw.nr,
+           lt_simd_name(lt_simd_active()), lt_session_threads(s));
+    fflush(stdout);
+    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
+        goto fail;
+    printf("reference: is %d spp, %s %s\n", refspp, cached ? "cached" : "rendered", refpath);
+    lt_session_shade cs = {.path = LT_PATH_SI_F32, .model = LT_MODEL_REDUCED, .mu_res = sw.conv_res, .lspec_size = sw.conv_lspec};
+    if (!(conv = render_copy(s, &cs, err, sizeof err))) goto fail;
+    lt_metrics floor_m;
+    if (lt_metrics_compare(conv, ref, W, H, 4, lt_session_mask(s), &floor_m, NULL) != 0) goto fail_oom;
+    lt_session_drop_si(s);
+    printf("converged split-sum: si-f32 L_spec %d, %d mu nodes; against the reference %.2f dB (RMSE %.3e, p99 %.3e)\n\n",
+           sw.conv_lspec, sw.conv_res, floor_m.psnr, floor_m.rmse, floor_m.p99);
+    if (!c.quiet) printf("%-22s %10s %9s %9s %10s\n", "configuration", "bytes", "vs ref", "vs conv", "p99 ref");
+    if (run_sweep(s, &sw, ref, conv, rows, &nrows, c.quiet, err, sizeof err) != 0) goto fail;
+    summary(rows, nrows, &sw, target, floor_m.psnr);
+    if (csv && write_csv(csv, rows, nrows) != 0) goto done;
+    if (csv) printf("wrote %s\n", csv);
+    status = 0;
+    goto done;
+fail_oom:
+    snprintf(err, sizeof err, "out of memory or non-finite pixels");
+fail:
+    lt_cli_error(VERB, "%s", err);
+done:
+    lt_free(rows);
+    lt_free(ref);
+    lt_free(conv);
+    lt_session_close(s);
+    return status;
+}

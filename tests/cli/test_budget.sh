@@ -1,0 +1,35 @@
+# lutra budget at a tiny size: the sweep's rows, the two references wired the right way round, the
+# smallest-set answer agreeing with the CSV, and bad flags.
+. "$(dirname "$0")/lib.sh"
+
+C="$T/budget.csv"
+# The converged split-sum is si-f32 at the largest L_spec (64) and mu resolution (16) of the lists,
+# so the sweep's own si-f32 L64 r16 row must be that image again: PSNR against it +Inf ("inf").
+if "$LUTRA" budget --size 48x27 --reference-spp 2 --paths si-f32,si-fixed --lspec-list 16,64 --res-list 8,16 \
+  --cache "$T/cache" --csv "$C" --threads 2 >"$T/bo" 2>"$T/be"; then
+  pass "budget runs"
+  rows=$(($(wc -l <"$C") - 1))
+  [ "$rows" -eq 8 ] && pass "budget csv has paths x sizes x resolutions rows" || fail "budget csv rows" "$rows, want 8"
+  conv=$(awk -F, '$1 == "si-f32" && $2 == 64 && $3 == 16 { print $8 }' "$C")
+  case "$conv" in inf|+inf|INF) pass "budget: the converged configuration matches the converged image" ;;
+    *) fail "budget converged row" "psnr_conv '$conv', want inf" ;; esac
+  # a coarser L_spec is further from the converged split-sum than the finer one (same path and res)
+  hi=$(awk -F, '$1 == "si-fixed" && $2 == 64 && $3 == 16 { print $8 }' "$C")
+  lo2=$(awk -F, '$1 == "si-fixed" && $2 == 16 && $3 == 16 { print $8 }' "$C")
+  if awk -v a="$lo2" -v b="$hi" 'BEGIN { exit !(a + 0 < b + 0) }'; then
+    pass "budget: L_spec 16 is further from the converged split-sum than 64 (si-fixed $lo2 < $hi dB)"
+  else fail "budget monotone in L_spec" "si-fixed L16 $lo2 dB, L64 $hi dB"; fi
+  # the printed answer against the converged split-sum is the CSV's smallest row at >= 40 dB
+  want=$(awk -F, 'NR > 1 && $8 >= 40 && (b == "" || $4 + 0 < b + 0) { b = $4; n = $1 " L" $2 " r" $3 } END { print n }' "$C")
+  got=$(sed -n '/against the converged split-sum:/,/^$/p' "$T/bo" | awk '$1 == "any" { print $3, $4, $5 }')
+  [ -n "$want" ] && [ "$got" = "$want" ] && pass "budget: smallest set agrees with the CSV ($got)" ||
+    fail "budget smallest set" "printed '$got', CSV says '$want'"
+  grep -q "^converged split-sum: si-f32 L_spec 64, 16 mu nodes; against the reference " "$T/bo" &&
+    pass "budget prints the split-sum floor" || fail "budget floor line" "$(head -5 "$T/bo")"
+else
+  fail "budget runs" "exit $?: $(cat "$T/be")"
+fi
+expect_fail "budget rejects a non-si path" "'is' is not a si path" "$LUTRA" budget --paths si-u16,is
+expect_fail "budget rejects a tiny L_spec" "--lspec-list: '4' is not an integer in 8..4096" "$LUTRA" budget --lspec-list 4,16
+expect_fail "budget rejects a bad resolution list" "--res-list: 'x' is not an integer" "$LUTRA" budget --res-list 8,x
+expect_fail "budget rejects a negative target" "target-db" "$LUTRA" budget --target-db -3
