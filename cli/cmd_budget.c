@@ -150,6 +150,22 @@ static int write_csv(const char *path, const row *rows, int n)
     return lt_text_write(VERB, &t, path);
 }
 
+/* The reference against a second seed: no image can be measured closer to the model than this. */
+static int reference_noise(lt_session *s, const char *cache, int spp, const float *ref, char *err, size_t errn)
+{
+    float *ref2 = NULL;
+    int cached = 0;
+    char path[4300];
+    lt_metrics m;
+    if (lt_session_reference(s, cache, spp, 2, LT_MODEL_REDUCED, &ref2, &cached, path, sizeof path, err, errn) != 0) return -1;
+    int bad = lt_metrics_compare(ref2, ref, lt_session_width(s), lt_session_height(s), 4, lt_session_mask(s), &m, NULL);
+    lt_free(ref2);
+    if (bad) return snprintf(err, errn, "non-finite pixels or out of memory comparing the references"), -1;
+    printf("reference noise: seed 2 against seed 1 %.2f dB (RMSE %.3e), %s %s\n", m.psnr, m.rmse,
+           cached ? "cached" : "rendered", path);
+    return 0;
+}
+
 static int max_of(const int *v, int n)
 {
     int m = v[0];
@@ -168,11 +184,12 @@ int lt_cmd_budget(int argc, char **argv)
         "--converged-lspec and --converged-res (default: the largest of the lists). Bytes are the\n"
         "path's whole set: D slices, L_spec in the path's format and the SH coefficients (si-fixed:\n"
         "its integer set). Prints each configuration, then the smallest set per path against each\n"
-        "reference; --csv writes every row.",
+        "reference; --csv writes every row. The reference's own noise (a second seed against the\n"
+        "first) is printed too: at 256 spp it caps the PSNR any image can reach against it.",
         "lutra budget --env ../shared/data/envmaps/venice_sunset_1k.hdr --csv out/budget.csv"};
     const char *scene = "chart", *env = NULL, *cache = "out/cache", *csv = NULL;
     const char *paths_s = "si-u8,si-u16,si-f16,si-f32,si-fixed", *lspec_s = "16,32,64,128,256,512,1024", *res_s = "8,16,32,64";
-    int w = 320, h = 180, refspp = 256, segments = 0, conv_l = 0, conv_r = 0;
+    int w = 320, h = 180, refspp = 256, segments = 0, conv_l = 0, conv_r = 0, no_noise = 0;
     double target = 40;
     lt_cli_common c = {0};
     const lt_opt opts[] = {
@@ -189,6 +206,7 @@ int lt_cmd_budget(int argc, char **argv)
         {"converged-res", LT_OPT_INT, &conv_r, "N", "mu resolution of the converged split-sum", .min = 2, .max = 4096},
         {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
         {"csv", LT_OPT_STRING, &csv, "FILE", "write every configuration as CSV", .dst2 = NULL},
+        {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
         LT_CLI_COMMON_OPTS(&c),
         {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
@@ -216,6 +234,7 @@ int lt_cmd_budget(int argc, char **argv)
     if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
         goto fail;
     printf("reference: is %d spp, %s %s\n", refspp, cached ? "cached" : "rendered", refpath);
+    if (!no_noise && reference_noise(s, cache, refspp, ref, err, sizeof err) != 0) goto fail;
     lt_session_shade cs = {.path = LT_PATH_SI_F32, .model = LT_MODEL_REDUCED, .mu_res = sw.conv_res, .lspec_size = sw.conv_lspec};
     if (!(conv = render_copy(s, &cs, err, sizeof err))) goto fail;
     lt_metrics floor_m;

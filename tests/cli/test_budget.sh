@@ -26,6 +26,8 @@ if "$LUTRA" budget --size 48x27 --reference-spp 2 --paths si-f32,si-fixed --lspe
     fail "budget smallest set" "printed '$got', CSV says '$want'"
   grep -q "^converged split-sum: si-f32 L_spec 64, 16 mu nodes; against the reference " "$T/bo" &&
     pass "budget prints the split-sum floor" || fail "budget floor line" "$(head -5 "$T/bo")"
+  grep -q "^reference noise: seed 2 against seed 1 .* dB" "$T/bo" && pass "budget prints the reference's noise" ||
+    fail "budget noise line" "$(head -5 "$T/bo")"
 else
   fail "budget runs" "exit $?: $(cat "$T/be")"
 fi
