@@ -31,6 +31,7 @@ typedef struct sweep {
     int lspec[MAXL], nl;
     int res[MAXL], nr;
     int conv_lspec, conv_res;
+    double clamp; /* compare radiance clamped to [0, clamp] (INFINITY: as it is) */
 } sweep;
 
 /* Renders the selected configuration once into a copy (lt_malloc). */
@@ -81,8 +82,8 @@ static int run_sweep(lt_session *s, const sweep *w, const float *ref, const floa
                 float *img = render_copy(s, &sh, err, errn);
                 if (!img) return -1;
                 o->bytes = lt_session_table_bytes(s);
-                int bad = lt_metrics_compare(img, ref, W, H, 4, mask, &o->vs_ref, NULL) != 0 ||
-                          lt_metrics_compare(img, conv, W, H, 4, mask, &o->vs_conv, NULL) != 0;
+                int bad = lt_metrics_compare_clamped(img, ref, W, H, 4, mask, w->clamp, &o->vs_ref, NULL) != 0 ||
+                          lt_metrics_compare_clamped(img, conv, W, H, 4, mask, w->clamp, &o->vs_conv, NULL) != 0;
                 lt_free(img);
                 if (bad) return snprintf(err, errn, "non-finite pixels or out of memory comparing images"), -1;
                 if (!quiet) {
@@ -151,14 +152,16 @@ static int write_csv(const char *path, const row *rows, int n)
 }
 
 /* The reference against a second seed: no image can be measured closer to the model than this. */
-static int reference_noise(lt_session *s, const char *cache, int spp, const float *ref, char *err, size_t errn)
+static int reference_noise(lt_session *s, const char *cache, int spp, double clamp, const float *ref, char *err,
+                           size_t errn)
 {
     float *ref2 = NULL;
     int cached = 0;
     char path[4300];
     lt_metrics m;
     if (lt_session_reference(s, cache, spp, 2, LT_MODEL_REDUCED, &ref2, &cached, path, sizeof path, err, errn) != 0) return -1;
-    int bad = lt_metrics_compare(ref2, ref, lt_session_width(s), lt_session_height(s), 4, lt_session_mask(s), &m, NULL);
+    int bad = lt_metrics_compare_clamped(ref2, ref, lt_session_width(s), lt_session_height(s), 4, lt_session_mask(s),
+                                         clamp, &m, NULL);
     lt_free(ref2);
     if (bad) return snprintf(err, errn, "non-finite pixels or out of memory comparing the references"), -1;
     printf("reference noise: seed 2 against seed 1 %.2f dB (RMSE %.3e), %s %s\n", m.psnr, m.rmse,
@@ -185,12 +188,14 @@ int lt_cmd_budget(int argc, char **argv)
         "path's whole set: D slices, L_spec in the path's format and the SH coefficients (si-fixed:\n"
         "its integer set). Prints each configuration, then the smallest set per path against each\n"
         "reference; --csv writes every row. The reference's own noise (a second seed against the\n"
-        "first) is printed too: at 256 spp it caps the PSNR any image can reach against it.",
+        "first) is printed too: at 256 spp it caps the PSNR any image can reach against it. --clamp V\n"
+        "compares radiance clamped to [0, V]: a sub-pixel sun glint (thousands, point-sampled by every\n"
+        "path) then weighs as one saturated pixel instead of deciding the figure.",
         "lutra budget --env ../shared/data/envmaps/venice_sunset_1k.hdr --csv out/budget.csv"};
     const char *scene = "chart", *env = NULL, *cache = "out/cache", *csv = NULL;
     const char *paths_s = "si-u8,si-u16,si-f16,si-f32,si-fixed", *lspec_s = "16,32,64,128,256,512,1024", *res_s = "8,16,32,64";
     int w = 320, h = 180, refspp = 256, segments = 0, conv_l = 0, conv_r = 0, no_noise = 0;
-    double target = 40;
+    double target = 40, clamp = 0;
     lt_cli_common c = {0};
     const lt_opt opts[] = {
         {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
@@ -204,6 +209,8 @@ int lt_cmd_budget(int argc, char **argv)
         {"res-list", LT_OPT_STRING, &res_s, "LIST", "mu resolutions of the D slices (default 8,16,32,64)", .dst2 = NULL},
         {"converged-lspec", LT_OPT_INT, &conv_l, "N", "L_spec size of the converged split-sum", .min = 8, .max = 4096},
         {"converged-res", LT_OPT_INT, &conv_r, "N", "mu resolution of the converged split-sum", .min = 2, .max = 4096},
+        {"clamp", LT_OPT_DOUBLE, &clamp, "V", "compare radiance clamped to [0, V] (default: unclamped)", .min = 1e-6,
+         .max = 1e30},
         {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
         {"csv", LT_OPT_STRING, &csv, "FILE", "write every configuration as CSV", .dst2 = NULL},
         {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
@@ -218,6 +225,7 @@ int lt_cmd_budget(int argc, char **argv)
     if ((sw.nr = lt_opts_ints(VERB, "res-list", res_s, sw.res, MAXL, 2, 4096)) < 0) return 2;
     sw.conv_lspec = conv_l ? conv_l : max_of(sw.lspec, sw.nl);
     sw.conv_res = conv_r ? conv_r : max_of(sw.res, sw.nr);
+    sw.clamp = clamp > 0 ? clamp : INFINITY;
 
     char err[2048], refpath[4300];
     lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL};
@@ -230,15 +238,17 @@ int lt_cmd_budget(int argc, char **argv)
     printf("lutra budget: %s %dx%d under %s, target %.1f dB, %d configurations, %s, %d threads\n",
            lt_session_scene(s)->name, W, H, lt_session_env_spec(s), target, sw.np * sw.nl * sw.nr,
            lt_simd_name(lt_simd_active()), lt_session_threads(s));
+    if (clamp > 0) printf("PSNR over radiance clamped to [0, %g] (the displayable range at that white)\n", clamp);
+    else printf("PSNR over linear radiance, unclamped (peak 1)\n");
     fflush(stdout);
     if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
         goto fail;
     printf("reference: is %d spp, %s %s\n", refspp, cached ? "cached" : "rendered", refpath);
-    if (!no_noise && reference_noise(s, cache, refspp, ref, err, sizeof err) != 0) goto fail;
+    if (!no_noise && reference_noise(s, cache, refspp, sw.clamp, ref, err, sizeof err) != 0) goto fail;
     lt_session_shade cs = {.path = LT_PATH_SI_F32, .model = LT_MODEL_REDUCED, .mu_res = sw.conv_res, .lspec_size = sw.conv_lspec};
     if (!(conv = render_copy(s, &cs, err, sizeof err))) goto fail;
     lt_metrics floor_m;
-    if (lt_metrics_compare(conv, ref, W, H, 4, lt_session_mask(s), &floor_m, NULL) != 0) goto fail_oom;
+    if (lt_metrics_compare_clamped(conv, ref, W, H, 4, lt_session_mask(s), sw.clamp, &floor_m, NULL) != 0) goto fail_oom;
     lt_session_drop_si(s);
     printf("converged split-sum: si-f32 L_spec %d, %d mu nodes; against the reference %.2f dB (RMSE %.3e, p99 %.3e)\n\n",
            sw.conv_lspec, sw.conv_res, floor_m.psnr, floor_m.rmse, floor_m.p99);

@@ -12,9 +12,18 @@ static int cmp_float(const void *x, const void *y)
     return (a > b) - (a < b);
 }
 
+static double clampd(double x, double hi) { return x < 0 ? 0 : x > hi ? hi : x; }
+
 int lt_metrics_compare(const float *a, const float *b, int w, int h, int channels, const uint8_t *mask,
                        lt_metrics *out, float *heat)
 {
+    return lt_metrics_compare_clamped(a, b, w, h, channels, mask, INFINITY, out, heat);
+}
+
+int lt_metrics_compare_clamped(const float *a, const float *b, int w, int h, int channels, const uint8_t *mask,
+                               double clamp, lt_metrics *out, float *heat)
+{
+    const int clip = clamp < INFINITY;
     size_t n = (size_t)w * (size_t)h;
     float *errs = lt_malloc(n * 3 * sizeof *errs + 1);
     if (!errs) return -1;
@@ -28,6 +37,7 @@ int lt_metrics_compare(const float *a, const float *b, int w, int h, int channel
         for (int c = 0; c < 3; c++) {
             double x = a[i * (size_t)channels + (size_t)c], y = b[i * (size_t)channels + (size_t)c];
             if (!isfinite(x) || !isfinite(y)) bad = 1;
+            if (clip) x = clampd(x, clamp), y = clampd(y, clamp);
             double e = fabs(x - y);
             sum2 += e * e;
             sum1 += e;

@@ -25,4 +25,12 @@ typedef struct lt_metrics {
 int lt_metrics_compare(const float *a, const float *b, int w, int h, int channels, const uint8_t *mask,
                        lt_metrics *out, float *heat);
 
+/* The same over radiance clamped to [0, clamp] first (clamp > 0; INFINITY: no clamp, which is
+ * lt_metrics_compare). Clamping both images can only shrink each error, so the PSNR is never
+ * lower; it measures the displayable range, where one sub-pixel sun glint (radiance in the
+ * thousands, point-sampled by every path) cannot decide the figure. Non-finite values are still
+ * an error (-1). */
+int lt_metrics_compare_clamped(const float *a, const float *b, int w, int h, int channels, const uint8_t *mask,
+                               double clamp, lt_metrics *out, float *heat);
+
 #endif

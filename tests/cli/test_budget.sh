@@ -31,6 +31,15 @@ if "$LUTRA" budget --size 48x27 --reference-spp 2 --paths si-f32,si-fixed --lspe
 else
   fail "budget runs" "exit $?: $(cat "$T/be")"
 fi
+# clamping both images can only shrink errors: the clamped split-sum floor is never below the unclamped one
+"$LUTRA" budget --size 48x27 --reference-spp 2 --paths si-fixed --lspec-list 16 --res-list 8 --cache "$T/cache" \
+  --converged-lspec 64 --converged-res 16 --clamp 1 --no-noise --threads 2 >"$T/bc" 2>&1
+f1=$(sed -n 's/^converged split-sum: .* against the reference \([-0-9.inf]*\) dB.*/\1/p' "$T/bo")
+f2=$(sed -n 's/^converged split-sum: .* against the reference \([-0-9.inf]*\) dB.*/\1/p' "$T/bc")
+if grep -q "^PSNR over radiance clamped to \[0, 1\]" "$T/bc" && [ -n "$f1" ] && [ -n "$f2" ] &&
+  awk -v a="$f1" -v b="$f2" 'BEGIN { exit !(b + 0 >= a + 0) }'; then
+  pass "budget --clamp 1: the split-sum floor rises or stays ($f1 -> $f2 dB)"
+else fail "budget --clamp" "floor $f1 -> $f2: $(head -4 "$T/bc")"; fi
 expect_fail "budget rejects a non-si path" "'is' is not a si path" "$LUTRA" budget --paths si-u16,is
 expect_fail "budget rejects a tiny L_spec" "--lspec-list: '4' is not an integer in 8..4096" "$LUTRA" budget --lspec-list 4,16
 expect_fail "budget rejects a bad resolution list" "--res-list: 'x' is not an integer" "$LUTRA" budget --res-list 8,x

@@ -63,12 +63,43 @@ static void test_nonfinite_is_an_error(void **state)
     assert_int_equal(lt_metrics_compare(a, b, 2, 1, 3, mask, &m, NULL), 0);
 }
 
+static void test_clamped(void **state)
+{
+    (void)state;
+    /* a glint of 5000 against 0.5, a pixel of 0.75 against 0.25, and negatives against 0: clamped
+     * to [0, 1] the errors are exactly 0.5, 0.5 and 0 per channel */
+    float a[9] = {5000, 5000, 5000, 0.75f, 0.75f, 0.75f, -3, -3, -3}, b[9] = {0.5f, 0.5f, 0.5f, 0.25f, 0.25f, 0.25f, 0, 0, 0};
+    lt_metrics m, u;
+    assert_int_equal(lt_metrics_compare_clamped(a, b, 3, 1, 3, NULL, 1.0, &m, NULL), 0);
+    assert_true(fabs(m.max - 0.5) < 1e-7);
+    assert_true(fabs(m.rmse - sqrt(6 * 0.25 / 9)) < 1e-7);
+    assert_int_equal(lt_metrics_compare_clamped(a, b, 3, 1, 3, NULL, INFINITY, &u, NULL), 0);
+    assert_true(fabs(u.max - 4999.5) < 1e-3);
+    /* clamping both images is a contraction: on random HDR images the PSNR never drops */
+    enum { N = 4096 };
+    static float x[N * 3], y[N * 3];
+    srand(7);
+    for (int i = 0; i < N * 3; i++) {
+        x[i] = (float)rand() / (float)RAND_MAX * (i % 97 == 0 ? 3000.0f : 2.0f);
+        y[i] = x[i] + ((float)rand() / (float)RAND_MAX - 0.5f) * (i % 89 == 0 ? 500.0f : 0.2f);
+    }
+    for (int k = 0; k < 3; k++) {
+        double cl = k == 0 ? 0.5 : k == 1 ? 1.0 : 8.0;
+        assert_int_equal(lt_metrics_compare_clamped(x, y, N, 1, 3, NULL, cl, &m, NULL), 0);
+        assert_int_equal(lt_metrics_compare(x, y, N, 1, 3, NULL, &u, NULL), 0);
+        assert_true(m.psnr >= u.psnr && m.max <= cl);
+    }
+    float nan_px[3] = {NAN, 0, 0}, z[3] = {0, 0, 0};
+    assert_int_equal(lt_metrics_compare_clamped(nan_px, z, 1, 1, 3, NULL, 1.0, &m, NULL), -1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_constant_offset),
         cmocka_unit_test(test_percentile_and_identical),
         cmocka_unit_test(test_nonfinite_is_an_error),
+        cmocka_unit_test(test_clamped),
     };
     return cmocka_run_group_tests_name("metrics", tests, NULL, NULL);
 }
