@@ -1,17 +1,13 @@
-/* bench/ram.c: what a si-fixed frame needs in memory, from platform/mem.h's own accounting, and
- * the smallest L_spec for the chart that keeps PSNR >= 40 dB (scripts/ram.sh builds and runs it;
- * core only, no OpenEXR).
+/* bench/ram.c: what a si-fixed frame needs in memory, from platform/mem.h's own accounting
+ * (bench/ram.sh builds and runs it; core only, no OpenEXR). The smallest table and environment
+ * set at a PSNR target is `lutra budget` (cli/cmd_budget.c).
  *
- *   ram [--size WxH] [--ref-spp N] [--ref-size WxH] [--sizes N,N,...]
+ *   ram [--size WxH]
  *
- * Part 1 (at --size, default 320x240): current-bytes deltas around each step: the source
+ * At --size (default 320x240): current-bytes deltas around each step: the source
  * environment (studio 1024x512, float), lt_si_build (si-u16: D slices, f16 L_spec, SH), the frame
  * (colour, depth-free visibility buffer, raster tiles, worker scratch), the first si-fixed frame
- * (raster bins, the integer tables, integer vertices, per-worker integer scratch) and the peak.
- * Part 2 (at --ref-size, default 160x90): an is reference at --ref-spp (default 256) and a second
- * seed (its noise), then si-fixed with L_spec level 0 at each of --sizes, each against the
- * reference and against si-f32 at 256. */
-#include <math.h>
+ * (raster bins, the integer tables, integer vertices, per-worker integer scratch) and the peak. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,52 +15,23 @@
 
 #include "platform/mem.h"
 #include "render/frame.h"
-#include "render/metrics.h"
 #include "render/si_fixed.h"
 #include "render/si_fixed_chart.h"
-#include "tables/env_dist.h"
 #include "tables/env_image.h"
-#include "tables/env_mip.h"
 #include "tables/env_studio.h"
-#include "tables/lmap_spec.h"
 
 static size_t cur(void) { return lt_mem_get_stats().current; }
 
-static float *grab(lt_frame *fr, int w, int h)
-{
-    float *o = malloc(sizeof(float) * 4 * (size_t)w * h);
-    memcpy(o, lt_frame_rgba(fr), sizeof(float) * 4 * (size_t)w * h);
-    return o;
-}
-
-static uint8_t *mask_of(lt_frame *fr, int w, int h)
-{
-    uint8_t *m = malloc((size_t)w * h);
-    const uint32_t *d = lt_frame_draw(fr);
-    for (int i = 0; i < w * h; i++) m[i] = d[i] != 0xffffffffu;
-    return m;
-}
-
-static double psnr(const float *a, const float *b, int w, int h, const uint8_t *mask)
-{
-    lt_metrics m;
-    lt_metrics_compare(a, b, w, h, 4, mask, &m, NULL);
-    return m.psnr;
-}
-
 int main(int argc, char **argv)
 {
-    int w = 320, h = 240, rw = 160, rh = 90, spp = 256;
-    char sizes_s[128] = "8,16,32,64,128,256";
+    int w = 320, h = 240;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--size") && i + 1 < argc) sscanf(argv[++i], "%dx%d", &w, &h);
-        else if (!strcmp(argv[i], "--ref-size") && i + 1 < argc) sscanf(argv[++i], "%dx%d", &rw, &rh);
-        else if (!strcmp(argv[i], "--ref-spp") && i + 1 < argc) spp = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--sizes") && i + 1 < argc) snprintf(sizes_s, sizeof sizes_s, "%s", argv[++i]);
-        else return 2;
+        if (!strcmp(argv[i], "--size") && i + 1 < argc && sscanf(argv[i + 1], "%dx%d", &w, &h) == 2 && w > 0 && h > 0 &&
+            w <= 16384 && h <= 16384)
+            i++;
+        else return fprintf(stderr, "ram: bad argument '%s' (usage: ram [--size WxH])\n", argv[i]), 2;
     }
     char err[256];
-    /* ---- part 1: memory ---- */
     lt_sifx_chart ch;
     size_t c0 = cur();
     if (lt_sifx_chart_make(&ch, 32, w, h) != 0) return 1;
@@ -123,66 +90,6 @@ int main(int argc, char **argv)
     lt_frame_destroy(fr);
     lt_si_free(&si);
     lt_sifx_chart_free(&ch);
-
-    /* ---- part 2: the smallest L_spec ---- */
-    if (lt_sifx_chart_make(&ch, 32, rw, rh) != 0) return 1;
-    fr = lt_frame_create(&(lt_frame_config){.width = rw, .height = rh, .workers = 1}, err, sizeof err);
-    lt_env_pyramid pyr;
-    lt_env_dist dist;
-    lt_is_mat ism[49];
-    if (lt_env_pyramid_build(&pyr, &env) != 0 || lt_env_dist_build(&dist, &env) != 0 ||
-        lt_is_mats_prepare(ch.mats, 49, LT_MODEL_REDUCED, ism) != 0)
-        return 1;
-    lt_lspec_opts lo = {256, 1, 1, NULL, NULL, NULL};
-    lt_lmap m0;
-    lt_si_lmap bg;
-    if (lt_lspec_build(&m0, &pyr, &lo) != 0 || lt_si_lmap_from(&bg, &m0, LT_LFMT_F32) != 0) return 1;
-    lt_lmap_free(&m0);
-    lt_is_ctx isc;
-    memset(&isc, 0, sizeof isc);
-    isc.env = &env;
-    isc.dist = &dist;
-    isc.pyr = &pyr;
-    lt_render_shading rs = {LT_PATH_IS, NULL, &bg, &isc, ism, spp, 1};
-    if (lt_frame_render(fr, &ch.scene, &rs, NULL, err, sizeof err) != 0) return 1;
-    float *ref = grab(fr, rw, rh);
-    uint8_t *mask = mask_of(fr, rw, rh);
-    rs.seed = 2;
-    lt_frame_render(fr, &ch.scene, &rs, NULL, err, sizeof err);
-    float *ref2 = grab(fr, rw, rh);
-    printf("\nchart %dx%d against is %d spp: reference noise (seed 2 vs 1) PSNR %.2f dB\n", rw, rh, spp,
-           psnr(ref2, ref, rw, rh, mask));
-    lt_si_opts of = {LT_TAB_F32, (lt_lfmt)-1, 256, 0, 0, NULL};
-    lt_si_build(&si, &env, ch.mats, 49, &of, err, sizeof err);
-    lt_render_shading s32 = {LT_PATH_SI_F32, &si, &si.lspec, NULL, NULL, 1, 0};
-    lt_frame_render(fr, &ch.scene, &s32, NULL, err, sizeof err);
-    float *f32 = grab(fr, rw, rh);
-    printf("si-f32 L_spec 256: vs is %.2f dB\n", psnr(f32, ref, rw, rh, mask));
-    lt_si_free(&si);
-    printf("%-8s %8s %10s %12s %12s %12s\n", "L_spec", "levels", "RGBM16 B", "set bytes", "vs is dB", "vs f32 dB");
-    for (char *s = strtok(sizes_s, ","); s; s = strtok(NULL, ",")) {
-        int n = atoi(s);
-        lt_si_opts ou = {LT_TAB_U16, (lt_lfmt)-1, n, 0, 0, NULL};
-        if (lt_si_build(&si, &env, ch.mats, 49, &ou, err, sizeof err) != 0) {
-            printf("%-8d build failed: %s\n", n, err);
-            continue;
-        }
-        lt_render_shading sx = {LT_PATH_SI_FIXED, &si, &si.lspec, NULL, NULL, 1, 0};
-        lt_frame_render(fr, &ch.scene, &sx, NULL, err, sizeof err);
-        float *img = grab(fr, rw, rh);
-        lt_sifx_build(&fx, &si, err, sizeof err);
-        printf("%-8d %8d %10zu %12zu %12.2f %12.2f\n", n, si.lspec.levels, fx.env_bytes, lt_sifx_bytes(&fx),
-               psnr(img, ref, rw, rh, mask), psnr(img, f32, rw, rh, mask));
-        lt_sifx_free(&fx);
-        free(img);
-        lt_si_free(&si);
-    }
-    free(ref), free(ref2), free(f32), free(mask);
-    lt_si_lmap_free(&bg);
-    lt_frame_destroy(fr);
-    lt_env_dist_free(&dist);
-    lt_env_pyramid_free(&pyr);
     lt_image_free(&env);
-    lt_sifx_chart_free(&ch);
     return 0;
 }

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Builds and runs bench/ram.c (core only): the RAM a si-fixed frame needs, from platform/mem.h's
-# accounting, and the L_spec size sweep against an is reference. Usage: bench/ram.sh [ram args]
+# accounting (the smallest table set at a PSNR target is `lutra budget`). Usage: bench/ram.sh [--size WxH]
 # Environment: BUILD (default build), CC.
 set -eu
 cd "$(dirname "$0")/.."
