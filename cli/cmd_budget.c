@@ -70,7 +70,7 @@ static int run_sweep(lt_session *s, const sweep *w, const float *ref, const floa
                      char *err, size_t errn)
 {
     int W = lt_session_width(s), H = lt_session_height(s);
-    const uint8_t *mask = lt_session_mask(s);
+    const uint8_t *mask = lt_session_mask(s); /* run_sweep follows the converged render */
     for (int l = 0; l < w->nl; l++) {
         for (int p = 0; p < w->np; p++)
             for (int r = 0; r < w->nr && *nrows < MAXROWS; r++) {
@@ -244,11 +244,11 @@ int lt_cmd_budget(int argc, char **argv)
     if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
         goto fail;
     printf("reference: is %d spp, %s %s\n", refspp, cached ? "cached" : "rendered", refpath);
-    if (!no_noise && reference_noise(s, cache, refspp, sw.clamp, ref, err, sizeof err) != 0) goto fail;
     lt_session_shade cs = {.path = LT_PATH_SI_F32, .model = LT_MODEL_REDUCED, .mu_res = sw.conv_res, .lspec_size = sw.conv_lspec};
     if (!(conv = render_copy(s, &cs, err, sizeof err))) goto fail;
     lt_metrics floor_m;
     if (lt_metrics_compare_clamped(conv, ref, W, H, 4, lt_session_mask(s), sw.clamp, &floor_m, NULL) != 0) goto fail_oom;
+    if (!no_noise && reference_noise(s, cache, refspp, sw.clamp, ref, err, sizeof err) != 0) goto fail;
     lt_session_drop_si(s);
     printf("converged split-sum: si-f32 L_spec %d, %d mu nodes; against the reference %.2f dB (RMSE %.3e, p99 %.3e)\n\n",
            sw.conv_lspec, sw.conv_res, floor_m.psnr, floor_m.rmse, floor_m.p99);

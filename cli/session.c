@@ -69,6 +69,7 @@ struct lt_session {
     double prep_ms;
     uint8_t *mask;
     int mask_valid;
+    int rendered; /* a frame has been rendered (the mask is defined) */
     double *times;
     int times_cap;
 };
@@ -332,7 +333,7 @@ int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err,
         s->times[3 * frames + i] = st.raster_ms;
         s->times[4 * frames + i] = st.shade_ms;
     }
-    if (frames > 0) s->mask_valid = 0;
+    if (frames > 0) s->mask_valid = 0, s->rendered = 1;
     if (t) {
         t->frames = frames;
         t->total = s->times;
@@ -381,6 +382,7 @@ size_t lt_session_table_bytes(const lt_session *s)
 
 const uint8_t *lt_session_mask(lt_session *s)
 {
+    if (!s->rendered) return NULL; /* a cached reference renders nothing: there is no frame yet */
     if (!s->mask_valid) {
         const uint32_t *d = lt_frame_draw(s->slots[s->cur].frame);
         size_t n = (size_t)s->sc.width * (size_t)s->sc.height;

@@ -74,7 +74,9 @@ int lt_session_threads(const lt_session *s);
 lt_pool *lt_session_pool(const lt_session *s);
 lt_frame *lt_session_frame(const lt_session *s);       /* of the current thread count */
 const float *lt_session_rgba(const lt_session *s);     /* last frame: w*h*4 floats */
-/* Covered pixels of the last frame (lt_frame_draw != LT_RASTER_NONE): w*h bytes, 1 = covered. */
+/* Covered pixels of the last frame (lt_frame_draw != LT_RASTER_NONE): w*h bytes, 1 = covered.
+ * NULL until a frame has been rendered (a reference read from the cache renders none): callers
+ * must not pass that NULL to lt_metrics_compare, where it means "every pixel". */
 const uint8_t *lt_session_mask(lt_session *s);
 lt_frame_stats lt_session_stats(const lt_session *s);  /* of the last frame */
 /* Bytes of the selected path's tables (si: D slices + L_spec + SH; is/fis: 0). */

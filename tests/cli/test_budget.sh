@@ -31,6 +31,13 @@ if "$LUTRA" budget --size 48x27 --reference-spp 2 --paths si-f32,si-fixed --lspe
 else
   fail "budget runs" "exit $?: $(cat "$T/be")"
 fi
+# again from the cache: the references are read back, nothing is rendered before the mask is
+# needed, and the noise must still be measured over the covered pixels (a finite PSNR at 2 spp)
+"$LUTRA" budget --size 48x27 --reference-spp 2 --paths si-fixed --lspec-list 16 --res-list 8 --cache "$T/cache" \
+  --threads 2 >"$T/bk" 2>&1
+if grep -q "^reference: is 2 spp, cached" "$T/bk" && grep "^reference noise:" "$T/bk" | grep -q "cached" &&
+  ! grep "^reference noise:" "$T/bk" | grep -q " inf dB"; then pass "budget from the cache measures the noise over covered pixels"
+else fail "budget cached noise" "$(head -5 "$T/bk")"; fi
 # clamping both images can only shrink errors: the clamped split-sum floor is never below the unclamped one
 "$LUTRA" budget --size 48x27 --reference-spp 2 --paths si-fixed --lspec-list 16 --res-list 8 --cache "$T/cache" \
   --converged-lspec 64 --converged-res 16 --clamp 1 --no-noise --threads 2 >"$T/bc" 2>&1
