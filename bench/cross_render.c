@@ -10,7 +10,10 @@
  * file (from the x86-64 run) and prints the difference. --path renders only P once (for
  * instruction counts). --save-tables writes the si-u16 tables this run built; --load-tables
  * shades si-fixed (every backend) from such a file too and prints its checksum: the per-pixel
- * determinism independent of the float table build. Memory figures are platform/mem.h's accounting (lt_mem_get_stats). */
+ * determinism independent of the float table build. Memory figures are platform/mem.h's accounting (lt_mem_get_stats).
+ * "part" lines give one checksum per table the si tables come from (studio image, pyramid
+ * levels, SH9, L_spec levels, each material's D slices and constants), so a target whose own
+ * table build differs from x86-64's shows where (scripts/cross-render.sh diffs them). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -24,7 +27,9 @@
 #include "render/si_fixed.h"
 #include "render/si_fixed_chart.h"
 #include "tables/env_image.h"
+#include "tables/env_mip.h"
 #include "tables/env_studio.h"
+#include "tables/sh_env.h"
 
 static uint64_t fnv1a(const void *p, size_t n)
 {
@@ -95,6 +100,37 @@ static int tables_load(lt_si_tables *t, const char *path)
     return 0;
 }
 
+/* One checksum per intermediate the si tables come from (studio image, each pyramid level, the
+ * SH9, each L_spec level, each material's D slices and constants): when a target's own table
+ * build differs from x86-64's, these lines say where it starts (diff them against x86-64's). */
+static void print_parts(const lt_image *env, const lt_si_tables *si)
+{
+    printf("part env-studio fnv1a %016llx\n", (unsigned long long)fnv1a(env->rgb, (size_t)env->w * env->h * 3 * sizeof(float)));
+    lt_env_pyramid pyr;
+    if (lt_env_pyramid_build(&pyr, env) == 0) {
+        for (int k = 0; k < pyr.levels; k++)
+            printf("part env-mip%d fnv1a %016llx\n", k,
+                   (unsigned long long)fnv1a(pyr.lv[k].rgb, (size_t)pyr.lv[k].w * pyr.lv[k].h * 3 * sizeof(float)));
+        lt_env_pyramid_free(&pyr);
+    }
+    lt_sh9 sh;
+    lt_sh9_project(env, &sh);
+    printf("part sh9 fnv1a %016llx\n", (unsigned long long)fnv1a(sh.c, sizeof sh.c));
+    const lt_si_lmap *l = &si->lspec;
+    size_t tb = l->fmt == LT_LFMT_F32 ? 12 : l->fmt == LT_LFMT_F16 ? 8 : 4;
+    for (int k = 0; k < l->levels; k++)
+        printf("part lspec%d fnv1a %016llx\n", k,
+               (unsigned long long)fnv1a((const char *)l->data + (size_t)l->off[k] * tb, (size_t)(l->n[k] + 2) * (size_t)(l->n[k] + 2) * tb));
+    for (int m = 0; m < si->nmat; m++) {
+        const lt_si_mat *mm = &si->mat[m];
+        size_t end = m + 1 < si->nmat ? (size_t)si->mat[m + 1].dbase : si->d_bytes / 4;
+        printf("part mat%d d fnv1a %016llx sh %016llx dec %016llx %016llx\n", m,
+               (unsigned long long)fnv1a((const uint32_t *)si->d + mm->dbase, (end - (size_t)mm->dbase) * 4),
+               (unsigned long long)fnv1a(mm->sh, sizeof mm->sh), (unsigned long long)fnv1a(mm->doff, sizeof mm->doff),
+               (unsigned long long)fnv1a(mm->dscale, sizeof mm->dscale));
+    }
+}
+
 static int render(lt_frame *fr, const lt_sifx_chart *ch, const lt_si_tables *si, lt_render_path p)
 {
     char err[256];
@@ -142,6 +178,7 @@ int main(int argc, char **argv)
         return 1;
     }
     size_t m_si = lt_mem_get_stats().current - m0;
+    printf("si-u16 tables build %.1f ms (L_spec %.1f ms)\n", si.build_ms, si.lspec_ms);
     lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = w, .height = h, .workers = 1}, err, sizeof err);
     if (!fr) {
         fprintf(stderr, "cross_render: %s\n", err);
@@ -172,6 +209,7 @@ int main(int argc, char **argv)
         for (int m = 0; m < si.nmat; m++) ht = ht * 31 + fnv1a(&si.mat[m], sizeof si.mat[m]);
         printf("si-u16 tables fnv1a %016llx (D %016llx, L_spec %016llx)\n", (unsigned long long)ht,
                (unsigned long long)fnv1a(si.d, si.d_bytes), (unsigned long long)fnv1a(si.lspec.data, si.lspec.bytes));
+        print_parts(&env, &si);
         lt_simd_backend keep = lt_simd_active();
         for (int b = 0; b < LT_SIMD_COUNT; b++) {
             if (!lt_simd_available((lt_simd_backend)b)) continue;
