@@ -7,7 +7,7 @@
  * IEEE + - * / sqrt and bit manipulation of the representation, which every target rounds the
  * same way (the build has -ffp-contract=off; i386 uses SSE2), so each result is the same double on
  * every target. Algorithms: fdlibm's (Sun Microsystems, freely redistributable; the FreeBSD
- * msun versions), with a fixed 3-term Cody-Waite reduction for sin, cos and tan.
+ * msun versions), with its Cody-Waite reduction by pi/2 in up to three parts for sin, cos, tan.
  *
  * Accuracy (tests/core/test_dmath.c measures it against libm in long double): within 1 ulp of
  * the exact result for sin, cos, asin, acos, log, log2 (measured max 0.74 to 0.83), 2 ulp for atan2

@@ -1,6 +1,5 @@
 /* platform/dmath_trig.c: sin, cos and tan (platform/dmath.h): fdlibm's kernels on [-pi/4, pi/4]
- * after a Cody-Waite reduction by pi/2 in three 33-bit parts (151 bits of pi/2), always all three
- * so the path does not depend on the argument. */
+ * after a Cody-Waite reduction by pi/2 in up to three 33-bit parts (151 bits of pi/2). */
 #include "platform/dmath.h"
 
 #include "platform/dmath_bits.h"
@@ -8,22 +7,19 @@
 #define PIO4 7.85398163397448278999e-01
 #define INVPIO2 6.36619772367581382433e-01
 static const double pio2_1 = 1.57079632673412561417e+00,  /* first 33 bits of pi/2 */
+    pio2_1t = 6.07710050650619224932e-11,                 /* pi/2 - pio2_1 */
     pio2_2 = 6.07710050630396597660e-11,                  /* next 33 bits */
+    pio2_2t = 2.02226624879595063154e-21,                 /* pi/2 - (pio2_1 + pio2_2) */
     pio2_3 = 2.02226624871116645580e-21,                  /* next 33 bits */
     pio2_3t = 8.47842766036889956997e-32;                 /* pi/2 - (pio2_1 + pio2_2 + pio2_3) */
 
-/* r - w exactly as hi + lo (Knuth's two-sum: no condition on the magnitudes). */
-static double two_diff(double r, double w, double *lo)
-{
-    double hi = r - w, wv = r - hi, rv = hi + wv;
-    *lo = (r - rv) + (wv - w);
-    return hi;
-}
+static int expo(double x) { return (int)((lt_dm_hi(x) >> 20) & 0x7ffu); }
 
-/* x = n pi/2 + (y0 + y1), |y0 + y1| <= ~pi/4; returns n mod 4. For |x| <= 2^20, n has at most 20
- * bits, so n times each 33-bit part is exact and x - n pio2_1 is exact (Sterbenz); the two
- * later subtractions keep their rounding errors, so y0 + y1 carries ~100 good bits even where x
- * is within 2^-60 of a multiple of pi/2. */
+/* x = n pi/2 + (y0 + y1), |y0 + y1| <= ~pi/4; returns n mod 4 (fdlibm's medium-size case of
+ * __ieee754_rem_pio2). For |x| <= 2^20, n has at most 20 bits, so n times each 33-bit part is
+ * exact and x - n pio2_1 is exact (Sterbenz); a further part of pi/2 is subtracted only when
+ * the result has cancelled by more than 16 (then 49) bits, which keeps ~85 good bits in y0 + y1
+ * wherever x lies. The branches depend on the values only, so they too are the same everywhere. */
 static int reduce(double x, double *y0, double *y1)
 {
     if (x >= -PIO4 && x <= PIO4) {
@@ -33,12 +29,24 @@ static int reduce(double x, double *y0, double *y1)
     }
     const double shift = 0x1.8p52; /* adding and removing it rounds to an integer (ties to even) */
     double fn = (x * INVPIO2 + shift) - shift;
-    double e2, e3, r = x - fn * pio2_1;
-    r = two_diff(r, fn * pio2_2, &e2);
-    r = two_diff(r, fn * pio2_3, &e3);
-    double tail = (e2 + e3) - fn * pio2_3t;
-    *y0 = r + tail;
-    *y1 = (r - *y0) + tail;
+    double r = x - fn * pio2_1, w = fn * pio2_1t, t;
+    int j = expo(x);
+    *y0 = r - w;
+    if (j - expo(*y0) > 16) {
+        t = r;
+        w = fn * pio2_2;
+        r = t - w;
+        w = fn * pio2_2t - ((t - r) - w);
+        *y0 = r - w;
+        if (j - expo(*y0) > 49) {
+            t = r;
+            w = fn * pio2_3;
+            r = t - w;
+            w = fn * pio2_3t - ((t - r) - w);
+            *y0 = r - w;
+        }
+    }
+    *y1 = (r - *y0) - w;
     return (int)((int64_t)fn & 3);
 }
 
