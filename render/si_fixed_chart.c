@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "platform/dmath.h"
 #include "platform/mem.h"
 
 void lt_sifx_chart_free(lt_sifx_chart *c)
@@ -32,9 +33,9 @@ int lt_sifx_chart_make(lt_sifx_chart *c, int segments, int width, int height)
         for (int k = 0; k <= S; k++) {
             double th = pi * r / L, ph = 2.0 * pi * k / S;
             float *p = c->pos + 3 * (size_t)(r * (S + 1) + k);
-            p[0] = (float)(sin(th) * cos(ph));
-            p[1] = (float)cos(th);
-            p[2] = (float)(-sin(th) * sin(ph));
+            p[0] = (float)(lt_dm_sin(th) * lt_dm_cos(ph));
+            p[1] = (float)lt_dm_cos(th);
+            p[2] = (float)(-lt_dm_sin(th) * lt_dm_sin(ph));
             memcpy(c->nrm + 3 * (size_t)(r * (S + 1) + k), p, 3 * sizeof(float));
         }
     uint32_t n = 0;

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "fixedpoint/out.h"
+#include "platform/dmath.h"
 #include "platform/mem.h"
 #include "raster/raster.h"
 #include "render/frame.h"
@@ -158,7 +159,7 @@ int lt_sifx_frame_begin(lt_sifx_frame **fp, const lt_si_tables *si, const lt_ren
     double R[9];
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) R[i * 3 + j] = v[i * 4 + j];
-    double th = tan(sc->camera.fov_deg * 3.14159265358979323846 / 360.0), asp = (double)width / (double)height;
+    double th = lt_dm_tan(sc->camera.fov_deg * 3.14159265358979323846 / 360.0), asp = (double)width / (double)height;
     double sx = 2.0 * th * asp / width, sy = 2.0 * th / height, ox = th * asp;
     const double S = 1099511627776.0; /* 2^40 */
     for (int k = 0; k < 3; k++) {

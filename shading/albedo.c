@@ -20,6 +20,8 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "platform/dmath.h"
+
 #include "shading/model.h"
 #include "shading/quad.h"
 
@@ -51,7 +53,7 @@ static int depth(double len, double feature, double floor)
 {
     if (feature < floor) feature = floor;
     if (!(len > feature)) return 0;
-    int j = (int)ceil(log2(len / feature));
+    int j = (int)ceil(lt_dm_log2(len / feature));
     return j > 34 ? 34 : j;
 }
 
@@ -88,13 +90,13 @@ static void inner(ctx *c, double p, double phmax, double feat, double wo)
         panel(J, j, &lo, &hi);
         /* towards phmax: ph = phmax (1 - t) */
         double a = phmax * (1.0 - hi), b = phmax * (1.0 - lo);
-        for (int q = 0; q < c->gf.n; q++) node(c, p, cos(a + (b - a) * c->gf.x[q]), wo * (b - a) * c->gf.w[q]);
+        for (int q = 0; q < c->gf.n; q++) node(c, p, lt_dm_cos(a + (b - a) * c->gf.x[q]), wo * (b - a) * c->gf.w[q]);
     }
 }
 
 static double p_of(double alpha, double th)
 {
-    double ct = cos(th), st = sin(th);
+    double ct = lt_dm_cos(th), st = lt_dm_sin(th);
     return alpha * ct / sqrt(alpha * alpha * ct * ct + st * st);
 }
 
@@ -116,7 +118,7 @@ static void ss_run(ctx *c, double mu, double s)
     c->ao = sqrt(mu * mu + c->a2 * (1.0 - mu * mu));
     lt_gl_init(&c->gp, NP);
     lt_gl_init(&c->gf, NF);
-    double tho = acos(mu);
+    double tho = lt_dm_acos(mu);
     double th1 = PI_D / 4 - tho / 2, th2 = PI_D / 4 + tho / 2;
     if (th1 < 0.0) th1 = 0.0;
     double p1 = th1 > 0.0 ? p_of(c->alpha, th1) : 1.0, p2 = p_of(c->alpha, th2);
@@ -161,7 +163,7 @@ static void ss_run(ctx *c, double mu, double s)
                 else cs = (mu / (2.0 * ct) - mu * ct) / (c->so * st);
                 if (cs >= 1.0) continue;
                 if (cs < -1.0) cs = -1.0;
-                inner(c, p, acos(cs), hfeat, (hi - lo) * (p1 - p2) * dS * c->gp.w[q]);
+                inner(c, p, lt_dm_acos(cs), hfeat, (hi - lo) * (p1 - p2) * dS * c->gp.w[q]);
             }
         }
     }

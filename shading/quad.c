@@ -3,13 +3,15 @@
 
 #include <math.h>
 
+#include "platform/dmath.h"
+
 void lt_gl_init(lt_gl *gl, int n)
 {
     if (n < 1) n = 1;
     if (n > LT_GL_MAX) n = LT_GL_MAX;
     gl->n = n;
     for (int i = 0; i < (n + 1) / 2; i++) {
-        double z = cos(3.14159265358979323846 * (i + 0.75) / (n + 0.5)), dp = 1.0;
+        double z = lt_dm_cos(3.14159265358979323846 * (i + 0.75) / (n + 0.5)), dp = 1.0;
         for (int it = 0; it < 100; it++) {
             double p0 = 1.0, p1 = z;
             for (int k = 2; k <= n; k++) {

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "platform/dmath.h"
 #include "platform/mem.h"
 
 #define PI 3.14159265358979323846
@@ -36,7 +37,7 @@ int lt_env_dist_build(lt_env_dist *d, const lt_image *env)
     d->h = h;
     double total = 0;
     for (int y = 0; y < h; y++) {
-        double st = sin(PI * (y + 0.5) / h), r = 0;
+        double st = lt_dm_sin(PI * (y + 0.5) / h), r = 0;
         for (int x = 0; x < w; x++) {
             const float *p = env->rgb + ((size_t)y * (size_t)w + (size_t)x) * 3;
             double l = lt_luminance(p[0], p[1], p[2]);
@@ -51,7 +52,7 @@ int lt_env_dist_build(lt_env_dist *d, const lt_image *env)
     if (!(total > 0) || !isfinite(total)) { /* black (or absurd) map: uniform over the sphere */
         total = 0;
         for (int y = 0; y < h; y++) {
-            double st = sin(PI * (y + 0.5) / h);
+            double st = lt_dm_sin(PI * (y + 0.5) / h);
             for (int x = 0; x < w; x++) f[(size_t)y * w + x] = st;
             rows[y] = st * w;
             total += rows[y];
@@ -109,7 +110,7 @@ float lt_env_dist_sample(const lt_env_dist *d, float u1, float u2, float dir[3])
     dir[0] = (float)dd[0];
     dir[1] = (float)dd[1];
     dir[2] = (float)dd[2];
-    double st = sin(PI * v);
+    double st = lt_dm_sin(PI * v);
     double p = d->p_uv[(size_t)y * d->w + x];
     return st > 0 ? (float)(p / (2.0 * PI * PI * st)) : 0.0f;
 }
@@ -121,7 +122,7 @@ float lt_env_dist_pdf(const lt_env_dist *d, const float dir[3])
     int x = (int)(u * d->w), y = (int)(v * d->h);
     if (x >= d->w) x = d->w - 1;
     if (y >= d->h) y = d->h - 1;
-    double st = sin(PI * v);
+    double st = lt_dm_sin(PI * v);
     return st > 0 ? (float)(d->p_uv[(size_t)y * d->w + x] / (2.0 * PI * PI * st)) : 0.0f;
 }
 

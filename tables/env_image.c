@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "platform/dmath.h"
 #include "platform/mem.h"
 
 int lt_image_alloc(lt_image *im, int w, int h)
@@ -47,10 +48,10 @@ void lt_env_dir_from_uv(double u, double v, double d[3])
 {
     const double pi = 3.14159265358979323846;
     double phi = 2.0 * pi * (u - 0.5), theta = pi * v;
-    double st = sin(theta);
-    d[0] = st * sin(phi);
-    d[1] = cos(theta);
-    d[2] = -st * cos(phi);
+    double st = lt_dm_sin(theta);
+    d[0] = st * lt_dm_sin(phi);
+    d[1] = lt_dm_cos(theta);
+    d[2] = -st * lt_dm_cos(phi);
 }
 
 void lt_env_uv_from_dir(const double d[3], double *u, double *v)
@@ -61,17 +62,17 @@ void lt_env_uv_from_dir(const double d[3], double *u, double *v)
     double y = d[1] / r;
     if (y > 1.0) y = 1.0;
     if (y < -1.0) y = -1.0;
-    double phi = atan2(d[0], -d[2]); /* (-pi, pi]; 0 along -z */
+    double phi = lt_dm_atan2(d[0], -d[2]); /* (-pi, pi]; 0 along -z */
     double uu = phi / (2.0 * pi) + 0.5;
     if (uu >= 1.0) uu -= 1.0;
     if (uu < 0.0) uu = 0.0;
     *u = uu;
-    *v = acos(y) / pi;
+    *v = lt_dm_acos(y) / pi;
 }
 
 double lt_env_texel_solid_angle(int w, int h, int y)
 {
     const double pi = 3.14159265358979323846;
     double t0 = pi * y / h, t1 = pi * (y + 1) / h;
-    return 2.0 * pi / w * (cos(t0) - cos(t1));
+    return 2.0 * pi / w * (lt_dm_cos(t0) - lt_dm_cos(t1));
 }

@@ -4,6 +4,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "platform/dmath.h"
+
 #define PI 3.14159265358979323846
 
 void lt_env_pyramid_free(lt_env_pyramid *p)
@@ -20,7 +22,7 @@ static void reduce(const lt_image *a, lt_image *b)
             int x0 = (int)((long)x * a->w / b->w), x1 = (int)((long)(x + 1) * a->w / b->w);
             double acc[3] = {0, 0, 0}, wsum = 0;
             for (int yy = y0; yy < y1; yy++) {
-                double wr = cos(PI * yy / a->h) - cos(PI * (yy + 1) / a->h);
+                double wr = lt_dm_cos(PI * yy / a->h) - lt_dm_cos(PI * (yy + 1) / a->h);
                 for (int xx = x0; xx < x1; xx++) {
                     const float *s = a->rgb + ((size_t)yy * a->w + xx) * 3;
                     for (int c = 0; c < 3; c++) acc[c] += wr * s[c];
@@ -56,16 +58,23 @@ int lt_env_pyramid_build(lt_env_pyramid *p, const lt_image *src)
     return 0;
 }
 
-void lt_env_uv_from_dirf(const float d[3], float *u, float *v)
+/* v of a direction: its polar angle / pi. The prefilter needs only this for the texel solid
+ * angle, once per sample, so it does not pay for u's atan2 there. */
+static float v_from_dirf(const float d[3])
 {
     float r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     float y = r2 > 0 ? d[1] / sqrtf(r2) : 0.0f;
     y = y > 1 ? 1 : y < -1 ? -1 : y;
-    float uu = atan2f(d[0], -d[2]) * (float)(0.5 / PI) + 0.5f;
+    return lt_dm_acosf(y) * (float)(1.0 / PI);
+}
+
+void lt_env_uv_from_dirf(const float d[3], float *u, float *v)
+{
+    float uu = lt_dm_atan2f(d[0], -d[2]) * (float)(0.5 / PI) + 0.5f;
     if (uu >= 1.0f) uu -= 1.0f;
     if (uu < 0.0f) uu = 0.0f;
     *u = uu;
-    *v = acosf(y) * (float)(1.0 / PI);
+    *v = v_from_dirf(d);
 }
 
 void lt_env_bilinear(const lt_image *im, float u, float v, float rgb[3])
@@ -108,11 +117,13 @@ void lt_env_pyramid_sample(const lt_env_pyramid *p, const float dir[3], float lo
     }
 }
 
+int lt_env_pyramid_row(const lt_env_pyramid *p, const float dir[3])
+{
+    int y = (int)(v_from_dirf(dir) * (float)p->lv[0].h);
+    return y < p->lv[0].h ? y : p->lv[0].h - 1;
+}
+
 float lt_env_pyramid_texel_sr(const lt_env_pyramid *p, const float dir[3])
 {
-    float u, v;
-    lt_env_uv_from_dirf(dir, &u, &v);
-    int y = (int)(v * (float)p->lv[0].h);
-    if (y >= p->lv[0].h) y = p->lv[0].h - 1;
-    return (float)lt_env_texel_solid_angle(p->lv[0].w, p->lv[0].h, y);
+    return (float)lt_env_texel_solid_angle(p->lv[0].w, p->lv[0].h, lt_env_pyramid_row(p, dir));
 }

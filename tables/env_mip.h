@@ -24,6 +24,9 @@ void lt_env_bilinear(const lt_image *im, float u, float v, float rgb[3]);
 void lt_env_pyramid_sample(const lt_env_pyramid *p, const float dir[3], float lod, float rgb[3]);
 /* Solid angle of one level-0 texel at direction dir (its row's exact value). */
 float lt_env_pyramid_texel_sr(const lt_env_pyramid *p, const float dir[3]);
+/* The level-0 row of dir that solid angle belongs to, so a caller that needs it per sample can
+ * look up a per-row value it computed once (the prefilter's log2 of it). */
+int lt_env_pyramid_row(const lt_env_pyramid *p, const float dir[3]);
 /* Direction -> (u, v) in float (the per-sample cost the map-type benchmark measures). */
 void lt_env_uv_from_dirf(const float d[3], float *u, float *v);
 

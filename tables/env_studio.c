@@ -3,6 +3,9 @@
 
 #include <math.h>
 
+#include "platform/dmath.h"
+#include "platform/mem.h"
+
 #define PI 3.14159265358979323846
 
 typedef struct {
@@ -24,9 +27,9 @@ static const double sun_az = -30, sun_el = 40, sun_radius_deg = 0.75, sun_rgb[3]
 static void dir_of(double az_deg, double el_deg, double d[3])
 {
     double az = az_deg * PI / 180, el = el_deg * PI / 180;
-    d[0] = cos(el) * sin(az);
-    d[1] = sin(el);
-    d[2] = -cos(el) * cos(az);
+    d[0] = lt_dm_cos(el) * lt_dm_sin(az);
+    d[1] = lt_dm_sin(el);
+    d[2] = -lt_dm_cos(el) * lt_dm_cos(az);
 }
 
 /* Box frames, built per call (no shared mutable state, so any thread may call). */
@@ -41,14 +44,14 @@ static void frames(frame_set *f)
         dir_of(boxes[i].az, boxes[i].el, c);
         /* horizontal axis: perpendicular to c and +y */
         double az = boxes[i].az * PI / 180;
-        t[0] = cos(az);
+        t[0] = lt_dm_cos(az);
         t[1] = 0;
-        t[2] = sin(az);
+        t[2] = lt_dm_sin(az);
         b[0] = c[1] * t[2] - c[2] * t[1];
         b[1] = c[2] * t[0] - c[0] * t[2];
         b[2] = c[0] * t[1] - c[1] * t[0];
-        f->ta[i] = tan(boxes[i].ha * PI / 180);
-        f->tb[i] = tan(boxes[i].hb * PI / 180);
+        f->ta[i] = lt_dm_tan(boxes[i].ha * PI / 180);
+        f->tb[i] = lt_dm_tan(boxes[i].hb * PI / 180);
     }
 }
 
@@ -89,7 +92,7 @@ void lt_env_studio_radiance(const double d[3], int include_sun, double rgb[3])
     if (include_sun) {
         double s[3];
         dir_of(sun_az, sun_el, s);
-        if (d[0] * s[0] + d[1] * s[1] + d[2] * s[2] >= cos(sun_radius_deg * PI / 180))
+        if (d[0] * s[0] + d[1] * s[1] + d[2] * s[2] >= lt_dm_cos(sun_radius_deg * PI / 180))
             for (int c = 0; c < 3; c++) rgb[c] = sun_rgb[c];
     }
 }
@@ -100,29 +103,42 @@ int lt_env_studio_make(lt_image *img, int w, int h)
     frame_set fs;
     frames(&fs);
     enum { S = 4 };
-    for (int y = 0; y < h; y++)
+    /* sin and cos of every sub-column's phi, once (they do not depend on the row) */
+    double *sphi = lt_malloc(2 * (size_t)w * S * sizeof(double)), *cphi = sphi + (size_t)w * S;
+    if (!sphi) {
+        lt_image_free(img);
+        return -1;
+    }
+    for (int x = 0; x < w; x++)
+        for (int i = 0; i < S; i++) {
+            double u = (x + (i + 0.5) / S) / w, phi = 2 * PI * (u - 0.5);
+            sphi[x * S + i] = lt_dm_sin(phi);
+            cphi[x * S + i] = lt_dm_cos(phi);
+        }
+    for (int y = 0; y < h; y++) {
+        double c0 = lt_dm_cos(PI * y / h), c1 = lt_dm_cos(PI * (y + 1) / h);
         for (int x = 0; x < w; x++) {
             /* Supersample in solid angle: stratified in (u, cos theta) within the texel. */
             double acc[3] = {0, 0, 0};
-            double c0 = cos(PI * y / h), c1 = cos(PI * (y + 1) / h);
             for (int j = 0; j < S; j++)
                 for (int i = 0; i < S; i++) {
-                    double u = (x + (i + 0.5) / S) / w;
                     double ct = c0 + (c1 - c0) * (j + 0.5) / S;
-                    double st = sqrt(fmax(0.0, 1 - ct * ct)), phi = 2 * PI * (u - 0.5);
-                    double d[3] = {st * sin(phi), ct, -st * cos(phi)}, rgb[3];
+                    double st = sqrt(fmax(0.0, 1 - ct * ct));
+                    double d[3] = {st * sphi[x * S + i], ct, -st * cphi[x * S + i]}, rgb[3];
                     background(&fs, d, rgb);
                     for (int c = 0; c < 3; c++) acc[c] += rgb[c];
                 }
             float *p = img->rgb + ((size_t)y * (size_t)w + (size_t)x) * 3;
             for (int c = 0; c < 3; c++) p[c] = (float)(acc[c] / (S * S));
         }
+    }
+    lt_free(sphi);
     /* The sun: the disc replaces the background under it, then its energy is splatted. First
      * remove the background's share under the disc, splatted the same way, so the total is the
      * analytic one at any resolution. */
     double sd[3], t1[3], t2[3];
     dir_of(sun_az, sun_el, sd);
-    double rad = sun_radius_deg * PI / 180, cosr = cos(rad), omega = 2 * PI * (1 - cosr);
+    double rad = sun_radius_deg * PI / 180, cosr = lt_dm_cos(rad), omega = 2 * PI * (1 - cosr);
     /* frame around the sun */
     double up[3] = {0, 1, 0};
     t1[0] = up[1] * sd[2] - up[2] * sd[1];
@@ -146,7 +162,7 @@ int lt_env_studio_make(lt_image *img, int w, int h)
         /* uniform in solid angle over the cap: cos uniform in [cosr, 1], Fibonacci azimuth */
         double ct = 1 - (1 - cosr) * (i + 0.5) / (double)k, st = sqrt(fmax(0.0, 1 - ct * ct)), a = golden * (double)i;
         double d[3];
-        for (int c = 0; c < 3; c++) d[c] = sd[c] * ct + (t1[c] * cos(a) + t2[c] * sin(a)) * st;
+        for (int c = 0; c < 3; c++) d[c] = sd[c] * ct + (t1[c] * lt_dm_cos(a) + t2[c] * lt_dm_sin(a)) * st;
         double u, v, bg[3];
         lt_env_uv_from_dir(d, &u, &v);
         int x = (int)(u * w), y = (int)(v * h);

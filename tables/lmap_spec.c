@@ -5,6 +5,7 @@
 #include <stdatomic.h>
 #include <string.h>
 
+#include "platform/dmath.h"
 #include "platform/mem.h"
 #include "shading/ggx.h"
 
@@ -37,6 +38,10 @@ typedef struct {
     fis_sample *smp[LT_LMAP_MAX_LEVELS];
     int nsmp[LT_LMAP_MAX_LEVELS];
     int row_base[LT_LMAP_MAX_LEVELS + 1]; /* task index of level k's first row */
+    /* per level-0 row of the source: log2 of its texel solid angle, as is (the mirror level)
+     * and clamped at 1e-12 (the samples): per row, not per sample, since the solid angle
+     * depends on the row alone */
+    float *lg_sr, *lg_sr_clamped;
     atomic_int done;
     int total;
     const lt_lspec_opts *o;
@@ -59,7 +64,7 @@ static int make_samples(double alpha, int n, fis_sample *out)
         double u1 = (i + 0.5) / n, u2 = radical_inverse((unsigned)i);
         double ct = sqrt((1 - u1) / (1 + (alpha * alpha - 1) * u1)), st = sqrt(fmax(0.0, 1 - ct * ct));
         double ph = 2 * PI * u2;
-        double h[3] = {st * cos(ph), st * sin(ph), ct};
+        double h[3] = {st * lt_dm_cos(ph), st * lt_dm_sin(ph), ct};
         /* l = reflect(-v, h) with v = (0,0,1): l = 2 (v.h) h - v */
         double l[3] = {2 * ct * h[0], 2 * ct * h[1], 2 * ct * h[2] - 1};
         double nol = l[2];
@@ -70,7 +75,7 @@ static int make_samples(double alpha, int n, fis_sample *out)
         out[k].l[1] = (float)l[1];
         out[k].l[2] = (float)l[2];
         out[k].nol = (float)nol;
-        out[k].log2_omega_s = (float)(-log2((double)n * pdf));
+        out[k].log2_omega_s = (float)(-lt_dm_log2((double)n * pdf));
         k++;
     }
     return k;
@@ -97,13 +102,13 @@ static void row_task(void *ctx, int index, int worker)
     int row = index - j->row_base[k], n = j->out->size[k];
     const lt_env_pyramid *p = j->src;
     float omega0_log2 = 0;
-    if (k == 0) omega0_log2 = (float)log2(4 * PI / ((double)n * n));
+    if (k == 0) omega0_log2 = (float)lt_dm_log2(4 * PI / ((double)n * n));
     for (int col = 0; col < n; col++) {
         float r[3];
         lt_octa_to_dir(((float)col + 0.5f) / (float)n, ((float)row + 0.5f) / (float)n, r);
         float rgb[3];
         if (k == 0 || j->nsmp[k] == 0) {
-            float lod = 0.5f * (omega0_log2 - log2f(lt_env_pyramid_texel_sr(p, r)));
+            float lod = 0.5f * (omega0_log2 - j->lg_sr[lt_env_pyramid_row(p, r)]);
             lt_env_pyramid_sample(p, r, lod, rgb);
         } else {
             float t[3], b[3];
@@ -113,9 +118,7 @@ static void row_task(void *ctx, int index, int worker)
             for (int i = 0; i < j->nsmp[k]; i++) {
                 float l[3];
                 for (int c = 0; c < 3; c++) l[c] = t[c] * s[i].l[0] + b[c] * s[i].l[1] + r[c] * s[i].l[2];
-                float omp = lt_env_pyramid_texel_sr(p, l);
-                if (omp < 1e-12f) omp = 1e-12f;
-                float lod = 0.5f * (s[i].log2_omega_s - log2f(omp)) + 1.0f;
+                float lod = 0.5f * (s[i].log2_omega_s - j->lg_sr_clamped[lt_env_pyramid_row(p, l)]) + 1.0f;
                 float v[3];
                 lt_env_pyramid_sample(p, l, lod, v);
                 for (int c = 0; c < 3; c++) acc[c] += (double)v[c] * s[i].nol;
@@ -153,6 +156,18 @@ int lt_lspec_build(lt_lmap *out, const lt_env_pyramid *src, const lt_lspec_opts 
     j.out = out;
     j.src = src;
     j.o = o;
+    int h = src->lv[0].h;
+    j.lg_sr = lt_malloc(2 * (size_t)h * sizeof(float));
+    if (!j.lg_sr) {
+        lt_lmap_free(out);
+        return -1;
+    }
+    j.lg_sr_clamped = j.lg_sr + h;
+    for (int y = 0; y < h; y++) {
+        float sr = (float)lt_env_texel_solid_angle(src->lv[0].w, h, y);
+        j.lg_sr[y] = lt_dm_log2f(sr);
+        j.lg_sr_clamped[y] = lt_dm_log2f(sr < 1e-12f ? 1e-12f : sr);
+    }
     int rows = 0;
     for (int k = 0; k < m; k++) {
         j.row_base[k] = rows;
@@ -162,6 +177,7 @@ int lt_lspec_build(lt_lmap *out, const lt_env_pyramid *src, const lt_lspec_opts 
         j.smp[k] = lt_malloc((size_t)ns * sizeof(fis_sample));
         if (!j.smp[k]) {
             for (int q = 0; q < k; q++) lt_free(j.smp[q]);
+            lt_free(j.lg_sr);
             lt_lmap_free(out);
             return -1;
         }
@@ -171,6 +187,7 @@ int lt_lspec_build(lt_lmap *out, const lt_env_pyramid *src, const lt_lspec_opts 
     j.total = rows;
     atomic_init(&j.done, 0);
     run_one(&j, rows, o->pool);
+    lt_free(j.lg_sr);
     for (int k = 0; k < m; k++) {
         lt_free(j.smp[k]);
         lt_lmap_fill_border(out, k);

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "platform/dmath.h"
 #include "platform/mem.h"
 #include "shading/model.h"
 
@@ -123,7 +124,7 @@ static size_t compress(double *c, double *w, size_t n)
 {
     double W[BINS] = {0}, C[BINS] = {0};
     for (size_t j = 0; j < n; j++) {
-        int b = c[j] < 1e-6 ? 0 : 1 + (int)(log(c[j] * 1e6) / BIN_LOG_STEP);
+        int b = c[j] < 1e-6 ? 0 : 1 + (int)(lt_dm_log(c[j] * 1e6) / BIN_LOG_STEP);
         if (b >= BINS) b = BINS - 1;
         W[b] += w[j];
         C[b] += w[j] * c[j];

@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "platform/dmath.h"
+
 #define PI 3.14159265358979323846
 
 void lt_sh9_basis(const double d[3], double y[9])
@@ -22,7 +24,7 @@ void lt_sh9_basis(const double d[3], double y[9])
 /* Exact integrals of the basis over each texel, so the projection is that of the piecewise-constant
  * image itself (a constant map has exactly zero bands 1 and 2, up to rounding). With c = cos(theta)
  * and q = sqrt(1 - c^2): x = q sin(phi), y = c, z = -q cos(phi), d(omega) = dc dphi. */
-static double f_q(double c) { return 0.5 * (c * sqrt(fmax(0.0, 1 - c * c)) + asin(c)); } /* int q dc */
+static double f_q(double c) { return 0.5 * (c * sqrt(fmax(0.0, 1 - c * c)) + lt_dm_asin(c)); } /* int q dc */
 static double f_cq(double c) { double t = fmax(0.0, 1 - c * c); return -t * sqrt(t) / 3; } /* int c q dc */
 
 void lt_sh9_project(const lt_image *env, lt_sh9 *out)
@@ -31,15 +33,15 @@ void lt_sh9_project(const lt_image *env, lt_sh9 *out)
     const double k0 = 0.28209479177387814, k1 = 0.48860251190291992, k2 = 1.0925484305920792,
                  k3 = 0.31539156525252005, k4 = 0.54627421529603959;
     for (int y = 0; y < env->h; y++) {
-        double ca = cos(PI * (y + 1) / env->h), cb = cos(PI * y / env->h); /* ca < cb */
+        double ca = lt_dm_cos(PI * (y + 1) / env->h), cb = lt_dm_cos(PI * y / env->h); /* ca < cb */
         double I1 = cb - ca, Ic = 0.5 * (cb * cb - ca * ca), Icc = (cb * cb * cb - ca * ca * ca) / 3;
         double Iq = f_q(cb) - f_q(ca), Icq = f_cq(cb) - f_cq(ca), Iqq = I1 - Icc;
         double row[9][3] = {{0}};
         for (int x = 0; x < env->w; x++) {
             double pa = 2 * PI * ((double)x / env->w - 0.5), pb = 2 * PI * ((double)(x + 1) / env->w - 0.5);
-            double P1 = pb - pa, Ps = cos(pa) - cos(pb), Pc = sin(pb) - sin(pa);
-            double Pss = 0.5 * P1 - 0.25 * (sin(2 * pb) - sin(2 * pa)), Pcc = P1 - Pss;
-            double Psc = 0.5 * (sin(pb) * sin(pb) - sin(pa) * sin(pa));
+            double P1 = pb - pa, Ps = lt_dm_cos(pa) - lt_dm_cos(pb), Pc = lt_dm_sin(pb) - lt_dm_sin(pa);
+            double Pss = 0.5 * P1 - 0.25 * (lt_dm_sin(2 * pb) - lt_dm_sin(2 * pa)), Pcc = P1 - Pss;
+            double Psc = 0.5 * (lt_dm_sin(pb) * lt_dm_sin(pb) - lt_dm_sin(pa) * lt_dm_sin(pa));
             double b[9];
             b[0] = k0 * I1 * P1;
             b[1] = k1 * Ic * P1;
@@ -83,7 +85,7 @@ void lt_gl_rule(double gl_x[LT_GL_N], double gl_w[LT_GL_N])
      * there is no shared state between threads. */
     int n = LT_GL_N;
     for (int i = 0; i < n; i++) {
-        double x = cos(PI * (i + 0.75) / (n + 0.5)), dp = 1;
+        double x = lt_dm_cos(PI * (i + 0.75) / (n + 0.5)), dp = 1;
         for (int it = 0; it < 100; it++) {
             double p0 = 1, p1 = x;
             for (int k = 2; k <= n; k++) {
