@@ -2,9 +2,12 @@
 # Renders chart at 320x180 with si-fixed and si-u16 on a target under qemu-user (or natively) with
 # the core-only program bench/cross_render.c, and compares with the x86-64 build:
 #   - si-fixed: shading the tables x86-64 built (saved and loaded) must give x86-64's FNV-1a of the
-#     float RGBA output (bit-identical), on every SIMD backend of the target; with the target's own
-#     table build it must match too, unless that float build itself differs (reported as NOTE:
-#     i386's libm makes the L_spec prefilter differ in the last bits);
+#     float RGBA output (bit-identical), on every SIMD backend of the target; and so must the
+#     target's own table build: the bakes call platform/dmath.h, not libm, for every
+#     transcendental function, so the float tables are the same bytes on every target (before,
+#     i386's libm made the L_spec prefilter differ in the last bits). When the tables differ, the
+#     "part" lines (one checksum per table, level and material) are diffed against x86-64's to say
+#     which one;
 #   - si-u16 (float): PSNR (peak 1, covered pixels) against x86-64's image >= 60 dB (stated
 #     tolerance, docs/si-fixed.md).
 # Usage: scripts/cross-render.sh TARGET CC "RUN"   (TARGET aarch64 | armv7 | i386 | x86_64)
@@ -38,10 +41,10 @@ if [ ! -s "$ref" ] || [ "$B/cross-x86_64/cross_render" -ot bench/cross_render.c 
   "$B/cross-x86_64/cross_render" $ARGS --write-u16 "$B/cross-x86_64/siu16.f32" --save-tables "$B/cross-x86_64/tables.bin" >"$ref" 2>&1 || { cat "$ref"; echo "FAIL cross-render x86_64 reference"; exit 1; }
 fi
 want=$(sed -n 's/^si-fixed fnv1a \([0-9a-f]*\)$/\1/p' "$ref")
-if [ "$t" = x86_64 ]; then cat "$ref"; echo "PASS cross-render x86_64 si-fixed $want"; exit 0; fi
+if [ "$t" = x86_64 ]; then grep -v '^part ' "$ref"; echo "PASS cross-render x86_64 si-fixed $want"; exit 0; fi
 build "$t" "$cc" $af || exit 1
 out=$($run "$B/cross-$t/cross_render" $ARGS --compare-u16 "$B/cross-x86_64/siu16.f32" --load-tables "$B/cross-x86_64/tables.bin" 2>&1); rc=$?
-echo "$out" | sed 's/^/  /'
+echo "$out" | grep -v '^part ' | sed 's/^/  /'
 got=$(echo "$out" | sed -n 's/^si-fixed fnv1a \([0-9a-f]*\)$/\1/p')
 got86=$(echo "$out" | sed -n 's/^si-fixed x86-64-tables fnv1a \([0-9a-f]*\)$/\1/p')
 tab=$(echo "$out" | sed -n 's/^si-u16 tables fnv1a \([0-9a-f]*\) .*/\1/p')
@@ -51,12 +54,15 @@ if [ $rc -ne 0 ]; then echo "FAIL cross-render $t: exit $rc"; status=1; fi
 # 1. the per-pixel integer shading: x86-64's tables shaded here give x86-64's bytes (hard check)
 if [ -n "$got86" ] && [ "$got86" = "$want" ]; then echo "PASS cross-render $t si-fixed from the x86-64 tables bit-identical to x86-64 ($got86)"
 else echo "FAIL cross-render $t si-fixed from the x86-64 tables ${got86:-none} != x86-64 $want"; status=1; fi
-# 2. the whole pipeline with this target's own float table build: identical tables must give
-#    identical bytes; when the build itself differs (libm in the float L_spec prefilter), say so
+# 2. the whole pipeline with this target's own float table build: the same tables, the same bytes
 if [ -n "$got" ] && [ "$got" = "$want" ]; then echo "PASS cross-render $t si-fixed with its own tables bit-identical to x86-64 ($got)"
-elif [ -n "$tab" ] && [ "$tab" != "$tab86" ]; then
-  echo "NOTE cross-render $t: its own float table build differs from x86-64's (tables $tab != $tab86: the float L_spec prefilter, most likely libm), so its own-table si-fixed image differs ($got); the integer shading is checked by 1."
-else echo "FAIL cross-render $t si-fixed ${got:-none} != x86-64 $want with identical tables"; status=1; fi
+else
+  echo "FAIL cross-render $t si-fixed with its own tables ${got:-none} != x86-64 $want (tables ${tab:-none}, x86-64 $tab86)"
+  grep '^part ' "$ref" >"$B/cross-$t/parts.x86_64"
+  parts=$(echo "$out" | grep '^part ' | diff "$B/cross-$t/parts.x86_64" - | sed -n 's/^> part \([^ ]*\).*/\1/p' | tr '\n' ' ')
+  [ -n "$parts" ] && echo "  tables that differ from x86-64's: $parts"
+  status=1
+fi
 psnr=$(echo "$out" | sed -n 's/^si-u16 vs x86-64 si-u16: PSNR \([^ ]*\) dB.*/\1/p')
 if [ -n "$psnr" ] && awk -v p="$psnr" 'BEGIN { exit !(p == "inf" || p >= 60) }'; then
   echo "PASS cross-render $t si-u16 within tolerance of x86-64 (PSNR $psnr dB >= 60)"
