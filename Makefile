@@ -105,7 +105,7 @@ TEST_SUPPORT_OBJS := $(TEST_SUPPORT:%.c=$(BUILD)/obj/%.o)
 SHARED_DATA ?= $(abspath $(CURDIR)/../shared/data)
 TEST_CPPFLAGS := -DLT_TEST_DATA=\"$(SHARED_DATA)\" -DLT_SOURCE_DIR=\"$(CURDIR)\"
 
-.PHONY: all lib deps test core-test host-test demo bench bench-insn cross-test sanitize clean layers \
+.PHONY: all lib deps test core-test host-test demo bench bench-insn bench-qemu-insn cross-test sanitize clean layers \
         check-layers
 
 all: $(LIBCORE) $(LUTRA)
@@ -189,6 +189,10 @@ bench: $(LUTRA)
 
 bench-insn:
 	@sh bench/insn.sh
+
+# the same per-pixel shading counts on armv7 (and TARGETS="armv7 aarch64") under qemu-user
+bench-qemu-insn:
+	@sh bench/qemu-insn.sh
 
 # ---- cross builds under qemu-user ----
 cross-test:

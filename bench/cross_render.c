@@ -8,7 +8,8 @@
  *
  * --write-u16 stores the si-u16 image (raw little-endian float RGBA); --compare-u16 reads such a
  * file (from the x86-64 run) and prints the difference. --path renders only P once (for
- * instruction counts). --save-tables writes the si-u16 tables this run built; --load-tables
+ * instruction counts, bench/qemu-insn.sh), with P's own tables: --save-tables / --load-tables
+ * then store / replace those (so a target may bake small and shade x86-64's tables). --save-tables writes the si-u16 tables this run built; --load-tables
  * shades si-fixed (every backend) from such a file too and prints its checksum: the per-pixel
  * determinism independent of the float table build. Memory figures are platform/mem.h's accounting (lt_mem_get_stats).
  * "part" lines give one checksum per table the si tables come from (studio image, pyramid
@@ -173,7 +174,12 @@ int main(int argc, char **argv)
     lt_mem_reset_peak();
     lt_si_tables si;
     lt_si_opts o = {LT_TAB_U16, (lt_lfmt)-1, lspec, samples, 0, NULL};
-    if (lt_si_build(&si, &env, ch.mats, 49, &o, err, sizeof err) != 0) {
+    /* --path with --load-tables: no bake at all (under qemu it would be nearly all of the run),
+     * the file fills every table; the rest of si stays zero */
+    const int fetch = only && load_t;
+    memset(&si, 0, sizeof si);
+    si.nmat = 49, si.mu_res = LT_SI_MU_RES, si.mat = fetch ? lt_calloc(49, sizeof *si.mat) : NULL;
+    if (fetch ? !si.mat : lt_si_build(&si, &env, ch.mats, 49, &o, err, sizeof err) != 0) {
         fprintf(stderr, "cross_render: %s\n", err);
         return 1;
     }
@@ -192,15 +198,27 @@ int main(int argc, char **argv)
             fprintf(stderr, "cross_render: --path: an si path\n");
             return 2;
         }
-        if (p != LT_PATH_SI_U16 && p != LT_PATH_SI_FIXED) {
+        if (fetch) si.dfmt = lt_render_path_dfmt((lt_render_path)p);
+        else if (p != LT_PATH_SI_U16 && p != LT_PATH_SI_FIXED) {
             lt_si_free(&si);
             o.dfmt = lt_render_path_dfmt((lt_render_path)p);
             if (lt_si_build(&si, &env, ch.mats, 49, &o, err, sizeof err) != 0) return 1;
         }
+        /* the path's own tables, saved here or loaded (x86-64's, so a target counting instructions
+         * shades the same data and need not bake in full) */
+        if (save_t && tables_save(&si, save_t) != 0) {
+            fprintf(stderr, "cross_render: cannot write %s\n", save_t);
+            return 1;
+        }
+        if (load_t && tables_load(&si, load_t) != 0) {
+            fprintf(stderr, "cross_render: cannot load %s (saved for another path?)\n", load_t);
+            return 1;
+        }
         if (render(fr, &ch, &si, (lt_render_path)p) != 0) return 1;
         lt_frame_stats st = lt_frame_stats_get(fr);
-        printf("%s %dx%d: %llu shaded, %llu background px\n", only, w, h, (unsigned long long)st.shaded,
-               (unsigned long long)st.background);
+        printf("%s %dx%d: %llu shaded, %llu background px, fnv1a %016llx\n", only, w, h,
+               (unsigned long long)st.shaded, (unsigned long long)st.background,
+               (unsigned long long)fnv1a(lt_frame_rgba(fr), n * sizeof(float)));
     } else {
         float *fx = malloc(n * sizeof(float));
         uint64_t hfx = 0;
