@@ -124,6 +124,33 @@ static inline lt_vi lt_vi_sll(lt_vi a, int n) { return _mm256_sll_epi32(a, _mm_c
 static inline lt_vi lt_vi_srl(lt_vi a, int n) { return _mm256_srl_epi32(a, _mm_cvtsi32_si128(n)); }
 static inline lt_vi lt_vi_sra(lt_vi a, int n) { return _mm256_sra_epi32(a, _mm_cvtsi32_si128(n)); }
 
+/* per-lane counts: vpsllvd / vpsravd (counts 0..31 here) */
+static inline lt_vi lt_vi_sllv(lt_vi a, lt_vi n) { return _mm256_sllv_epi32(a, n); }
+static inline lt_vi lt_vi_srav(lt_vi a, lt_vi n) { return _mm256_srav_epi32(a, n); }
+/* no vplzcntd before AVX-512: binary search, where the top b bits are zero count and shift them */
+static inline lt_vi lt_vi_clz(lt_vi a)
+{
+    __m256i n = _mm256_setzero_si256(), zero = _mm256_setzero_si256();
+    for (int b = 16; b; b >>= 1) {
+        __m256i z = _mm256_cmpeq_epi32(lt_vi_srl(a, 32 - b), zero);
+        n = _mm256_add_epi32(n, _mm256_and_si256(z, _mm256_set1_epi32(b)));
+        a = _mm256_blendv_epi8(a, lt_vi_sll(a, b), z);
+    }
+    return _mm256_sub_epi32(n, _mm256_cmpeq_epi32(a, zero)); /* a = 0 after the steps only for 0 */
+}
+/* vpmuldq on the even and odd lanes, the rounding add, a logical 64-bit shift (its low 32 bits
+ * equal the arithmetic shift's for n <= 32), the low halves merged back */
+static inline lt_vi lt_vi_mulshr(lt_vi a, lt_vi b, int n)
+{
+    __m256i rnd = _mm256_set1_epi64x((long long)1 << (n - 1));
+    __m128i cnt = _mm_cvtsi32_si128(n);
+    __m256i even = _mm256_mul_epi32(a, b);
+    __m256i odd = _mm256_mul_epi32(_mm256_srli_epi64(a, 32), _mm256_srli_epi64(b, 32));
+    even = _mm256_srl_epi64(_mm256_add_epi64(even, rnd), cnt);
+    odd = _mm256_srl_epi64(_mm256_add_epi64(odd, rnd), cnt);
+    return _mm256_blend_epi32(even, _mm256_slli_epi64(odd, 32), 0xaa);
+}
+
 /* conversions: vcvttps2dq / vcvtps2dq give 0x80000000 for NaN and out-of-range */
 static inline lt_vf lt_vi_to_vf(lt_vi a) { return _mm256_cvtepi32_ps(a); }
 static inline lt_vi lt_vf_to_vi(lt_vf a) { return _mm256_cvttps_epi32(a); }

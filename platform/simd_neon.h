@@ -245,6 +245,20 @@ static inline lt_vi lt_vi_srl(lt_vi a, int n)
 }
 static inline lt_vi lt_vi_sra(lt_vi a, int n) { return vshlq_s32(a, vdupq_n_s32(-n)); }
 
+/* per-lane counts: vshl by a vector (a negative count shifts right, arithmetic for s32) */
+static inline lt_vi lt_vi_sllv(lt_vi a, lt_vi n) { return vshlq_s32(a, n); }
+static inline lt_vi lt_vi_srav(lt_vi a, lt_vi n) { return vshlq_s32(a, vnegq_s32(n)); }
+static inline lt_vi lt_vi_clz(lt_vi a) { return vclzq_s32(a); } /* 32 for 0 */
+/* vmull_s32 on each half, vrshl by -n (rounding right shift: adds 2^(n-1) first, without
+ * overflow), vmovn keeps the low 32 bits; a register count, so n may be a run-time value */
+static inline lt_vi lt_vi_mulshr(lt_vi a, lt_vi b, int n)
+{
+    int64x2_t c = vdupq_n_s64(-(int64_t)n);
+    int64x2_t lo = vrshlq_s64(vmull_s32(vget_low_s32(a), vget_low_s32(b)), c);
+    int64x2_t hi = vrshlq_s64(vmull_s32(vget_high_s32(a), vget_high_s32(b)), c);
+    return vcombine_s32(vmovn_s64(lo), vmovn_s64(hi));
+}
+
 /* conversions. vcvtq saturates and maps NaN to 0; x86 gives INT32_MIN for both. */
 static inline lt_vi lt_neon_indefinite(lt_vf a, lt_vi r)
 {

@@ -110,6 +110,28 @@ static inline lt_vi lt_vi_srl(lt_vi a, int n) { LT_SC_MAPI(lt_sc_i(lt_sc_u(a.v[i
 static inline lt_vi lt_vi_sra(lt_vi a, int n)
 { LT_SC_MAPI(a.v[i] < 0 ? lt_sc_i(~(~lt_sc_u(a.v[i]) >> n)) : lt_sc_i(lt_sc_u(a.v[i]) >> n)); }
 
+/* per-lane counts: a << n and floor(a / 2^n) for n in 0..31 per lane */
+static inline lt_vi lt_vi_sllv(lt_vi a, lt_vi n) { LT_SC_MAPI(lt_sc_i(lt_sc_u(a.v[i]) << n.v[i])); }
+static inline lt_vi lt_vi_srav(lt_vi a, lt_vi n)
+{ LT_SC_MAPI(a.v[i] < 0 ? lt_sc_i(~(~lt_sc_u(a.v[i]) >> n.v[i])) : lt_sc_i(lt_sc_u(a.v[i]) >> n.v[i])); }
+/* leading zero bits of a as uint32, 32 for 0 */
+static inline int32_t lt_sc_clz(uint32_t x)
+{
+    int32_t n = 0;
+    if (!x) return 32;
+    while (!(x & 0x80000000u)) { x <<= 1; n++; }
+    return n;
+}
+static inline lt_vi lt_vi_clz(lt_vi a) { LT_SC_MAPI(lt_sc_clz(lt_sc_u(a.v[i]))); }
+/* widening multiply, rounding shift: low 32 bits of (a * b + 2^(n-1)) >> n, int64, n in 1..32 */
+static inline int32_t lt_sc_mulshr(int32_t a, int32_t b, int n)
+{
+    int64_t p = (int64_t)a * b + ((int64_t)1 << (n - 1)); /* |a b| <= 2^62: no overflow */
+    uint64_t q = p < 0 ? ~(~(uint64_t)p >> n) : (uint64_t)p >> n;
+    return lt_sc_i((uint32_t)q);
+}
+static inline lt_vi lt_vi_mulshr(lt_vi a, lt_vi b, int n) { LT_SC_MAPI(lt_sc_mulshr(a.v[i], b.v[i], n)); }
+
 /* conversions */
 static inline lt_vf lt_vi_to_vf(lt_vi a) { LT_SC_MAPF((float)a.v[i]); }
 static inline lt_vi lt_vf_to_vi(lt_vf a) { LT_SC_MAPI(lt_sc_cvt_trunc(a.v[i])); }

@@ -39,6 +39,9 @@ typedef enum lt_simd_st_iop {
     LT_ST_I_AND, LT_ST_I_OR, LT_ST_I_XOR, LT_ST_I_ANDNOT, LT_ST_I_SELECT, /* m ? a : b */
     LT_ST_I_SLL, LT_ST_I_SRL, LT_ST_I_SRA,
     LT_ST_I_SLL_IMM, LT_ST_I_SRL_IMM, LT_ST_I_SRA_IMM,
+    LT_ST_I_MULSHR,             /* mulshr(a, b, n = s), s in 1..32 */
+    LT_ST_I_SLLV, LT_ST_I_SRAV, /* a << b, a >> b (arithmetic) per lane, b in 0..31 */
+    LT_ST_I_CLZ,                /* clz(a) */
     LT_ST_I_COUNT
 } lt_simd_st_iop;
 

@@ -132,6 +132,10 @@ static lt_vi do_iop(int op, lt_vi a, lt_vi b, lt_vi m, int s)
     case LT_ST_I_SLL_IMM: return LT_ST_SHIFT_IMM(lt_vi_sll, a, s);
     case LT_ST_I_SRL_IMM: return LT_ST_SHIFT_IMM(lt_vi_srl, a, s);
     case LT_ST_I_SRA_IMM: return LT_ST_SHIFT_IMM(lt_vi_sra, a, s);
+    case LT_ST_I_MULSHR: return lt_vi_mulshr(a, b, s);
+    case LT_ST_I_SLLV: return lt_vi_sllv(a, b);
+    case LT_ST_I_SRAV: return lt_vi_srav(a, b);
+    case LT_ST_I_CLZ: return lt_vi_clz(a);
     default: return lt_vi_zero();
     }
 }

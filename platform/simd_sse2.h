@@ -190,6 +190,45 @@ static inline lt_vi lt_vi_sll(lt_vi a, int n) { return _mm_sll_epi32(a, _mm_cvts
 static inline lt_vi lt_vi_srl(lt_vi a, int n) { return _mm_srl_epi32(a, _mm_cvtsi32_si128(n)); }
 static inline lt_vi lt_vi_sra(lt_vi a, int n) { return _mm_sra_epi32(a, _mm_cvtsi32_si128(n)); }
 
+/* Per-lane counts: no variable shift before AVX2, so five conditional steps (16, 8, 4, 2, 1) on
+ * the bits of n. */
+static inline __m128i lt_sse2_bit(__m128i n, int b) { return _mm_cmpeq_epi32(_mm_and_si128(n, _mm_set1_epi32(b)), _mm_set1_epi32(b)); }
+static inline lt_vi lt_vi_sllv(lt_vi a, lt_vi n)
+{
+    for (int b = 16; b; b >>= 1) a = lt_sse2_blendi(lt_sse2_bit(n, b), lt_vi_sll(a, b), a);
+    return a;
+}
+static inline lt_vi lt_vi_srav(lt_vi a, lt_vi n)
+{
+    for (int b = 16; b; b >>= 1) a = lt_sse2_blendi(lt_sse2_bit(n, b), lt_vi_sra(a, b), a);
+    return a;
+}
+/* clz by binary search: where the top b bits are zero, count them and shift them out */
+static inline lt_vi lt_vi_clz(lt_vi a)
+{
+    __m128i n = _mm_setzero_si128(), zero = _mm_setzero_si128();
+    for (int b = 16; b; b >>= 1) {
+        __m128i z = _mm_cmpeq_epi32(lt_vi_srl(a, 32 - b), zero);
+        n = _mm_add_epi32(n, _mm_and_si128(z, _mm_set1_epi32(b)));
+        a = lt_sse2_blendi(z, lt_vi_sll(a, b), a);
+    }
+    return _mm_sub_epi32(n, _mm_cmpeq_epi32(a, zero)); /* a = 0 after the steps only for 0: 31 + 1 */
+}
+/* pmuldq is SSE4.1: pmuludq on the even and odd lanes, the unsigned product corrected to the
+ * signed one (minus b 2^32 when a < 0, minus a 2^32 when b < 0), then the rounding add and a
+ * logical 64-bit shift (its low 32 bits equal the arithmetic shift's for n <= 32). */
+static inline lt_vi lt_vi_mulshr(lt_vi a, lt_vi b, int n)
+{
+    __m128i corr = _mm_add_epi32(_mm_and_si128(_mm_srai_epi32(a, 31), b), _mm_and_si128(_mm_srai_epi32(b, 31), a));
+    __m128i hi = _mm_set_epi32(-1, 0, -1, 0), rnd = _mm_set1_epi64x((long long)1 << (n - 1));
+    __m128i cnt = _mm_cvtsi32_si128(n);
+    __m128i even = _mm_sub_epi64(_mm_mul_epu32(a, b), _mm_slli_epi64(corr, 32));
+    __m128i odd = _mm_sub_epi64(_mm_mul_epu32(_mm_srli_epi64(a, 32), _mm_srli_epi64(b, 32)), _mm_and_si128(corr, hi));
+    even = _mm_srl_epi64(_mm_add_epi64(even, rnd), cnt);
+    odd = _mm_srl_epi64(_mm_add_epi64(odd, rnd), cnt);
+    return _mm_or_si128(_mm_andnot_si128(hi, even), _mm_slli_epi64(odd, 32));
+}
+
 /* conversions: cvttps2dq / cvtps2dq give 0x80000000 for NaN and out-of-range, as simd.h says */
 static inline lt_vf lt_vi_to_vf(lt_vi a) { return _mm_cvtepi32_ps(a); }
 static inline lt_vi lt_vf_to_vi(lt_vf a) { return _mm_cvttps_epi32(a); }

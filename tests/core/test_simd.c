@@ -255,6 +255,19 @@ static int32_t ref_c(int op, float a, float b)
 }
 
 static int32_t ref_sra(int32_t a, int s) { return a < 0 ? u2i(~(~i2u(a) >> s)) : u2i(i2u(a) >> s); }
+/* plain int64: low 32 bits of floor((a b + 2^(n-1)) / 2^n) */
+static int32_t ref_mulshr(int32_t a, int32_t b, int n)
+{
+    int64_t p = (int64_t)a * b + ((int64_t)1 << (n - 1));
+    int64_t q = p >= 0 ? p >> n : ~(~p >> n);
+    return u2i((uint32_t)(uint64_t)q);
+}
+static int32_t ref_clz(uint32_t x)
+{
+    int32_t n = 0;
+    for (uint32_t bit = 0x80000000u; bit && !(x & bit); bit >>= 1) n++;
+    return n;
+}
 
 static int32_t ref_i(int op, int32_t a, int32_t b, int32_t m, int s)
 {
@@ -275,6 +288,10 @@ static int32_t ref_i(int op, int32_t a, int32_t b, int32_t m, int s)
     case LT_ST_I_SLL: case LT_ST_I_SLL_IMM: return u2i(i2u(a) << s);
     case LT_ST_I_SRL: case LT_ST_I_SRL_IMM: return u2i(i2u(a) >> s);
     case LT_ST_I_SRA: case LT_ST_I_SRA_IMM: return ref_sra(a, s);
+    case LT_ST_I_MULSHR: return ref_mulshr(a, b, s);
+    case LT_ST_I_SLLV: return u2i(i2u(a) << b);
+    case LT_ST_I_SRAV: return ref_sra(a, b);
+    case LT_ST_I_CLZ: return ref_clz(i2u(a));
     default: return 0;
     }
 }
@@ -285,7 +302,7 @@ static const char *const fop_names[LT_ST_F_COUNT] = {
 static const char *const cop_names[LT_ST_C_COUNT] = {"eq", "ne", "lt", "le", "gt", "ge", "to_vi", "round_vi", "as_vi"};
 static const char *const iop_names[LT_ST_I_COUNT] = {
     "add", "sub", "mullo", "min", "max", "eq", "gt", "lt", "and", "or", "xor", "andnot", "select",
-    "sll", "srl", "sra", "sll(imm)", "srl(imm)", "sra(imm)"};
+    "sll", "srl", "sra", "sll(imm)", "srl(imm)", "sra(imm)", "mulshr", "sllv", "srav", "clz"};
 
 /* Ops whose result is a pure selection or bit operation: exact to the bit, NaN payload too. */
 static int fop_bitexact(int op)
@@ -480,6 +497,28 @@ static void test_int_ops(void **state)
     assert_int_equal(bad, 0);
 }
 
+/* the widening multiply for every n on the random values and all edge pairs (INT32_MIN^2 too);
+ * the per-lane shifts with counts b & 31; clz on random values of every magnitude and the edges */
+static void test_mulshr_var_shift_clz(void **state)
+{
+    (void)state;
+    lt_simd_backend bs[LT_SIMD_COUNT];
+    int nb = backends(bs), bad = 0;
+    int32_t *keep = malloc(sizeof(int32_t) * (size_t)n_all);
+    assert_non_null(keep);
+    memcpy(keep, ib, sizeof(int32_t) * (size_t)n_all);
+    for (int k = 0; k < nb; k++) {
+        const lt_simd_selftest *t = lt_simd_selftest_get(bs[k]);
+        for (int n = 1; n <= 32; n++) bad += run_iop(bs[k], t, LT_ST_I_MULSHR, n, n_all);
+        bad += run_iop(bs[k], t, LT_ST_I_CLZ, 0, n_all);
+        for (int i = 0; i < n_all; i++) ib[i] &= 31;
+        bad += run_iop(bs[k], t, LT_ST_I_SLLV, 0, n_all) + run_iop(bs[k], t, LT_ST_I_SRAV, 0, n_all);
+        memcpy(ib, keep, sizeof(int32_t) * (size_t)n_all);
+    }
+    free(keep);
+    assert_int_equal(bad, 0);
+}
+
 static void test_shift_edges(void **state)
 {
     (void)state;
@@ -650,6 +689,20 @@ static void test_known_answers(void **state)
         kat_i(t, LT_ST_I_SRL, -1, 0, 0, -1);
         kat_i(t, LT_ST_I_SRA_IMM, -5, 0, 1, -3);
         kat_i(t, LT_ST_I_SRL_IMM, -1, 0, 31, 1);
+        kat_i(t, LT_ST_I_MULSHR, INT32_MIN, INT32_MIN, 32, 1 << 30);
+        kat_i(t, LT_ST_I_MULSHR, INT32_MIN, INT32_MIN, 31, INT32_MIN); /* 2^31 wraps */
+        kat_i(t, LT_ST_I_MULSHR, INT32_MAX, INT32_MIN, 32, -(1 << 30) + 1); /* -2^62 + 2^31 */
+        kat_i(t, LT_ST_I_MULSHR, -3, 1, 1, -1); /* -1.5 rounds half up */
+        kat_i(t, LT_ST_I_MULSHR, 3, 1, 1, 2);
+        kat_i(t, LT_ST_I_MULSHR, -1, 1, 32, 0);
+        kat_i(t, LT_ST_I_MULSHR, 1 << 30, 1 << 30, 30, 1 << 30);
+        kat_i(t, LT_ST_I_SLLV, 3, 30, 0, INT32_MIN + (1 << 30));
+        kat_i(t, LT_ST_I_SRAV, INT32_MIN, 31, 0, -1);
+        kat_i(t, LT_ST_I_SRAV, -5, 1, 0, -3);
+        kat_i(t, LT_ST_I_CLZ, 0, 0, 0, 32);
+        kat_i(t, LT_ST_I_CLZ, 1, 0, 0, 31);
+        kat_i(t, LT_ST_I_CLZ, -1, 0, 0, 0);
+        kat_i(t, LT_ST_I_CLZ, 0x00010000, 0, 0, 15);
         /* int -> float rounds to nearest even */
         {
             const int32_t in[] = {16777217, 16777219, INT32_MAX, INT32_MIN, -16777217, 0};
@@ -952,6 +1005,7 @@ int main(void)
         cmocka_unit_test(test_compare_convert_ops),
         cmocka_unit_test(test_int_ops),
         cmocka_unit_test(test_shift_edges),
+        cmocka_unit_test(test_mulshr_var_shift_clz),
         cmocka_unit_test(test_int_to_float_ops),
         cmocka_unit_test(test_masked_load_store),
         cmocka_unit_test(test_masked_ops_at_page_edges),
