@@ -14,6 +14,12 @@
  *  - float->int conversion truncates (lt_vf_to_vi) or rounds to nearest even (lt_vf_round_vi);
  *    NaN and out-of-range give INT32_MIN (x86 "integer indefinite").
  *  - int add/sub/mul wrap modulo 2^32; shifts take a count 0..31, constant or run-time.
+ *  - sllv(a, n) = a << n and srav(a, n) = floor(a / 2^n) with a count per lane, n in 0..31
+ *    (avx2 vpsllvd/vpsravd, neon vshl by a vector; sse2 and scalar in five conditional steps).
+ *  - clz(a): leading zero bits of a as uint32, 32 for 0 (neon vclz; elsewhere a binary search).
+ *  - mulshr(a, b, n) = the low 32 bits of floor((a * b + 2^(n-1)) / 2^n) with the product in
+ *    int64 (exact: |a b| <= 2^62), i.e. a * b / 2^n rounded half up; n in 1..32, constant or
+ *    run-time. The result wraps when it does not fit an int32 (e.g. INT32_MIN^2 >> 31).
  *  - fma(a,b,c) = a*b + c, fused where the ISA has it (avx2, neon on aarch64): results may differ
  *    from an unfused backend by the rounding of a*b.
  *  - rcp and rsqrt are the hardware estimate refined by Newton steps (one on x86 from its 12-bit
