@@ -2,8 +2,11 @@
  * Compiled with -mgeneral-regs-only on x86-64 and aarch64 (the Makefile's *.nofp.c rule): any
  * float operation here fails the build; tests/cli/test_nofp.sh disassembles the object as well.
  *
- * Formats: unit vectors Q1.30 (int32, 1.0 = 2^30); products and sums int64 (on armv7 and i386 a
- * 32 x 32 -> 64 multiply is one instruction: smull / imul). Radiance Q16.16. D slices unorm16,
+ * Formats: unit vectors Q1.30 (int32, 1.0 = 2^30). The geometry (render/si_fixed_geo.h) keeps
+ * every value in an int32 and rounds every product on its own (mulshr: int64 product, rounded
+ * shift, low 32 bits), so the int32 lanes of si_fixed_geo.simd.c repeat it bit for bit; on armv7
+ * and i386 the 32 x 32 -> 64 multiply is one instruction (smull / imul). The sums after the
+ * fetches stay int64. Radiance Q16.16. D slices unorm16,
  * fetched by lt_fx_lut_fetch (Q16w). L_spec RGBM16, fetched by lt_fx_hdr_bilinear. Why Q1.30 and
  * not the Q1.15 of lt_fx_normalize3: si-fixed is measured against si-u16 (float) with peak 1, and
  * a mirror reflecting the studio sun (5000, ~2 texels of the 256^2 level) turns a direction error
@@ -15,9 +18,11 @@
 #include "fixedpoint/lut.h"
 #include "fixedpoint/q.h"
 #include "fixedpoint/rsqrt.h"
+#include "platform/simd_backend.h"
 #include "render/si_fixed.h"
+#include "render/si_fixed_geo.h"
 
-#define ONE30 ((int64_t)1 << 30)
+#define ONE30 ((int32_t)1 << 30)
 
 static inline int64_t sra64(int64_t x, int n) { return x >= 0 ? x >> n : ~(~x >> n); }
 /* round(x / 2^n), half up, n >= 1 */
@@ -34,71 +39,154 @@ static inline int clz64(uint64_t x)
 }
 static inline uint64_t abs64(int64_t x) { return x < 0 ? 0u - (uint64_t)x : (uint64_t)x; }
 
-/* 1/sqrt(m / 2^32) in Q1.30, m in [2^30, 2^32): the table core plus one Newton step. */
-static inline int64_t rsqrt_nr(uint32_t m)
+/* lt_vi_mulshr of platform/simd.h: low 32 bits of round(a b / 2^n), n in 1..32 */
+static inline int32_t mulshr(int32_t a, int32_t b, int n) { return (int32_t)(uint32_t)rnd64((int64_t)a * b, n); }
+/* wrapping int32 add / sub (what the lanes do; no sum here is meant to wrap) */
+static inline int32_t add32(int32_t a, int32_t b) { return (int32_t)((uint32_t)a + (uint32_t)b); }
+static inline int32_t sub32(int32_t a, int32_t b) { return (int32_t)((uint32_t)a - (uint32_t)b); }
+static inline int32_t neg_if(int c, int32_t x) { return c ? -x : x; }
+static inline int32_t clamp30(int32_t x) { return x < -ONE30 ? -ONE30 : x > ONE30 ? ONE30 : x; }
+
+/* One Newton step on a table core, kept in the signed range (the lanes' int32): r + min(step,
+ * INT32_MAX - r), where the exact value 2^31 (rsqrt of 1/4, rcp of 1/2) becomes 2^31 - 1. */
+static inline int32_t newton_add(int32_t r, int32_t step) { return r + (step < INT32_MAX - r ? step : INT32_MAX - r); }
+/* 1/sqrt(m / 2^32) in Q1.30, m in [2^30, 2^32): t = x r, e = 1 - x r^2, r (1 + e / 2) */
+static inline int32_t rsqrt_nr(uint32_t m)
 {
-    int64_t r = lt_fx_rsqrt_m(m);
-    int64_t t = (int64_t)(((uint64_t)m * (uint64_t)r) >> 32); /* x r, Q1.30 */
-    int64_t t2 = (t * r) >> 30;                                /* x r^2, Q1.30 */
-    int64_t e = ONE30 - t2;
-    return r + rnd64(r * e, 31);
+    int32_t r = lt_fx_rsqrt_m(m);
+    int32_t t = mulshr((int32_t)(m >> 1), r, 31);
+    return newton_add(r, mulshr(r, ONE30 - mulshr(t, r, 30), 31));
+}
+/* 2^62 / m (1/x in Q1.30, x = m / 2^32), m in [2^31, 2^32): e = 1 - x r, r (1 + e) */
+static inline int32_t rcp_nr(uint32_t m)
+{
+    int32_t r = lt_fx_rcp_m(m);
+    return newton_add(r, mulshr(r, ONE30 - mulshr((int32_t)(m >> 1), r, 31), 30));
 }
 
-/* 2^62 / m (1/x in Q1.30 for x = m / 2^32), m in [2^31, 2^32): table core plus one Newton step. */
-static inline int64_t rcp_nr(uint32_t m)
+/* c / |c| in Q1.30 for c_i > INT32_MIN; 0 for the zero vector (o untouched). c is shifted so its
+ * largest |c_i| is in [2^30, 2^31) (all its bits kept for the direction), the squared length is
+ * a sum of three rounded c_i^2 / 2^32 (< 2^32), brought to [2^30, 2^32) by a shift k of 0 or 2
+ * for the rsqrt; the k = 0 case halves r so that one shift (31) serves both. */
+static int norm30(const int32_t c[3], int32_t o[3])
 {
-    int64_t r = lt_fx_rcp_m(m);
-    int64_t e = ((int64_t)1 << 62) - (int64_t)((uint64_t)m * (uint64_t)r);
-    return r + rnd64(sra64(e, 20) * r, 42);
-}
-
-/* c / |c| in Q1.30; |c_i| < 2^31. Returns 0 for the zero vector (o untouched). */
-static int norm30(const int64_t c[3], int32_t o[3])
-{
-    uint64_t L2 = (uint64_t)(c[0] * c[0]) + (uint64_t)(c[1] * c[1]) + (uint64_t)(c[2] * c[2]);
-    if (L2 == 0) return 0;
-    int r = 32 - clz64(L2); /* right shift putting the top bit at 31 */
-    if (r & 1) r++;         /* even: top bit at 30 or 31 */
-    uint32_t m = r >= 0 ? (uint32_t)(L2 >> r) : (uint32_t)(L2 << -r);
-    int64_t rs = rsqrt_nr(m); /* 1/sqrt(L2) = rs 2^-30 2^-(16 + r/2) */
-    int sh = 16 + r / 2;
-    for (int i = 0; i < 3; i++) o[i] = (int32_t)rnd64(c[i] * rs, sh);
+    uint32_t mx = lt_fx_abs(c[0]);
+    if (lt_fx_abs(c[1]) > mx) mx = lt_fx_abs(c[1]);
+    if (lt_fx_abs(c[2]) > mx) mx = lt_fx_abs(c[2]);
+    if (!mx) return 0;
+    int s = lt_fx_clz32(mx) - 1;
+    int32_t d[3];
+    uint32_t L = 0;
+    for (int i = 0; i < 3; i++) {
+        d[i] = (int32_t)((uint32_t)c[i] << s);
+        L += (uint32_t)mulshr(d[i], d[i], 32);
+    }
+    int k = L < (1u << 30);
+    int32_t r = rsqrt_nr(k ? L << 2 : L);
+    if (!k) r = (int32_t)(((uint32_t)r + 1u) >> 1);
+    for (int i = 0; i < 3; i++) o[i] = mulshr(d[i], r, 31);
     return 1;
 }
 
-/* Octahedral (a, b) in Q1.30 of tables/lmap.h's map (fold axis +y), before the (x + 1) / 2. */
-static void octa_ab(const int64_t d[3], int64_t *A, int64_t *B)
+/* Octahedral (a, b) in Q1.30 of tables/lmap.h's map (fold axis +y), before the (x + 1) / 2;
+ * |d0| + |d1| + |d2| < 2^31. L1 is shifted by k to [2^31, 2^32) for the rcp, d_i by k - 1 (it
+ * stays below 2^31), so a = d_0 2^(k-1) r / 2^31 = 2^30 d_0 / L1. */
+static void octa_ab(const int32_t d[3], int32_t *A, int32_t *B)
 {
-    uint64_t L1 = abs64(d[0]) + abs64(d[1]) + abs64(d[2]);
-    int64_t a = 0, b = 0;
+    uint32_t L1 = lt_fx_abs(d[0]) + lt_fx_abs(d[1]) + lt_fx_abs(d[2]);
+    int32_t a = 0, b = 0;
     if (L1) {
-        int s = 32 - clz64(L1); /* right shift putting the top bit at 31 */
-        uint32_t m = s >= 0 ? (uint32_t)(L1 >> s) : (uint32_t)(L1 << -s);
-        int64_t dx = s >= 0 ? sra64(d[0], s) : d[0] * ((int64_t)1 << -s);
-        int64_t dz = s >= 0 ? sra64(d[2], s) : d[2] * ((int64_t)1 << -s);
-        int64_t r = rcp_nr(m); /* 2^62 / m */
-        a = rnd64(dx * r, 32);
-        b = rnd64(dz * r, 32);
+        int k = lt_fx_clz32(L1);
+        int32_t r = rcp_nr(L1 << k);
+        a = mulshr((int32_t)((uint32_t)d[0] << (k - 1)), r, 31);
+        b = mulshr((int32_t)((uint32_t)d[2] << (k - 1)), r, 31);
     }
     if (d[1] < 0) {
-        int64_t fa = (ONE30 - (b < 0 ? -b : b)) * (a < 0 ? -1 : 1);
-        int64_t fb = (ONE30 - (a < 0 ? -a : a)) * (b < 0 ? -1 : 1);
+        int32_t fa = neg_if(a < 0, ONE30 - (b < 0 ? -b : b));
+        int32_t fb = neg_if(b < 0, ONE30 - (a < 0 ? -a : a));
         a = fa;
         b = fb;
     }
-    *A = a < -ONE30 ? -ONE30 : a > ONE30 ? ONE30 : a;
-    *B = b < -ONE30 ? -ONE30 : b > ONE30 ? ONE30 : b;
+    *A = clamp30(a);
+    *B = clamp30(b);
 }
 
-/* Q1.30 octahedral coordinate -> padded texel coordinate u N + 1/2 in Q16.16 */
-static inline int32_t texel_of(int64_t a, int32_t N) { return (int32_t)rnd64((a + ONE30) * N, 15) + 32768; }
+/* Q1.30 octahedral coordinate -> padded texel coordinate u N + 1/2 in Q16.16:
+ * round((a + 1) N 2^15) + 2^15, with the exact N 2^15 taken out of the product */
+static inline int32_t texel_of(int32_t a, int32_t N) { return mulshr(a, N, 15) + N * 32768 + 32768; }
+
+/* An int64 direction (components < 2^61) rounded down to |d0| + |d1| + |d2| < 2^31 (the top
+ * of L1 at bit 29, or unchanged when already below 2^30): the octahedral map's input. */
+static void dir31(const int64_t d[3], int32_t o[3])
+{
+    uint64_t L1 = abs64(d[0]) + abs64(d[1]) + abs64(d[2]);
+    int s = L1 >> 30 ? 34 - clz64(L1) : 0;
+    for (int i = 0; i < 3; i++) o[i] = (int32_t)(s ? rnd64(d[i], s) : d[i]);
+}
 
 void lt_sifx_octa_texel(const int64_t d[3], int32_t N, int32_t *x, int32_t *y)
 {
-    int64_t a, b;
-    octa_ab(d, &a, &b);
+    int32_t d31[3], a, b;
+    dir31(d, d31);
+    octa_ab(d31, &a, &b);
     *x = texel_of(a, N);
     *y = texel_of(b, N);
+}
+
+/* SH9 of Q16.16 coefficients co at a Q1.30 unit normal (x, y, z), each product rounded:
+ * co0 + co1 y + co2 z + co3 x + co4 xy + co5 yz + co6 (3 z^2 - 1) + co7 xz + co8 (x^2 - y^2),
+ * with 3 co6 z^2 - co6 so that no factor leaves the int32 (|co| <= 2^27: the sum < 1.5 2^30) */
+static int32_t sh9(const int32_t co[9], int32_t x, int32_t y, int32_t z)
+{
+    const int32_t xy = mulshr(x, y, 30), yz = mulshr(y, z, 30), zz = mulshr(z, z, 30), xz = mulshr(x, z, 30);
+    const int32_t d2 = sub32(mulshr(x, x, 30), mulshr(y, y, 30));
+    int32_t s = sub32(co[0], co[6]);
+    s = add32(s, add32(mulshr(co[1], y, 30), mulshr(co[2], z, 30)));
+    s = add32(s, add32(mulshr(co[3], x, 30), mulshr(co[4], xy, 30)));
+    s = add32(s, add32(mulshr(co[5], yz, 30), mulshr(3 * co[6], zz, 30)));
+    s = add32(s, add32(mulshr(co[7], xz, 30), mulshr(co[8], d2, 30)));
+    return s > 0 ? s : 0; /* max(0, .): SH ringing can go negative */
+}
+
+/* position and normal of pixel i: v0 + round((v1 - v0) b1) + round((v2 - v0) b2) */
+static void interp(const int32_t *vert, const int32_t *tri, const int32_t *b, int i, int32_t a[6])
+{
+    const int32_t *v0 = vert + 6 * (size_t)tri[3 * i], *v1 = vert + 6 * (size_t)tri[3 * i + 1];
+    const int32_t *v2 = vert + 6 * (size_t)tri[3 * i + 2];
+    for (int q = 0; q < 6; q++)
+        a[q] = add32(v0[q], add32(mulshr(sub32(v1[q], v0[q]), b[2 * i], 30), mulshr(sub32(v2[q], v0[q]), b[2 * i + 1], 30)));
+}
+
+static void geo_one(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_t *vert, const int32_t *tri,
+                    const int32_t *b, int j, lt_sifx_geo *g)
+{
+    int32_t a[6];
+    interp(vert, tri, b, j, a);
+    int32_t vv[3] = {-a[0], -a[1], -a[2]}, v[3] = {0, 0, ONE30}, nn[3];
+    norm30(vv, v);
+    if (!norm30(a + 3, nn)) nn[0] = v[0], nn[1] = v[1], nn[2] = v[2];
+    int32_t d = add32(mulshr(nn[0], v[0], 30), add32(mulshr(nn[1], v[1], 30), mulshr(nn[2], v[2], 30)));
+    g->cmu[j] = mulshr(d < 0 ? 0 : d > ONE30 ? ONE30 : d, t->mu_res - 1, 14); /* mu (N - 1) in Q16.16 */
+    if (mm->lobes & LT_SI_LOBE_SS) {
+        int32_t R[3], oa, ob; /* R = 2 (n.v) n - v: |R| = 1, so it fits even where 2 d n_q wraps */
+        for (int q = 0; q < 3; q++) R[q] = sub32(mulshr(d, nn[q], 29), v[q]);
+        octa_ab(R, &oa, &ob);
+        const int32_t n0 = t->lvl_n[mm->lvl[0]], n1 = t->lvl_n[mm->lvl[1]];
+        g->x0[j] = texel_of(oa, n0);
+        g->y0[j] = texel_of(ob, n0);
+        g->x1[j] = texel_of(oa, n1);
+        g->y1[j] = texel_of(ob, n1);
+    }
+    for (int lobe = 0; lobe < 2; lobe++) {
+        if (!(mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
+        for (int c = 0; c < 3; c++) g->e[lobe][c][j] = sh9(mm->sh[lobe][c], nn[0], nn[1], nn[2]);
+    }
+}
+
+void lt_sifx_geo_px(const lt_sifx_tables *t, int m, int k, const int32_t *vert, const int32_t *tri,
+                    const int32_t *b, lt_sifx_geo *g)
+{
+    for (int j = 0; j < k; j++) geo_one(t, &t->mat[m], vert, tri, b, j, g);
 }
 
 /* Slice q's value from its fetch u (Q16w): off + rng u in Q2.30, >= 0 */
@@ -110,81 +198,35 @@ static inline int64_t dval(const lt_sifx_mat *mm, int q, int32_t u)
 
 static inline int32_t sat_q16(int64_t x) { return x <= 0 ? 0 : x >= INT32_MAX ? INT32_MAX : (int32_t)x; }
 
-#define CHUNK 64
+#define CHUNK LT_SIFX_CHUNK
 
-/* Per chunk of up to CHUNK pixels: the geometry per pixel here (int64, scalar), then the table
- * and map fetches as arrays on the active SIMD backend's int32 lanes (lt_fx_hdr_bilinear_n,
- * lt_fx_lut_fetch_n: bit-identical to the scalar fetches on every backend), then the sums. */
+/* Per chunk of up to CHUNK pixels: the geometry (lt_sifx_geo_run: the active backend's int32 lanes,
+ * or lt_sifx_geo_px on the scalar backend), then the table and map fetches as arrays on the
+ * lanes (lt_fx_hdr_bilinear_n, lt_fx_lut_fetch_n), then the sums; every step gives the same
+ * bits on every backend. */
 void lt_sifx_shade_px(const lt_sifx_tables *t, int m, int n, const int32_t *vert, const int32_t *tri,
                       const int32_t *b, int32_t *out)
 {
     const lt_sifx_mat *mm = &t->mat[m];
     const int lobes = mm->lobes;
-    const int32_t nmu = t->mu_res - 1;
     const lt_fx_hdrmap *map0 = &t->lvl[mm->lvl[0]], *map1 = &t->lvl[mm->lvl[1]];
-    const int32_t n0 = t->lvl_n[mm->lvl[0]], n1 = t->lvl_n[mm->lvl[1]];
     const int two = mm->lvl_t > 0;
-    int32_t cmu[CHUNK], X0[CHUNK], Y0[CHUNK], X1[CHUNK], Y1[CHUNK], L0[3][CHUNK], L1[3][CHUNK], U[CHUNK];
-    int32_t E[2][3][CHUNK];
+    const lt_simd_backend be = lt_simd_active();
+    int32_t L0[3][CHUNK], L1[3][CHUNK], U[CHUNK];
+    lt_sifx_geo g;
+    int32_t *cmu = g.cmu, (*E)[3][CHUNK] = g.e;
     for (int i0 = 0; i0 < n; i0 += CHUNK) {
         const int k = n - i0 < CHUNK ? n - i0 : CHUNK;
-        for (int j = 0; j < k; j++) {
-            const int i = i0 + j;
-            const int32_t *v0 = vert + 6 * (size_t)tri[3 * i], *v1 = vert + 6 * (size_t)tri[3 * i + 1];
-            const int32_t *v2 = vert + 6 * (size_t)tri[3 * i + 2];
-            const int64_t b1 = b[2 * i], b2 = b[2 * i + 1];
-            int64_t a[6];
-            for (int q = 0; q < 6; q++)
-                a[q] = v0[q] + rnd64(((int64_t)v1[q] - v0[q]) * b1 + ((int64_t)v2[q] - v0[q]) * b2, 30);
-            int64_t vv[3] = {-a[0], -a[1], -a[2]};
-            int32_t v[3] = {0, 0, 1 << 30}, nn[3];
-            norm30(vv, v);
-            if (!norm30(a + 3, nn)) nn[0] = v[0], nn[1] = v[1], nn[2] = v[2];
-            int64_t d = rnd64((int64_t)nn[0] * v[0] + (int64_t)nn[1] * v[1] + (int64_t)nn[2] * v[2], 30);
-            int64_t mu = d < 0 ? 0 : d > ONE30 ? ONE30 : d;
-            cmu[j] = (int32_t)rnd64(mu * nmu, 14); /* mu (N - 1) in Q16.16 */
-            if (lobes & LT_SI_LOBE_SS) {
-                int64_t R[3];
-                for (int q = 0; q < 3; q++) R[q] = rnd64(2 * d * nn[q], 30) - v[q];
-                int64_t oa, ob;
-                octa_ab(R, &oa, &ob);
-                X0[j] = texel_of(oa, n0);
-                Y0[j] = texel_of(ob, n0);
-                X1[j] = texel_of(oa, n1);
-                Y1[j] = texel_of(ob, n1);
-            }
-            if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
-                const int64_t x = nn[0], y = nn[1], z = nn[2];
-                int64_t p[9];
-                p[0] = ONE30;
-                p[1] = y;
-                p[2] = z;
-                p[3] = x;
-                p[4] = rnd64(x * y, 30);
-                p[5] = rnd64(y * z, 30);
-                p[6] = rnd64(3 * z * z, 30) - ONE30;
-                p[7] = rnd64(x * z, 30);
-                p[8] = rnd64(x * x - y * y, 30);
-                for (int lobe = 0; lobe < 2; lobe++) {
-                    if (!(lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
-                    for (int c = 0; c < 3; c++) {
-                        const int32_t *co = mm->sh[lobe][c];
-                        int64_t s = 0;
-                        for (int q = 0; q < 9; q++) s += co[q] * p[q];
-                        E[lobe][c][j] = sat_q16(rnd64(s, 30)); /* max(0, .): SH ringing can go negative */
-                    }
-                }
-            }
-        }
+        lt_sifx_geo_run(be, t, m, k, vert, tri + 3 * i0, b + 2 * i0, &g);
         int64_t acc[3][CHUNK];
         for (int c = 0; c < 3; c++)
             for (int j = 0; j < k; j++) acc[c][j] = 0;
         const int32_t *cm[1] = {cmu};
         if (lobes & LT_SI_LOBE_SS) {
             int32_t *o0[3] = {L0[0], L0[1], L0[2]}, *o1[3] = {L1[0], L1[1], L1[2]};
-            lt_fx_hdr_bilinear_n(map0, k, X0, Y0, o0);
+            lt_fx_hdr_bilinear_n(map0, k, g.x0, g.y0, o0);
             if (two) {
-                lt_fx_hdr_bilinear_n(map1, k, X1, Y1, o1);
+                lt_fx_hdr_bilinear_n(map1, k, g.x1, g.y1, o1);
                 for (int c = 0; c < 3; c++)
                     for (int j = 0; j < k; j++) L0[c][j] = lt_fx_lerp(L0[c][j], L1[c][j], mm->lvl_t);
             }
@@ -215,8 +257,8 @@ void lt_sifx_background_px(const lt_sifx_tables *t, const int64_t A[3], const in
     for (int i = 0; i < n; i++) {
         int64_t x = xy[2 * i], y = xy[2 * i + 1], d[3];
         for (int k = 0; k < 3; k++) d[k] = A[k] + x * Bx[k] + y * By[k];
-        int64_t a, b;
-        octa_ab(d, &a, &b);
-        lt_fx_hdr_bilinear(map, texel_of(a, N), texel_of(b, N), out + 3 * i);
+        int32_t tx, ty;
+        lt_sifx_octa_texel(d, N, &tx, &ty);
+        lt_fx_hdr_bilinear(map, tx, ty, out + 3 * i);
     }
 }

@@ -6,7 +6,9 @@
 # qemu runs without -L: the dynamic loader and libraries come from Debian multiarch (libc6:arm64,
 # libc6:armhf, libc6:i386, pulled in by libcmocka-dev:<arch>). The older cross libc under
 # /usr/<triple> (libc6-<arch>-cross 2.36-8) hangs in pthread_create under qemu-user 7.2.
-# Also renders chart at 320x180 on each target where the cross renderer exists (bench/cross_render).
+# Also proves the integer kernels of each cross build float-free by disassembly (scripts/check_nofp.sh
+# on its fixedpoint lane objects, its *.nofp.o units and si-fixed's lane geometry, every backend),
+# and renders chart at 320x180 on each target where the cross renderer exists (bench/cross_render).
 set -u
 cd "$(dirname "$0")/.." || exit 1
 targets=${*:-aarch64 armv7 i386}
@@ -28,6 +30,10 @@ for t in $targets; do
   summary="$summary
   $t: ${line:-build failed}"
   [ $rc -eq 0 ] || status=1
+  o="build/cross-$t/obj"
+  if sh scripts/check_nofp.sh "$o/fixedpoint/fx.*.o" "$o/fixedpoint/*.nofp.o" "$o/render/*.nofp.o" "$o/render/si_fixed_geo.*.o"; then
+    summary="$summary (nofp ok)"
+  else echo "FAIL cross-test $t: floating-point instructions in the integer kernels"; summary="$summary (nofp FAILED)"; status=1; fi
   if [ -x scripts/cross-render.sh ]; then
     sh scripts/cross-render.sh "$t" "$cc" "$run" || status=1
   fi

@@ -1,7 +1,8 @@
 # Float-freedom of the integer kernels by disassembly (scripts/check_nofp.sh): the SIMD objects
-# of fixedpoint/ (one per backend built) and the *.nofp.o units of the build under test hold no
-# floating-point instruction; the same kernels cross-compiled for NEON (aarch64, armv7) when
-# those compilers are present; and the checker does reject float code on every architecture
+# of fixedpoint/ and si-fixed's lane geometry render/si_fixed_geo.simd.c (one per backend built)
+# and the *.nofp.o units of the build under test hold no floating-point instruction; the same
+# kernels cross-compiled for NEON (aarch64, armv7) and SSE2 (i386) when those compilers are
+# present (scripts/cross-test.sh also checks the objects of each cross build); and the checker does reject float code on every architecture
 # (negative controls, so a broken checker cannot pass silently).
 # To cover more objects (e.g. the renderer's si-fixed kernels), add their paths or globs to
 # NOFP_OBJS below: scripts/check_nofp.sh takes objects, globs and directories.
@@ -9,7 +10,7 @@
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 CHECK="$SRC/scripts/check_nofp.sh"
 OBJ=$(dirname "$LUTRA")/obj
-NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o $OBJ/render/*.nofp.o"
+NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o $OBJ/render/*.nofp.o $OBJ/render/si_fixed_geo.*.o"
 
 n=0
 for f in $NOFP_OBJS; do [ -e "$f" ] && n=$((n + 1)); done
@@ -20,6 +21,12 @@ fi
 if [ -e "$OBJ/render/si_fixed_px.nofp.o" ]; then
   expect_out "nofp: si-fixed per-pixel kernels (render/si_fixed_px.nofp.o)" "free of floating-point" sh "$CHECK" "$OBJ/render/si_fixed_px.nofp.o"
 else fail "nofp: si-fixed kernel object exists" "no $OBJ/render/si_fixed_px.nofp.o"; fi
+# si-fixed: the lane geometry, one object per backend of this build
+n=0
+for f in "$OBJ"/render/si_fixed_geo.*.o; do [ -e "$f" ] && n=$((n + 1)); done
+if [ "$n" -ge 1 ]; then
+  expect_out "nofp: si-fixed lane geometry ($n backends: render/si_fixed_geo.*.o)" "free of floating-point" sh "$CHECK" "$OBJ"/render/si_fixed_geo.*.o
+else fail "nofp: si-fixed lane geometry objects exist" "no $OBJ/render/si_fixed_geo.*.o"; fi
 
 # negative control, native
 printf 'float lt_nofp_probe(float a, float b) { return a * b + 1.0f; }\nint lt_nofp_int(int a) { return a * 3; }\n' > "$T/probe.c"
@@ -33,7 +40,7 @@ else skip "nofp: native negative control" "cc failed"; fi
 cc -O2 -c "$T/int.c" -o "$T/int.o" 2>/dev/null && expect_out "nofp: checker accepts integer code" "1 object" sh "$CHECK" "$T/int.o"
 expect_fail "nofp: checker fails on a missing object" "cannot read" sh "$CHECK" "$T/nothere.o"
 
-# cross: the NEON kernels and a negative control per architecture
+# cross: the NEON (aarch64, armv7) or SSE2 (i386) lane kernels and a negative control per architecture
 cross() { # name compiler flags...
   name=$1; ccx=$2; shift 2
   if ! command -v "$ccx" >/dev/null 2>&1; then skip "nofp: $name" "$ccx not installed"; return; fi
@@ -45,11 +52,15 @@ cross() { # name compiler flags...
        -c "$SRC/render/si_fixed_px.nofp.c" -o "$T/sifx-$name.o" 2>"$T/cc.err"; then
     expect_out "nofp: si-fixed per-pixel kernels ($name${gro:+, $gro})" "free of floating-point" sh "$CHECK" "$T/sifx-$name.o"
   else fail "nofp: compile render/si_fixed_px.nofp.c for $name"; sed 's/^/  | /' "$T/cc.err" | head -5; fi
-  case "$name" in i386) return ;; esac
-  if "$ccx" "$@" -I"$SRC" -std=c11 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -DLT_HAVE_NEON=1 \
-       -DLT_SIMD_BACKEND=neon -DLT_SIMD_BACKEND_NEON=1 -c "$SRC/fixedpoint/fx.simd.c" -o "$T/fx-$name.o" 2>"$T/cc.err"; then
-    expect_out "nofp: fixedpoint NEON kernels ($name)" "free of floating-point" sh "$CHECK" "$T/fx-$name.o"
-  else fail "nofp: compile fixedpoint/fx.simd.c for $name"; sed 's/^/  | /' "$T/cc.err" | head -5; fi
+  be=neon bf=""; [ "$name" = i386 ] && be=sse2 bf=-msse2
+  BE=$(echo $be | tr a-z A-Z)
+  for src in fixedpoint/fx.simd.c render/si_fixed_geo.simd.c; do
+    o="$T/$(basename "$src" .simd.c)-$name.o"
+    if "$ccx" "$@" $bf -I"$SRC" -std=c11 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -DLT_HAVE_$BE=1 \
+         -DLT_SIMD_BACKEND=$be -DLT_SIMD_BACKEND_$BE=1 -c "$SRC/$src" -o "$o" 2>"$T/cc.err"; then
+      expect_out "nofp: $src $BE lanes ($name)" "free of floating-point" sh "$CHECK" "$o"
+    else fail "nofp: compile $src for $name"; sed 's/^/  | /' "$T/cc.err" | head -5; fi
+  done
 }
 cross aarch64 aarch64-linux-gnu-gcc -mcpu=cortex-a53
 cross armv7 arm-linux-gnueabihf-gcc -mcpu=cortex-a7 -mfpu=neon-vfpv4 -mfloat-abi=hard

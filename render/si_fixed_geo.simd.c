@@ -1,0 +1,128 @@
+/* render/si_fixed_geo.simd.c: the si-fixed geometry (render/si_fixed_geo.h) on the int32 lanes of
+ * platform/simd.h, compiled once per backend. Each function repeats its scalar twin of
+ * si_fixed_px.nofp.c operation for operation (mulshr = lt_vi_mulshr, the shifts by a count per
+ * lane = lt_vi_sllv, clz = lt_vi_clz, the table cores = fixedpoint/simd_fx.h's gathers), so
+ * every lane gives the scalar bits; lanes where the scalar code branches (zero vectors, the fold)
+ * compute both sides and select. No float: scripts/check_nofp.sh disassembles the objects. */
+#include "fixedpoint/simd_fx.h"
+#include "render/si_fixed_geo.h"
+
+#define ONE30 ((int32_t)1 << 30)
+
+static inline lt_vi k_(int32_t x) { return lt_vi_set1(x); }
+static inline lt_vi neg_if(lt_vi c, lt_vi x) { return lt_vi_select(c, lt_vi_sub(lt_vi_zero(), x), x); }
+static inline lt_vi nonzero(lt_vi x) { return lt_vi_andnot(lt_vi_eq(x, lt_vi_zero()), k_(-1)); }
+static inline lt_vi mulshr30(lt_vi a, lt_vi b) { return lt_vi_mulshr(a, b, 30); }
+
+/* newton_add, rsqrt_nr, rcp_nr of si_fixed_px.nofp.c */
+static inline lt_vi newton_add(lt_vi r, lt_vi step) { return lt_vi_add(r, lt_vi_min(step, lt_vi_sub(k_(INT32_MAX), r))); }
+static inline lt_vi rsqrt_nr(lt_vi m)
+{
+    lt_vi r = lt_fx_v_rsqrt_m(m);
+    lt_vi t = lt_vi_mulshr(lt_vi_srl(m, 1), r, 31);
+    return newton_add(r, lt_vi_mulshr(r, lt_vi_sub(k_(ONE30), lt_vi_mulshr(t, r, 30)), 31));
+}
+static inline lt_vi rcp_nr(lt_vi m)
+{
+    lt_vi r = lt_fx_v_rcp_m(m);
+    return newton_add(r, lt_vi_mulshr(r, lt_vi_sub(k_(ONE30), lt_vi_mulshr(lt_vi_srl(m, 1), r, 31)), 30));
+}
+
+/* norm30: returns the mask of the non-zero lanes (o is 0 in the others) */
+static lt_vi norm30(const lt_vi c[3], lt_vi o[3])
+{
+    lt_vi mx = lt_vi_max(lt_vi_max(lt_fx_v_absi(c[0]), lt_fx_v_absi(c[1])), lt_fx_v_absi(c[2]));
+    lt_vi nz = nonzero(mx), s = lt_vi_sub(lt_vi_clz(mx), k_(1)); /* zero lanes: 31, harmless */
+    lt_vi d[3], L = lt_vi_zero();
+    for (int i = 0; i < 3; i++) {
+        d[i] = lt_vi_sllv(c[i], s);
+        L = lt_vi_add(L, lt_vi_mulshr(d[i], d[i], 32));
+    }
+    lt_vi k = lt_vi_eq(lt_vi_srl(L, 30), lt_vi_zero());
+    lt_vi m = lt_vi_select(nz, lt_vi_select(k, lt_vi_sll(L, 2), L), k_(ONE30)); /* zero: a valid index */
+    lt_vi r = rsqrt_nr(m);
+    r = lt_vi_select(k, r, lt_vi_srl(lt_vi_add(r, k_(1)), 1));
+    for (int i = 0; i < 3; i++) o[i] = lt_vi_mulshr(d[i], r, 31);
+    return nz;
+}
+
+/* octa_ab */
+static void octa_ab(const lt_vi d[3], lt_vi *A, lt_vi *B)
+{
+    lt_vi L1 = lt_vi_add(lt_vi_add(lt_fx_v_absi(d[0]), lt_fx_v_absi(d[1])), lt_fx_v_absi(d[2]));
+    lt_vi nz = nonzero(L1);
+    lt_vi k1 = lt_vi_sub(lt_vi_clz(L1), k_(1)); /* k - 1; zero lanes: 31 */
+    lt_vi m = lt_vi_select(nz, lt_vi_sll(lt_vi_sllv(L1, k1), 1), k_(INT32_MIN)); /* zero: a valid index */
+    lt_vi r = rcp_nr(m);
+    lt_vi a = lt_vi_mulshr(lt_vi_sllv(d[0], k1), r, 31), b = lt_vi_mulshr(lt_vi_sllv(d[2], k1), r, 31);
+    lt_vi fa = neg_if(lt_vi_lt(a, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(b)));
+    lt_vi fb = neg_if(lt_vi_lt(b, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(a)));
+    lt_vi fold = lt_vi_lt(d[1], lt_vi_zero());
+    *A = lt_fx_v_clamp(lt_vi_select(fold, fa, a), k_(-ONE30), k_(ONE30));
+    *B = lt_fx_v_clamp(lt_vi_select(fold, fb, b), k_(-ONE30), k_(ONE30));
+}
+
+static inline lt_vi texel_of(lt_vi a, int32_t N) { return lt_vi_add(lt_vi_mulshr(a, k_(N), 15), k_(N * 32768 + 32768)); }
+
+/* sh9 */
+static lt_vi sh9(const int32_t co[9], lt_vi x, lt_vi y, lt_vi z)
+{
+    const lt_vi xy = mulshr30(x, y), yz = mulshr30(y, z), zz = mulshr30(z, z), xz = mulshr30(x, z);
+    const lt_vi d2 = lt_vi_sub(mulshr30(x, x), mulshr30(y, y));
+    lt_vi s = k_(co[0] - co[6]);
+    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[1]), y), mulshr30(k_(co[2]), z)));
+    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[3]), x), mulshr30(k_(co[4]), xy)));
+    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[5]), yz), mulshr30(k_(3 * co[6]), zz)));
+    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[7]), xz), mulshr30(k_(co[8]), d2)));
+    return lt_vi_max(s, lt_vi_zero());
+}
+
+/* interp of pixels i .. i + LT_W - 1; lanes at or past k repeat pixel i (valid indices) */
+static void interp(const int32_t *vert, const int32_t *tri, const int32_t *b, int i, int k, lt_vi a[6])
+{
+    lt_vi lane = lt_vi_iota();
+    lt_vi p = lt_vi_add(lt_vi_select(lt_vi_lt(lane, k_(k - i)), lane, lt_vi_zero()), k_(i));
+    lt_vi p2 = lt_vi_add(p, p), p3 = lt_vi_add(p2, p), six = k_(6);
+    lt_vi i0 = lt_vi_mullo(lt_vi_gather(tri, p3), six), i1 = lt_vi_mullo(lt_vi_gather(tri + 1, p3), six);
+    lt_vi i2 = lt_vi_mullo(lt_vi_gather(tri + 2, p3), six);
+    lt_vi b1 = lt_vi_gather(b, p2), b2 = lt_vi_gather(b + 1, p2);
+    for (int q = 0; q < 6; q++) {
+        lt_vi v0 = lt_vi_gather(vert + q, i0), v1 = lt_vi_gather(vert + q, i1), v2 = lt_vi_gather(vert + q, i2);
+        a[q] = lt_vi_add(v0, lt_vi_add(mulshr30(lt_vi_sub(v1, v0), b1), mulshr30(lt_vi_sub(v2, v0), b2)));
+    }
+}
+
+/* geo_one on LT_W pixels from i, stored whole (LT_SIFX_CHUNK is a multiple of LT_W) */
+static void geo_vec(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_t *vert, const int32_t *tri,
+                    const int32_t *b, int i, int k, lt_sifx_geo *g)
+{
+    lt_vi a[6], v[3], nn[3], zero = lt_vi_zero();
+    interp(vert, tri, b, i, k, a);
+    lt_vi vv[3] = {lt_vi_sub(zero, a[0]), lt_vi_sub(zero, a[1]), lt_vi_sub(zero, a[2])};
+    lt_vi vz = norm30(vv, v);
+    v[2] = lt_vi_select(vz, v[2], k_(ONE30)); /* v[0], v[1] are 0 already where vz is off */
+    lt_vi nz = norm30(a + 3, nn);
+    for (int q = 0; q < 3; q++) nn[q] = lt_vi_select(nz, nn[q], v[q]);
+    lt_vi d = lt_vi_add(mulshr30(nn[0], v[0]), lt_vi_add(mulshr30(nn[1], v[1]), mulshr30(nn[2], v[2])));
+    lt_vi_storeu(g->cmu + i, lt_vi_mulshr(lt_fx_v_clamp(d, zero, k_(ONE30)), k_(t->mu_res - 1), 14));
+    if (mm->lobes & LT_SI_LOBE_SS) {
+        lt_vi R[3], oa, ob;
+        for (int q = 0; q < 3; q++) R[q] = lt_vi_sub(lt_vi_mulshr(d, nn[q], 29), v[q]);
+        octa_ab(R, &oa, &ob);
+        const int32_t n0 = t->lvl_n[mm->lvl[0]], n1 = t->lvl_n[mm->lvl[1]];
+        lt_vi_storeu(g->x0 + i, texel_of(oa, n0));
+        lt_vi_storeu(g->y0 + i, texel_of(ob, n0));
+        lt_vi_storeu(g->x1 + i, texel_of(oa, n1));
+        lt_vi_storeu(g->y1 + i, texel_of(ob, n1));
+    }
+    for (int lobe = 0; lobe < 2; lobe++) {
+        if (!(mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
+        for (int c = 0; c < 3; c++) lt_vi_storeu(g->e[lobe][c] + i, sh9(mm->sh[lobe][c], nn[0], nn[1], nn[2]));
+    }
+}
+
+void LT_SIMD_FN(lt_sifx_geo_n)(const lt_sifx_tables *t, int m, int k, const int32_t *vert, const int32_t *tri,
+                               const int32_t *b, lt_sifx_geo *g)
+{
+    for (int i = 0; i < k; i += LT_W) geo_vec(t, &t->mat[m], vert, tri, b, i, k, g);
+}
