@@ -64,16 +64,18 @@ static void octa_ab(const lt_vi d[3], lt_vi *A, lt_vi *B)
 
 static inline lt_vi texel_of(lt_vi a, int32_t N) { return lt_vi_add(lt_vi_mulshr(a, k_(N), 15), k_(N * 32768 + 32768)); }
 
-/* sh9 */
-static lt_vi sh9(const int32_t co[9], lt_vi x, lt_vi y, lt_vi z)
+/* sh_basis, sh9 */
+static void sh_basis(lt_vi x, lt_vi y, lt_vi z, lt_vi p[8])
 {
-    const lt_vi xy = mulshr30(x, y), yz = mulshr30(y, z), zz = mulshr30(z, z), xz = mulshr30(x, z);
-    const lt_vi d2 = lt_vi_sub(mulshr30(x, x), mulshr30(y, y));
+    p[0] = y, p[1] = z, p[2] = x;
+    p[3] = mulshr30(x, y), p[4] = mulshr30(y, z), p[5] = mulshr30(z, z), p[6] = mulshr30(x, z);
+    p[7] = lt_vi_sub(mulshr30(x, x), mulshr30(y, y));
+}
+static lt_vi sh9(const int32_t co[9], const lt_vi p[8])
+{
+    const int32_t w[8] = {co[1], co[2], co[3], co[4], co[5], 3 * co[6], co[7], co[8]};
     lt_vi s = k_(co[0] - co[6]);
-    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[1]), y), mulshr30(k_(co[2]), z)));
-    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[3]), x), mulshr30(k_(co[4]), xy)));
-    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[5]), yz), mulshr30(k_(3 * co[6]), zz)));
-    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[7]), xz), mulshr30(k_(co[8]), d2)));
+    for (int j = 0; j < 8; j++) s = lt_vi_add(s, mulshr30(k_(w[j]), p[j]));
     return lt_vi_max(s, lt_vi_zero());
 }
 
@@ -115,9 +117,11 @@ static void geo_vec(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
         lt_vi_storeu(g->x1 + i, texel_of(oa, n1));
         lt_vi_storeu(g->y1 + i, texel_of(ob, n1));
     }
+    lt_vi p[8];
+    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) sh_basis(nn[0], nn[1], nn[2], p);
     for (int lobe = 0; lobe < 2; lobe++) {
         if (!(mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
-        for (int c = 0; c < 3; c++) lt_vi_storeu(g->e[lobe][c] + i, sh9(mm->sh[lobe][c], nn[0], nn[1], nn[2]));
+        for (int c = 0; c < 3; c++) lt_vi_storeu(g->e[lobe][c] + i, sh9(mm->sh[lobe][c], p));
     }
 }
 

@@ -133,18 +133,22 @@ void lt_sifx_octa_texel(const int64_t d[3], int32_t N, int32_t *x, int32_t *y)
     *y = texel_of(b, N);
 }
 
-/* SH9 of Q16.16 coefficients co at a Q1.30 unit normal (x, y, z), each product rounded:
- * co0 + co1 y + co2 z + co3 x + co4 xy + co5 yz + co6 (3 z^2 - 1) + co7 xz + co8 (x^2 - y^2),
- * with 3 co6 z^2 - co6 so that no factor leaves the int32 (|co| <= 2^27: the sum < 1.5 2^30) */
-static int32_t sh9(const int32_t co[9], int32_t x, int32_t y, int32_t z)
+/* The SH9 basis at a Q1.30 unit normal, each product rounded: y, z, x, xy, yz, z^2, xz, x^2 - y^2
+ * (with 1 and 3 z^2 - 1 these are the nine polynomials). */
+static void sh_basis(int32_t x, int32_t y, int32_t z, int32_t p[8])
 {
-    const int32_t xy = mulshr(x, y, 30), yz = mulshr(y, z, 30), zz = mulshr(z, z, 30), xz = mulshr(x, z, 30);
-    const int32_t d2 = sub32(mulshr(x, x, 30), mulshr(y, y, 30));
+    p[0] = y, p[1] = z, p[2] = x;
+    p[3] = mulshr(x, y, 30), p[4] = mulshr(y, z, 30), p[5] = mulshr(z, z, 30), p[6] = mulshr(x, z, 30);
+    p[7] = sub32(mulshr(x, x, 30), mulshr(y, y, 30));
+}
+/* SH9 of Q16.16 coefficients co: co0 + co1 y + co2 z + co3 x + co4 xy + co5 yz + co6 (3 z^2 - 1)
+ * + co7 xz + co8 (x^2 - y^2), as co0 - co6 + 3 co6 z^2 so that no factor leaves the int32
+ * (|co| <= 2^27: the sum stays below 1.5 2^30); each product rounded */
+static int32_t sh9(const int32_t co[9], const int32_t p[8])
+{
+    const int32_t w[8] = {co[1], co[2], co[3], co[4], co[5], 3 * co[6], co[7], co[8]};
     int32_t s = sub32(co[0], co[6]);
-    s = add32(s, add32(mulshr(co[1], y, 30), mulshr(co[2], z, 30)));
-    s = add32(s, add32(mulshr(co[3], x, 30), mulshr(co[4], xy, 30)));
-    s = add32(s, add32(mulshr(co[5], yz, 30), mulshr(3 * co[6], zz, 30)));
-    s = add32(s, add32(mulshr(co[7], xz, 30), mulshr(co[8], d2, 30)));
+    for (int j = 0; j < 8; j++) s = add32(s, mulshr(w[j], p[j], 30));
     return s > 0 ? s : 0; /* max(0, .): SH ringing can go negative */
 }
 
@@ -177,9 +181,11 @@ static void geo_one(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
         g->x1[j] = texel_of(oa, n1);
         g->y1[j] = texel_of(ob, n1);
     }
+    int32_t p[8];
+    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) sh_basis(nn[0], nn[1], nn[2], p);
     for (int lobe = 0; lobe < 2; lobe++) {
         if (!(mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
-        for (int c = 0; c < 3; c++) g->e[lobe][c][j] = sh9(mm->sh[lobe][c], nn[0], nn[1], nn[2]);
+        for (int c = 0; c < 3; c++) g->e[lobe][c][j] = sh9(mm->sh[lobe][c], p);
     }
 }
 
