@@ -127,17 +127,22 @@ static inline lt_vi lt_vi_sra(lt_vi a, int n) { return _mm256_sra_epi32(a, _mm_c
 /* per-lane counts: vpsllvd / vpsravd (counts 0..31 here) */
 static inline lt_vi lt_vi_sllv(lt_vi a, lt_vi n) { return _mm256_sllv_epi32(a, n); }
 static inline lt_vi lt_vi_srav(lt_vi a, lt_vi n) { return _mm256_srav_epi32(a, n); }
-/* no vplzcntd before AVX-512: binary search, where the top b bits are zero count and shift them */
+/* no vplzcntd before AVX-512: binary search, where the top b bits are zero count b and shift
+ * them out (written out so every shift has an immediate count) */
+#define LT_AVX2_CLZSTEP(a, cnt, b)                                                         \
+    do {                                                                                   \
+        __m256i z_ = _mm256_cmpeq_epi32(_mm256_srli_epi32(a, 32 - (b)), _mm256_setzero_si256()); \
+        cnt = _mm256_add_epi32(cnt, _mm256_and_si256(z_, _mm256_set1_epi32(b)));           \
+        a = _mm256_blendv_epi8(a, _mm256_slli_epi32(a, b), z_);                            \
+    } while (0)
 static inline lt_vi lt_vi_clz(lt_vi a)
 {
-    __m256i n = _mm256_setzero_si256(), zero = _mm256_setzero_si256();
-    for (int b = 16; b; b >>= 1) {
-        __m256i z = _mm256_cmpeq_epi32(lt_vi_srl(a, 32 - b), zero);
-        n = _mm256_add_epi32(n, _mm256_and_si256(z, _mm256_set1_epi32(b)));
-        a = _mm256_blendv_epi8(a, lt_vi_sll(a, b), z);
-    }
-    return _mm256_sub_epi32(n, _mm256_cmpeq_epi32(a, zero)); /* a = 0 after the steps only for 0 */
+    __m256i n = _mm256_setzero_si256();
+    LT_AVX2_CLZSTEP(a, n, 16); LT_AVX2_CLZSTEP(a, n, 8); LT_AVX2_CLZSTEP(a, n, 4);
+    LT_AVX2_CLZSTEP(a, n, 2); LT_AVX2_CLZSTEP(a, n, 1);
+    return _mm256_sub_epi32(n, _mm256_cmpeq_epi32(a, _mm256_setzero_si256())); /* a = 0 now only for 0 */
 }
+#undef LT_AVX2_CLZSTEP
 /* vpmuldq on the even and odd lanes, the rounding add, a logical 64-bit shift (its low 32 bits
  * equal the arithmetic shift's for n <= 32), the low halves merged back */
 static inline lt_vi lt_vi_mulshr(lt_vi a, lt_vi b, int n)

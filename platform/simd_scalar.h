@@ -126,9 +126,10 @@ static inline lt_vi lt_vi_clz(lt_vi a) { LT_SC_MAPI(lt_sc_clz(lt_sc_u(a.v[i])));
 /* widening multiply, rounding shift: low 32 bits of (a * b + 2^(n-1)) >> n, int64, n in 1..32 */
 static inline int32_t lt_sc_mulshr(int32_t a, int32_t b, int n)
 {
-    int64_t p = (int64_t)a * b + ((int64_t)1 << (n - 1)); /* |a b| <= 2^62: no overflow */
-    uint64_t q = p < 0 ? ~(~(uint64_t)p >> n) : (uint64_t)p >> n;
-    return lt_sc_i((uint32_t)q);
+    /* |a b| <= 2^62, so the sum does not overflow; for n <= 32 the low 32 bits of the arithmetic
+     * shift are those of the logical one */
+    uint64_t p = (uint64_t)((int64_t)a * b) + ((uint64_t)1 << (n - 1));
+    return lt_sc_i((uint32_t)(p >> n));
 }
 static inline lt_vi lt_vi_mulshr(lt_vi a, lt_vi b, int n) { LT_SC_MAPI(lt_sc_mulshr(a.v[i], b.v[i], n)); }
 

@@ -191,29 +191,39 @@ static inline lt_vi lt_vi_srl(lt_vi a, int n) { return _mm_srl_epi32(a, _mm_cvts
 static inline lt_vi lt_vi_sra(lt_vi a, int n) { return _mm_sra_epi32(a, _mm_cvtsi32_si128(n)); }
 
 /* Per-lane counts: no variable shift before AVX2, so five conditional steps (16, 8, 4, 2, 1) on
- * the bits of n. */
+ * the bits of n, written out so every shift has an immediate count. */
 static inline __m128i lt_sse2_bit(__m128i n, int b) { return _mm_cmpeq_epi32(_mm_and_si128(n, _mm_set1_epi32(b)), _mm_set1_epi32(b)); }
+#define LT_SSE2_VSTEP(op, a, n, b) a = lt_sse2_blendi(lt_sse2_bit(n, b), op(a, b), a)
 static inline lt_vi lt_vi_sllv(lt_vi a, lt_vi n)
 {
-    for (int b = 16; b; b >>= 1) a = lt_sse2_blendi(lt_sse2_bit(n, b), lt_vi_sll(a, b), a);
+    LT_SSE2_VSTEP(_mm_slli_epi32, a, n, 16); LT_SSE2_VSTEP(_mm_slli_epi32, a, n, 8);
+    LT_SSE2_VSTEP(_mm_slli_epi32, a, n, 4); LT_SSE2_VSTEP(_mm_slli_epi32, a, n, 2);
+    LT_SSE2_VSTEP(_mm_slli_epi32, a, n, 1);
     return a;
 }
 static inline lt_vi lt_vi_srav(lt_vi a, lt_vi n)
 {
-    for (int b = 16; b; b >>= 1) a = lt_sse2_blendi(lt_sse2_bit(n, b), lt_vi_sra(a, b), a);
+    LT_SSE2_VSTEP(_mm_srai_epi32, a, n, 16); LT_SSE2_VSTEP(_mm_srai_epi32, a, n, 8);
+    LT_SSE2_VSTEP(_mm_srai_epi32, a, n, 4); LT_SSE2_VSTEP(_mm_srai_epi32, a, n, 2);
+    LT_SSE2_VSTEP(_mm_srai_epi32, a, n, 1);
     return a;
 }
-/* clz by binary search: where the top b bits are zero, count them and shift them out */
+#undef LT_SSE2_VSTEP
+/* clz by binary search: where the top b bits are zero, count b and shift them out */
+#define LT_SSE2_CLZSTEP(a, cnt, b)                                                   \
+    do {                                                                             \
+        __m128i z_ = _mm_cmpeq_epi32(_mm_srli_epi32(a, 32 - (b)), _mm_setzero_si128()); \
+        cnt = _mm_add_epi32(cnt, _mm_and_si128(z_, _mm_set1_epi32(b)));              \
+        a = lt_sse2_blendi(z_, _mm_slli_epi32(a, b), a);                             \
+    } while (0)
 static inline lt_vi lt_vi_clz(lt_vi a)
 {
-    __m128i n = _mm_setzero_si128(), zero = _mm_setzero_si128();
-    for (int b = 16; b; b >>= 1) {
-        __m128i z = _mm_cmpeq_epi32(lt_vi_srl(a, 32 - b), zero);
-        n = _mm_add_epi32(n, _mm_and_si128(z, _mm_set1_epi32(b)));
-        a = lt_sse2_blendi(z, lt_vi_sll(a, b), a);
-    }
-    return _mm_sub_epi32(n, _mm_cmpeq_epi32(a, zero)); /* a = 0 after the steps only for 0: 31 + 1 */
+    __m128i n = _mm_setzero_si128();
+    LT_SSE2_CLZSTEP(a, n, 16); LT_SSE2_CLZSTEP(a, n, 8); LT_SSE2_CLZSTEP(a, n, 4);
+    LT_SSE2_CLZSTEP(a, n, 2); LT_SSE2_CLZSTEP(a, n, 1);
+    return _mm_sub_epi32(n, _mm_cmpeq_epi32(a, _mm_setzero_si128())); /* a = 0 now only for 0: 31 + 1 */
 }
+#undef LT_SSE2_CLZSTEP
 /* pmuldq is SSE4.1: pmuludq on the even and odd lanes, the unsigned product corrected to the
  * signed one (minus b 2^32 when a < 0, minus a 2^32 when b < 0), then the rounding add and a
  * logical 64-bit shift (its low 32 bits equal the arithmetic shift's for n <= 32). */

@@ -73,9 +73,11 @@ static void sh_basis(lt_vi x, lt_vi y, lt_vi z, lt_vi p[8])
 }
 static lt_vi sh9(const int32_t co[9], const lt_vi p[8])
 {
-    const int32_t w[8] = {co[1], co[2], co[3], co[4], co[5], 3 * co[6], co[7], co[8]};
     lt_vi s = k_(co[0] - co[6]);
-    for (int j = 0; j < 8; j++) s = lt_vi_add(s, mulshr30(k_(w[j]), p[j]));
+    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[1]), p[0]), mulshr30(k_(co[2]), p[1])));
+    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[3]), p[2]), mulshr30(k_(co[4]), p[3])));
+    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[5]), p[4]), mulshr30(k_(3 * co[6]), p[5])));
+    s = lt_vi_add(s, lt_vi_add(mulshr30(k_(co[7]), p[6]), mulshr30(k_(co[8]), p[7])));
     return lt_vi_max(s, lt_vi_zero());
 }
 
@@ -91,6 +93,17 @@ static void interp(const int32_t *vert, const int32_t *tri, const int32_t *b, in
     for (int q = 0; q < 6; q++) {
         lt_vi v0 = lt_vi_gather(vert + q, i0), v1 = lt_vi_gather(vert + q, i1), v2 = lt_vi_gather(vert + q, i2);
         a[q] = lt_vi_add(v0, lt_vi_add(mulshr30(lt_vi_sub(v1, v0), b1), mulshr30(lt_vi_sub(v2, v0), b2)));
+    }
+}
+
+/* geo_sh */
+static void geo_sh(const lt_sifx_mat *mm, const lt_vi nn[3], int i, lt_sifx_geo *g)
+{
+    lt_vi p[8];
+    sh_basis(nn[0], nn[1], nn[2], p);
+    for (int lobe = 0; lobe < 2; lobe++) {
+        if (!(mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
+        for (int c = 0; c < 3; c++) lt_vi_storeu(g->e[lobe][c] + i, sh9(mm->sh[lobe][c], p));
     }
 }
 
@@ -117,12 +130,7 @@ static void geo_vec(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
         lt_vi_storeu(g->x1 + i, texel_of(oa, n1));
         lt_vi_storeu(g->y1 + i, texel_of(ob, n1));
     }
-    lt_vi p[8];
-    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) sh_basis(nn[0], nn[1], nn[2], p);
-    for (int lobe = 0; lobe < 2; lobe++) {
-        if (!(mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
-        for (int c = 0; c < 3; c++) lt_vi_storeu(g->e[lobe][c] + i, sh9(mm->sh[lobe][c], p));
-    }
+    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) geo_sh(mm, nn, i, g);
 }
 
 void LT_SIMD_FN(lt_sifx_geo_n)(const lt_sifx_tables *t, int m, int k, const int32_t *vert, const int32_t *tri,

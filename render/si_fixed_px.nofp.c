@@ -39,8 +39,13 @@ static inline int clz64(uint64_t x)
 }
 static inline uint64_t abs64(int64_t x) { return x < 0 ? 0u - (uint64_t)x : (uint64_t)x; }
 
-/* lt_vi_mulshr of platform/simd.h: low 32 bits of round(a b / 2^n), n in 1..32 */
-static inline int32_t mulshr(int32_t a, int32_t b, int n) { return (int32_t)(uint32_t)rnd64((int64_t)a * b, n); }
+/* lt_vi_mulshr of platform/simd.h: low 32 bits of round(a b / 2^n), n in 1..32. For n <= 32 the
+ * low 32 bits of the shift are bits n .. n + 31 of the 64-bit sum, the same for a logical and an
+ * arithmetic shift: no sign handling (imul, add, shr). */
+static inline int32_t mulshr(int32_t a, int32_t b, int n)
+{
+    return (int32_t)(uint32_t)(((uint64_t)((int64_t)a * b) + ((uint64_t)1 << (n - 1))) >> n);
+}
 /* wrapping int32 add / sub (what the lanes do; no sum here is meant to wrap) */
 static inline int32_t add32(int32_t a, int32_t b) { return (int32_t)((uint32_t)a + (uint32_t)b); }
 static inline int32_t sub32(int32_t a, int32_t b) { return (int32_t)((uint32_t)a - (uint32_t)b); }
@@ -146,9 +151,11 @@ static void sh_basis(int32_t x, int32_t y, int32_t z, int32_t p[8])
  * (|co| <= 2^27: the sum stays below 1.5 2^30); each product rounded */
 static int32_t sh9(const int32_t co[9], const int32_t p[8])
 {
-    const int32_t w[8] = {co[1], co[2], co[3], co[4], co[5], 3 * co[6], co[7], co[8]};
     int32_t s = sub32(co[0], co[6]);
-    for (int j = 0; j < 8; j++) s = add32(s, mulshr(w[j], p[j], 30));
+    s = add32(s, add32(mulshr(co[1], p[0], 30), mulshr(co[2], p[1], 30)));
+    s = add32(s, add32(mulshr(co[3], p[2], 30), mulshr(co[4], p[3], 30)));
+    s = add32(s, add32(mulshr(co[5], p[4], 30), mulshr(3 * co[6], p[5], 30)));
+    s = add32(s, add32(mulshr(co[7], p[6], 30), mulshr(co[8], p[7], 30)));
     return s > 0 ? s : 0; /* max(0, .): SH ringing can go negative */
 }
 
@@ -159,6 +166,17 @@ static void interp(const int32_t *vert, const int32_t *tri, const int32_t *b, in
     const int32_t *v2 = vert + 6 * (size_t)tri[3 * i + 2];
     for (int q = 0; q < 6; q++)
         a[q] = add32(v0[q], add32(mulshr(sub32(v1[q], v0[q]), b[2 * i], 30), mulshr(sub32(v2[q], v0[q]), b[2 * i + 1], 30)));
+}
+
+/* the SH9 irradiance of the lobes MS and D present, at the unit normal nn */
+static void geo_sh(const lt_sifx_mat *mm, const int32_t nn[3], int j, lt_sifx_geo *g)
+{
+    int32_t p[8];
+    sh_basis(nn[0], nn[1], nn[2], p);
+    for (int lobe = 0; lobe < 2; lobe++) {
+        if (!(mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
+        for (int c = 0; c < 3; c++) g->e[lobe][c][j] = sh9(mm->sh[lobe][c], p);
+    }
 }
 
 static void geo_one(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_t *vert, const int32_t *tri,
@@ -181,12 +199,7 @@ static void geo_one(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
         g->x1[j] = texel_of(oa, n1);
         g->y1[j] = texel_of(ob, n1);
     }
-    int32_t p[8];
-    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) sh_basis(nn[0], nn[1], nn[2], p);
-    for (int lobe = 0; lobe < 2; lobe++) {
-        if (!(mm->lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
-        for (int c = 0; c < 3; c++) g->e[lobe][c][j] = sh9(mm->sh[lobe][c], p);
-    }
+    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) geo_sh(mm, nn, j, g);
 }
 
 void lt_sifx_geo_px(const lt_sifx_tables *t, int m, int k, const int32_t *vert, const int32_t *tri,
