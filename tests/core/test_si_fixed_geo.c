@@ -104,27 +104,36 @@ static int compare(const lt_sifx_geo *want, const lt_sifx_geo *got, int k, const
     return bad;
 }
 
+/* one set of inputs: vertices, pixels (case 0 puts the edge vertices in the first pixels), tables */
+typedef struct geo_case {
+    int32_t vert[6 * NV], tri[3 * NPX], b[2 * NPX];
+    lt_sifx_tables t;
+    lt_sifx_mat mm;
+} geo_case;
+
+static void make_case(geo_case *c, int case_)
+{
+    make_vertices(c->vert);
+    make_tables(&c->t, &c->mm);
+    make_pixels(c->tri, c->b, case_);
+}
+
 static void test_lanes_equal_scalar(void **state)
 {
     (void)state;
-    static int32_t vert[6 * NV];
-    int32_t tri[3 * NPX], b[2 * NPX];
-    lt_sifx_tables t;
-    lt_sifx_mat mm;
+    static geo_case c;
     static const int ks[] = {NPX, 1, 7, NPX - 3, 13};
     int bad = 0, checked = 0, backends = 0;
     for (int round = 0; round < 400; round++) {
-        make_vertices(vert);
-        make_tables(&t, &mm);
-        make_pixels(tri, b, round % 4);
+        make_case(&c, round % 4);
         int k = ks[round % 5];
         lt_sifx_geo want, got;
-        lt_sifx_geo_px(&t, 0, k, vert, tri, b, &want);
+        lt_sifx_geo_px(&c.t, 0, k, c.vert, c.tri, c.b, &want);
         backends = 0;
         for (int be = 0; be < LT_SIMD_COUNT; be++) {
             if (!lt_simd_available((lt_simd_backend)be)) continue;
             memset(&got, 0x5a, sizeof got);
-            lt_sifx_geo_lanes((lt_simd_backend)be, &t, 0, k, vert, tri, b, &got);
+            lt_sifx_geo_lanes((lt_simd_backend)be, &c.t, 0, k, c.vert, c.tri, c.b, &got);
             bad += compare(&want, &got, k, lt_simd_name((lt_simd_backend)be));
             checked += k;
             backends++;
@@ -140,16 +149,11 @@ static void test_lanes_equal_scalar(void **state)
 static void test_edges(void **state)
 {
     (void)state;
-    static int32_t vert[6 * NV];
-    int32_t tri[3 * NPX], b[2 * NPX];
-    lt_sifx_tables t;
-    lt_sifx_mat mm;
-    make_vertices(vert);
-    make_tables(&t, &mm);
-    make_pixels(tri, b, 0);
-    for (int j = 0; j < 3; j++) tri[j] = 3, tri[3 + j] = 6; /* pixel 0: the +y vertex, pixel 1: all zero */
+    static geo_case c;
+    make_case(&c, 0);
+    for (int j = 0; j < 3; j++) c.tri[j] = 3, c.tri[3 + j] = 6; /* pixel 0: the +y vertex, pixel 1: all zero */
     lt_sifx_geo g;
-    lt_sifx_geo_px(&t, 0, 2, vert, tri, b, &g);
+    lt_sifx_geo_px(&c.t, 0, 2, c.vert, c.tri, c.b, &g);
     /* vertex 3: position (0, 2^29 - 1, 0), normal (0, -1, 0): v = n = -y, R = -y */
     assert_int_equal(g.x0[0], 256 * 65536 + 32768);
     assert_int_equal(g.y0[0], 256 * 65536 + 32768);
