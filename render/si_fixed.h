@@ -18,8 +18,9 @@
  *   - per pixel only the raster's perspective-correct barycentrics (b1, b2), which the raster
  *     stores as float: each is converted once to Q0.30 when the tile's pixels are gathered.
  * Everything after that, per pixel (interpolation, normalisation, reflect, octahedral map, table
- * and map fetches, SH, the sum), is integer code in si_fixed_px.nofp.c, compiled with
- * -mgeneral-regs-only. The tile's Q16.16 RGB is converted to the frame's float RGBA once per
+ * and map fetches, SH, the sum), is integer code: si_fixed_px.nofp.c, compiled with
+ * -mgeneral-regs-only, and the same geometry on the int32 SIMD lanes in si_fixed_geo.simd.c
+ * (render/si_fixed_geo.h; bit-identical, float-free by disassembly). The tile's Q16.16 RGB is converted to the frame's float RGBA once per
  * tile after shading (lt_fx_out_float), or to rgba8888 / rgb565 by fixedpoint/out.h. */
 #ifndef LT_RENDER_SI_FIXED_H
 #define LT_RENDER_SI_FIXED_H
@@ -70,8 +71,9 @@ void lt_sifx_shade_px(const lt_sifx_tables *t, int m, int n, const int32_t *vert
 void lt_sifx_background_px(const lt_sifx_tables *t, const int64_t A[3], const int64_t Bx[3], const int64_t By[3],
                            int n, const int32_t *xy, int32_t *out);
 /* The octahedral texel coordinates (Q16.16, padded level of interior size N: u N + 1/2) of an
- * int64 direction (any non-zero vector with components < 2^61): the high-precision map of the
- * kernel (relative error ~2^-30 before the final rounding). */
+ * int64 direction (any non-zero vector with components < 2^61): the map of the kernel, after
+ * rounding the direction to |d0| + |d1| + |d2| < 2^30 (relative error ~2^-29 before the final
+ * rounding; within 0.511 Q16 LSB of the double map, test_si_fixed). */
 void lt_sifx_octa_texel(const int64_t d[3], int32_t N, int32_t *x, int32_t *y);
 
 /* ---- the frame's hook (si_fixed_frame.c) ---- */
