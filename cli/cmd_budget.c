@@ -196,6 +196,7 @@ int lt_cmd_budget(int argc, char **argv)
     const char *paths_s = "si-u8,si-u16,si-f16,si-f32,si-fixed", *lspec_s = "16,32,64,128,256,512,1024", *res_s = "8,16,32,64";
     int w = 320, h = 180, refspp = 256, segments = 0, conv_l = 0, conv_r = 0, no_noise = 0;
     double target = 40, clamp = 0;
+    const char *reflect_s = "dominant";
     lt_cli_common c = {0};
     const lt_opt opts[] = {
         {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
@@ -214,6 +215,8 @@ int lt_cmd_budget(int argc, char **argv)
         {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
         {"csv", LT_OPT_STRING, &csv, "FILE", "write every configuration as CSV", .dst2 = NULL},
         {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
+        {"reflect", LT_OPT_CHOICE, &reflect_s, "D", "si: L_spec read along the dominant direction or the mirror one",
+         .choices = "dominant|mirror"},
         LT_CLI_COMMON_OPTS(&c),
         {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
@@ -228,7 +231,8 @@ int lt_cmd_budget(int argc, char **argv)
     sw.clamp = clamp > 0 ? clamp : INFINITY;
 
     char err[2048], refpath[4300];
-    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL};
+    int reflect = strcmp(reflect_s, "mirror") == 0 ? LT_SI_REFLECT_MIRROR : LT_SI_REFLECT_DOMINANT;
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL, reflect};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     int W = lt_session_width(s), H = lt_session_height(s), cached = 0, nrows = 0, status = 1;

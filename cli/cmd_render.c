@@ -119,7 +119,7 @@ int lt_cmd_render(int argc, char **argv)
         "docs/render.md has the pipeline, the tables and the timings.",
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
     const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
-    const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL;
+    const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "dominant";
     int tile = 0;
     int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0;
     double exposure = 0.0;
@@ -144,6 +144,8 @@ int lt_cmd_render(int argc, char **argv)
          .choices = "rgb565|rgba8888|rgba16f"},
         {"frames", LT_OPT_INT, &frames, "N", "render N frames and report the median ms (default 1)", .min = 1, .max = 10000},
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096},
+        {"reflect", LT_OPT_CHOICE, &reflect_s, "D", "si: L_spec read along the dominant direction or the mirror one",
+         .choices = "dominant|mirror"},
         {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format f32|f16|rgb9e5 (default: the path's, docs/render.md)",
          .choices = "f32|f16|rgb9e5"},
         {"tile", LT_OPT_INT, &tile, "N", "tile size 32 or 64 (default 32)", .min = 32, .max = 64},
@@ -248,7 +250,8 @@ int lt_cmd_render(int argc, char **argv)
     lt_is_ctx isc = {0};
     uint64_t tprep = lt_clock_ns();
     if (lt_render_path_is_si(path)) {
-        lt_si_opts o = {lt_render_path_dfmt(path), lfmt_s ? (lt_lfmt)lt_lfmt_parse(lfmt_s) : (lt_lfmt)-1, lspec, 0, 0, pool};
+        lt_si_opts o = {lt_render_path_dfmt(path), lfmt_s ? (lt_lfmt)lt_lfmt_parse(lfmt_s) : (lt_lfmt)-1, lspec, 0, 0, pool,
+                        strcmp(reflect_s, "mirror") == 0 ? LT_SI_REFLECT_MIRROR : LT_SI_REFLECT_DOMINANT};
         if (lt_si_build(&si, &env, mats, sc.nmaterials > 0 ? sc.nmaterials : 0, &o, err, sizeof err) != 0) {
             lt_cli_error(VERB, "%s", err);
             goto done;

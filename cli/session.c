@@ -222,7 +222,7 @@ static const lt_si_tables *si_get(lt_session *s, lt_tab_format f, int N, int L, 
     uint64_t t0 = lt_clock_ns();
     lt_pool *pool = s->slots[s->cur].pool;
     if (!base) {
-        lt_si_opts o = {f, (lt_lfmt)-1, L, 0, 0, pool};
+        lt_si_opts o = {f, (lt_lfmt)-1, L, 0, 0, pool, (lt_si_reflect)s->o.reflect};
         if (lt_si_build(&e->t, &s->env, s->mats, s->sc.nmaterials, &o, err, errn) != 0) return NULL;
         e->own_all = 1;
     } else if (lt_si_rebuild_d(&e->t, base, s->mats, N, pool, err, errn) != 0)

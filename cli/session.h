@@ -32,6 +32,7 @@ typedef struct lt_session_opts {
     int aovs;            /* LT_AOV_* of every frame */
     int lspec_size;      /* L_spec level-0 size (0: 256) */
     const char *data_dir; /* shared data folder (NULL: the scene loader's search) */
+    int reflect;         /* si: lt_si_reflect (0: the dominant direction) */
 } lt_session_opts;
 
 /* How the selected path shades. */

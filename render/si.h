@@ -46,6 +46,7 @@ typedef struct lt_si_mat {
     int32_t lvl_off[2], lvl_n[2]; /* the two L_spec levels read: first padded texel, interior size */
     float lvl_t;                  /* weight of the second level (0: one level only) */
     int lobes;                    /* LT_SI_LOBE_* present */
+    float dom;                    /* L_spec is read along mix(R, n, dom): s^2 (dominant), or 0 (mirror) */
 } lt_si_mat;
 
 /* An L map in the kernels' layout: texel t of f32 is floats [3t, 3t+3); of f16 the words
@@ -73,6 +74,16 @@ typedef struct lt_si_tables {
     double lspec_ms;  /* of which the L_spec prefilter */
 } lt_si_tables;
 
+/* The direction L_spec is read along. The split sum prefilters with n = v = R, so at grazing
+ * angles on rough surfaces the lobe the tables assume points along R while the real one leans
+ * toward n; reading along mix(R, n, alpha), alpha = s^2 (Filament's specular dominant direction;
+ * Lagarde and de Rousiers 2014, section 4.9.3), measured on chart under venice_sunset against
+ * is at 1024 spp: 23.2 -> 25.9 dB (25.2 -> 33.6 dB clamped to [0, 1]); docs/render.md. */
+typedef enum lt_si_reflect {
+    LT_SI_REFLECT_DOMINANT = 0, /* the default */
+    LT_SI_REFLECT_MIRROR = 1,   /* the plain mirror direction R, for measuring the difference */
+} lt_si_reflect;
+
 typedef struct lt_si_opts {
     lt_tab_format dfmt;
     lt_lfmt lfmt;      /* <0: the path's default (lt_si_default_lfmt) */
@@ -80,6 +91,7 @@ typedef struct lt_si_opts {
     int lspec_samples; /* per texel (0: 128) */
     int lspec_levels;  /* 0: chosen from the materials' roughness */
     lt_pool *pool;
+    lt_si_reflect reflect; /* 0: dominant direction */
 } lt_si_opts;
 
 lt_lfmt lt_si_default_lfmt(lt_tab_format dfmt);

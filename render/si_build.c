@@ -447,6 +447,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         mm->lvl_off[1] = t->lspec.off[k1];
         mm->lvl_n[1] = t->lspec.n[k1];
         mm->lvl_t = ft;
+        mm->dom = o->reflect == LT_SI_REFLECT_MIRROR ? 0.0f : s * s;
     }
     t->build_ms = lt_clock_ms_since(t0);
     return 0;

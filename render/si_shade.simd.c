@@ -201,6 +201,10 @@ static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_table
         lt_vf d2 = lt_vf_add(d, d);
         lt_vf rx = lt_vf_sub(lt_vf_mul(d2, nx), vx), ry = lt_vf_sub(lt_vf_mul(d2, ny), vy);
         lt_vf rz = lt_vf_sub(lt_vf_mul(d2, nz), vz);
+        if (mm->dom > 0) { /* the dominant direction (render/si.h); octa() is scale-invariant */
+            lt_vf f = lt_vf_set1(mm->dom);
+            rx = lt_vf_lerp(rx, nx, f), ry = lt_vf_lerp(ry, ny, f), rz = lt_vf_lerp(rz, nz, f);
+        }
         lt_vf u, v;
         octa(rx, ry, rz, &u, &v);
         rgb_v L = bilinear(&t->lspec, mm->lvl_off[0], mm->lvl_n[0], u, v);

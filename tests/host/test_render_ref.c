@@ -105,13 +105,14 @@ static void env_smooth(lt_image *env)
 
 /* Renders the sphere with si-f32 and with is at spp; returns the relative mean absolute error
  * sum|si - is| / sum is over covered pixels, and the worst per-pixel |si - is| / mean(is). */
-static void compare(const lt_material *m, const lt_image *env, int spp, double *rel_mean, double *rel_max, lt_pool *pool)
+static void compare_rf(const lt_material *m, const lt_image *env, int spp, lt_si_reflect rf, double *rel_mean, double *rel_max,
+                       lt_pool *pool)
 {
     scene1 s;
     scene_make(&s, m);
     char err[256];
     lt_si_tables t;
-    lt_si_opts o = {LT_TAB_F32, (lt_lfmt)-1, 64, 128, 0, pool};
+    lt_si_opts o = {LT_TAB_F32, (lt_lfmt)-1, 64, 128, 0, pool, rf};
     assert_int_equal(lt_si_build(&t, env, &s.mat, 1, &o, err, sizeof err), 0);
     lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, 0};
     lt_frame *a = lt_frame_create(&fc, err, sizeof err), *b = lt_frame_create(&fc, err, sizeof err);
@@ -157,6 +158,11 @@ static void compare(const lt_material *m, const lt_image *env, int spp, double *
     scene_free(&s);
 }
 
+static void compare(const lt_material *m, const lt_image *env, int spp, double *rel_mean, double *rel_max, lt_pool *pool)
+{
+    compare_rf(m, env, spp, LT_SI_REFLECT_DOMINANT, rel_mean, rel_max, pool);
+}
+
 static void test_diffuse_sphere(void **state)
 {
     (void)state;
@@ -187,9 +193,33 @@ static void test_metal_sphere(void **state)
     compare(&m, &env, 256, &mean, &mx, pool);
     print_message("metal sphere (s 0.5): si-f32 vs is 256 spp: mean |diff| / mean = %.4f, worst pixel %.4f of the mean\n", mean, mx);
     /* the split-sum (n = v = r) error of the single-scattering lobe, largest at grazing angles:
-     * measured 2.3% mean, 27% at the worst (silhouette) pixel */
-    assert_true(mean < 0.05);
-    assert_true(mx < 0.5);
+     * measured 1.6% mean, 11% at the worst (silhouette) pixel read along the dominant direction
+     * (2.3% and 27% along the mirror direction) */
+    assert_true(mean < 0.03);
+    assert_true(mx < 0.25);
+    lt_pool_destroy(pool);
+    lt_image_free(&env);
+}
+
+/* Reading L_spec along the dominant direction mix(R, n, s^2) instead of R (render/si.h) must bring
+ * rough metal closer to the reference, on average and at the worst (grazing) pixel. */
+static void test_dominant_direction(void **state)
+{
+    (void)state;
+    lt_image env;
+    env_smooth(&env);
+    lt_pool *pool = lt_pool_create(2);
+    for (int k = 0; k < 2; k++) {
+        float s = k ? 0.8f : 0.5f;
+        lt_material m = {{0, 0, 0}, s, {0.9f, 0.8f, 0.7f}, {0.5f, 0.5f, 0.5f}};
+        double md, xd, mm, xm;
+        compare_rf(&m, &env, 256, LT_SI_REFLECT_DOMINANT, &md, &xd, pool);
+        compare_rf(&m, &env, 256, LT_SI_REFLECT_MIRROR, &mm, &xm, pool);
+        print_message("metal sphere (s %.1f): mean |diff| / mean: dominant %.4f, mirror %.4f; worst pixel %.4f, %.4f\n",
+                      (double)s, md, mm, xd, xm);
+        assert_true(md < mm);
+        assert_true(xd < xm);
+    }
     lt_pool_destroy(pool);
     lt_image_free(&env);
 }
@@ -271,6 +301,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_diffuse_sphere),
         cmocka_unit_test(test_metal_sphere),
+        cmocka_unit_test(test_dominant_direction),
         cmocka_unit_test(test_studio_report),
         cmocka_unit_test(test_is_furnace),
     };
