@@ -173,7 +173,7 @@ int main(int argc, char **argv)
     size_t m0 = lt_mem_get_stats().current;
     lt_mem_reset_peak();
     lt_si_tables si;
-    lt_si_opts o = {LT_TAB_U16, (lt_lfmt)-1, lspec, samples, 0, NULL};
+    lt_si_opts o = {.dfmt = LT_TAB_U16, .lfmt = (lt_lfmt)-1, .lspec_size = lspec, .lspec_samples = samples};
     /* --path with --load-tables: no bake at all (under qemu it would be nearly all of the run),
      * the file fills every table; the rest of si stays zero */
     const int fetch = only && load_t;

@@ -41,7 +41,7 @@ int main(int argc, char **argv)
     if (lt_env_studio_make(&env, LT_STUDIO_DEFAULT_W, LT_STUDIO_DEFAULT_H) != 0) return 1;
     size_t c_env = cur() - c0;
     lt_si_tables si;
-    lt_si_opts o = {LT_TAB_U16, (lt_lfmt)-1, 256, 0, 0, NULL};
+    lt_si_opts o = {.dfmt = LT_TAB_U16, .lfmt = (lt_lfmt)-1, .lspec_size = 256};
     c0 = cur();
     lt_mem_reset_peak();
     if (lt_si_build(&si, &env, ch.mats, 49, &o, err, sizeof err) != 0) return 1;

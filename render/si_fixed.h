@@ -39,6 +39,7 @@ typedef struct lt_sifx_mat {
     int32_t sh[2][3][9];      /* [ms|d][channel][basis]: coefficient of polynomial basis j, Q16.16 */
     int32_t lvl[2];           /* the two L_spec levels read */
     int32_t lvl_t;            /* Q16w weight of the second (0: one level) */
+    int32_t dom30;            /* dominant-direction weight (lt_si_mat.dom) in Q1.30: R' = R + dom (n - R) */
     int lobes;                /* LT_SI_LOBE_* */
 } lt_sifx_mat;
 

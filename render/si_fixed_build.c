@@ -140,6 +140,7 @@ int lt_sifx_build(lt_sifx_tables *fx, const lt_si_tables *si, char *err, size_t 
                 if (ls->off[k] == sm->lvl_off[j]) fm->lvl[j] = k;
         }
         fm->lvl_t = q_round((double)sm->lvl_t, 65536.0, 0.0, 65536.0);
+        fm->dom30 = q_round((double)sm->dom, 1073741824.0, 0.0, 1073741824.0);
     }
     return 0;
 }

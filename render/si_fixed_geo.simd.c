@@ -123,6 +123,10 @@ static void geo_vec(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
     if (mm->lobes & LT_SI_LOBE_SS) {
         lt_vi R[3], oa, ob;
         for (int q = 0; q < 3; q++) R[q] = lt_vi_sub(lt_vi_mulshr(d, nn[q], 29), v[q]);
+        if (mm->dom30) { /* the dominant direction, as the scalar kernel */
+            const lt_vi w1 = k_(ONE30 - mm->dom30), w0 = k_(mm->dom30);
+            for (int q = 0; q < 3; q++) R[q] = lt_vi_add(lt_vi_mulshr(R[q], w1, 30), lt_vi_mulshr(nn[q], w0, 30));
+        }
         octa_ab(R, &oa, &ob);
         const int32_t n0 = t->lvl_n[mm->lvl[0]], n1 = t->lvl_n[mm->lvl[1]];
         lt_vi_storeu(g->x0 + i, texel_of(oa, n0));

@@ -118,7 +118,7 @@ static void fixture_free(fixture *f)
 
 static void build(lt_si_tables *t, const fixture *f, lt_render_path p, lt_pool *pool)
 {
-    lt_si_opts o = {lt_render_path_dfmt(p), (lt_lfmt)-1, 16, 16, 0, pool};
+    lt_si_opts o = {.dfmt = lt_render_path_dfmt(p), .lfmt = (lt_lfmt)-1, .lspec_size = 16, .lspec_samples = 16, .pool = pool};
     char err[256];
     int rc = lt_si_build(t, &f->env, f->sc.materials, f->sc.nmaterials, &o, err, sizeof err);
     if (rc) fprintf(stderr, "%s\n", err);

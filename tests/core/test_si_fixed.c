@@ -46,7 +46,7 @@ static void fix_make(fix *f, float sun_scale)
     assert_int_equal(lt_env_studio_make(&f->env, 128, 64), 0);
     if (sun_scale != 1.0f)
         for (int i = 0; i < 128 * 64 * 3; i++) f->env.rgb[i] *= sun_scale;
-    lt_si_opts o = {LT_TAB_U16, (lt_lfmt)-1, 64, 16, 0, NULL};
+    lt_si_opts o = {.dfmt = LT_TAB_U16, .lfmt = (lt_lfmt)-1, .lspec_size = 64, .lspec_samples = 16};
     char err[256];
     assert_int_equal(lt_si_build(&f->si, &f->env, f->ch.mats, 49, &o, err, sizeof err), 0);
 }

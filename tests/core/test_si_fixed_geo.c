@@ -77,6 +77,9 @@ static void make_tables(lt_sifx_tables *t, lt_sifx_mat *mm)
     mm->lvl[0] = 0;
     mm->lvl[1] = 1;
     mm->lobes = LT_SI_LOBE_SS | LT_SI_LOBE_MS | LT_SI_LOBE_D;
+    /* the dominant-direction weight s^2: 0 (mirror), 1 (the normal itself), or random */
+    uint32_t wsel = rnd() % 4;
+    mm->dom30 = wsel == 0 ? 0 : wsel == 1 ? (1 << 30) : (int32_t)(rnd() % ((1u << 30) + 1));
     for (int l = 0; l < 2; l++)
         for (int c = 0; c < 3; c++)
             for (int q = 0; q < 9; q++) {
