@@ -78,7 +78,8 @@ typedef struct lt_si_tables {
  * angles on rough surfaces the lobe the tables assume points along R while the real one leans
  * toward n; reading along mix(R, n, alpha), alpha = s^2 (Filament's specular dominant direction;
  * Lagarde and de Rousiers 2014, section 4.9.3), measured on chart under venice_sunset against
- * is at 1024 spp: 23.2 -> 25.9 dB (25.2 -> 33.6 dB clamped to [0, 1]); docs/render.md. */
+ * is at 4096 spp: 23.3 -> 26.4 dB (25.2 -> 33.6 dB clamped to [0, 1]); under studio clamped
+ * 21.4 -> 25.0 dB, unclamped 4.0 -> 3.3 dB (its tiny 5000 sun); docs/render.md. */
 typedef enum lt_si_reflect {
     LT_SI_REFLECT_DOMINANT = 0, /* the default */
     LT_SI_REFLECT_MIRROR = 1,   /* the plain mirror direction R, for measuring the difference */
