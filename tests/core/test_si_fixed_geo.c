@@ -28,7 +28,7 @@ static int32_t comp(void)
     static const int32_t e[] = {0, 0, 1, -1, BIG, -BIG, 2, -2, 1 << 28, -(1 << 28)};
     uint32_t k = rnd() % 8;
     if (k == 0) return e[rnd() % 10];
-    int32_t x = (int32_t)(rnd() >> (3 + rnd() % 31)); /* 0 .. 2^29 - 1 */
+    int32_t x = (int32_t)(rnd() >> (3 + rnd() % 29)); /* 0 .. 2^29 - 1 (shifts 3..31: no UB) */
     return (rnd() & 1) ? -x : x;
 }
 
