@@ -215,8 +215,7 @@ int lt_cmd_budget(int argc, char **argv)
         {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
         {"csv", LT_OPT_STRING, &csv, "FILE", "write every configuration as CSV", .dst2 = NULL},
         {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
-        {"reflect", LT_OPT_CHOICE, &reflect_s, "D", "si: L_spec read along the dominant direction or the mirror one",
-         .choices = "dominant|mirror"},
+        LT_CLI_REFLECT_OPT(&reflect_s),
         LT_CLI_COMMON_OPTS(&c),
         {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
@@ -231,7 +230,7 @@ int lt_cmd_budget(int argc, char **argv)
     sw.clamp = clamp > 0 ? clamp : INFINITY;
 
     char err[2048], refpath[4300];
-    int reflect = strcmp(reflect_s, "mirror") == 0 ? LT_SI_REFLECT_MIRROR : LT_SI_REFLECT_DOMINANT;
+    int reflect = lt_cli_reflect(reflect_s);
     lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL, reflect};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;

@@ -94,8 +94,7 @@ int lt_cmd_error(int argc, char **argv)
         {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
         {"json", LT_OPT_STRING, &json, "FILE", "write the figures as JSON", .dst2 = NULL},
         {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
-        {"reflect", LT_OPT_CHOICE, &reflect_s, "D", "si: L_spec read along the dominant direction or the mirror one",
-         .choices = "dominant|mirror"},
+        LT_CLI_REFLECT_OPT(&reflect_s),
         LT_CLI_COMMON_OPTS(&c),
         {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
@@ -118,7 +117,7 @@ int lt_cmd_error(int argc, char **argv)
     }
     char err[2048];
     if (lt_session_mkdirs(out, err, sizeof err) != 0) return lt_cli_error(VERB, "%s", err), 1;
-    int reflect = strcmp(reflect_s, "mirror") == 0 ? LT_SI_REFLECT_MIRROR : LT_SI_REFLECT_DOMINANT;
+    int reflect = lt_cli_reflect(reflect_s);
     lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, reflect};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;

@@ -144,8 +144,7 @@ int lt_cmd_render(int argc, char **argv)
          .choices = "rgb565|rgba8888|rgba16f"},
         {"frames", LT_OPT_INT, &frames, "N", "render N frames and report the median ms (default 1)", .min = 1, .max = 10000},
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096},
-        {"reflect", LT_OPT_CHOICE, &reflect_s, "D", "si: L_spec read along the dominant direction or the mirror one",
-         .choices = "dominant|mirror"},
+        LT_CLI_REFLECT_OPT(&reflect_s),
         {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format f32|f16|rgb9e5 (default: the path's, docs/render.md)",
          .choices = "f32|f16|rgb9e5"},
         {"tile", LT_OPT_INT, &tile, "N", "tile size 32 or 64 (default 32)", .min = 32, .max = 64},
@@ -251,7 +250,7 @@ int lt_cmd_render(int argc, char **argv)
     uint64_t tprep = lt_clock_ns();
     if (lt_render_path_is_si(path)) {
         lt_si_opts o = {lt_render_path_dfmt(path), lfmt_s ? (lt_lfmt)lt_lfmt_parse(lfmt_s) : (lt_lfmt)-1, lspec, 0, 0, pool,
-                        strcmp(reflect_s, "mirror") == 0 ? LT_SI_REFLECT_MIRROR : LT_SI_REFLECT_DOMINANT};
+                        (lt_si_reflect)lt_cli_reflect(reflect_s)};
         if (lt_si_build(&si, &env, mats, sc.nmaterials > 0 ? sc.nmaterials : 0, &o, err, sizeof err) != 0) {
             lt_cli_error(VERB, "%s", err);
             goto done;

@@ -7,6 +7,7 @@
 
 #include "platform/simd_backend.h"
 #include "platform/threads.h"
+#include "render/si.h"
 
 void lt_cli_error(const char *verb, const char *fmt, ...)
 {
@@ -54,3 +55,5 @@ int lt_cli_subverbs(const char *verb, const lt_subverb *subs, int argc, char **a
     lt_cli_error(verb, "unknown subverb '%s'; see 'lutra %s --help'", argv[1], verb);
     return 2;
 }
+
+int lt_cli_reflect(const char *s) { return s && strcmp(s, "mirror") == 0 ? LT_SI_REFLECT_MIRROR : LT_SI_REFLECT_DOMINANT; }

@@ -24,6 +24,14 @@ typedef struct lt_cli_common {
      .help = "worker threads (default: online cores)", .min = 1, .max = 256},                   \
     {.name = "quiet", .kind = LT_OPT_FLAG, .dst = &(c)->quiet, .help = "no progress output"}
 
+/* The --reflect option of the verbs that build si tables (render, error, budget): the direction
+ * L_spec is read along (render/si.h lt_si_reflect). var: const char ** defaulting to "dominant". */
+#define LT_CLI_REFLECT_OPT(var)                                                                 \
+    {.name = "reflect", .kind = LT_OPT_CHOICE, .dst = (var), .metavar = "D",                    \
+     .help = "si: L_spec read along the dominant direction or the mirror one", .choices = "dominant|mirror"}
+/* lt_si_reflect of that option's value (NULL: the default, dominant). */
+int lt_cli_reflect(const char *s);
+
 /* Applies --simd (or LUTRA_SIMD). Returns 0, or prints why to stderr and returns -1. */
 int lt_cli_apply_common(const char *verb, const lt_cli_common *c);
 /* Threads to use: --threads or the online core count. */
