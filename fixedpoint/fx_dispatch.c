@@ -1,30 +1,8 @@
 /* fixedpoint/fx_dispatch.c: picks the backend's array entry point (fixedpoint/fx_simd.h). */
 #include "fixedpoint/fx_simd.h"
 
-#define LT_FX_PICK(fn, b, ...)                                                     \
-    do {                                                                           \
-        switch (b) {                                                               \
-        LT_FX_CASE_SSE2(fn, __VA_ARGS__)                                           \
-        LT_FX_CASE_AVX2(fn, __VA_ARGS__)                                           \
-        LT_FX_CASE_NEON(fn, __VA_ARGS__)                                           \
-        default: fn##_scalar(__VA_ARGS__); break;                                  \
-        }                                                                          \
-    } while (0)
-#ifdef LT_HAVE_SSE2
-#define LT_FX_CASE_SSE2(fn, ...) case LT_SIMD_SSE2: fn##_sse2(__VA_ARGS__); break;
-#else
-#define LT_FX_CASE_SSE2(fn, ...)
-#endif
-#ifdef LT_HAVE_AVX2
-#define LT_FX_CASE_AVX2(fn, ...) case LT_SIMD_AVX2: fn##_avx2(__VA_ARGS__); break;
-#else
-#define LT_FX_CASE_AVX2(fn, ...)
-#endif
-#ifdef LT_HAVE_NEON
-#define LT_FX_CASE_NEON(fn, ...) case LT_SIMD_NEON: fn##_neon(__VA_ARGS__); break;
-#else
-#define LT_FX_CASE_NEON(fn, ...)
-#endif
+/* every entry below: the backend-b twin of the array kernel (platform/simd_backend.h) */
+#define LT_FX_PICK(fn, b, ...) LT_SIMD_PICK(b, fn)(__VA_ARGS__)
 
 void lt_fx_lut_fetch_n_b(lt_simd_backend b, const lt_fx_lut *t, int n, const int32_t *const *c, int32_t *out)
 { LT_FX_PICK(lt_fx_lut_fetch_n, b, t, n, c, out); }

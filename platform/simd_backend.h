@@ -30,4 +30,26 @@ void lt_simd_set(lt_simd_backend b);
 /* Reads LUTRA_SIMD; returns 0 or -1 with a message (bad value) in err. */
 int lt_simd_init_from_env(char *err, unsigned long n);
 
+/* LT_SIMD_PICK(b, fn): the backend-b twin of a kernel compiled once per backend (a *.simd.c
+ * entry point fn_scalar, fn_sse2, fn_avx2, fn_neon), as a function designator, falling back to
+ * fn_scalar for a backend this build lacks:  LT_SIMD_PICK(be, lt_si_shade_k)(t, m, n, ...).
+ * Only the backends of the build (LT_HAVE_*) are named, so the others need not exist; b is
+ * evaluated up to three times, so pass a variable. */
+#define LT_SIMD_PICK(b, fn) (LT_SIMD_PICK_SSE2_(b, fn) LT_SIMD_PICK_AVX2_(b, fn) LT_SIMD_PICK_NEON_(b, fn)((void)(b), fn##_scalar))
+#ifdef LT_HAVE_SSE2
+#define LT_SIMD_PICK_SSE2_(b, fn) (b) == LT_SIMD_SSE2 ? fn##_sse2:
+#else
+#define LT_SIMD_PICK_SSE2_(b, fn)
+#endif
+#ifdef LT_HAVE_AVX2
+#define LT_SIMD_PICK_AVX2_(b, fn) (b) == LT_SIMD_AVX2 ? fn##_avx2:
+#else
+#define LT_SIMD_PICK_AVX2_(b, fn)
+#endif
+#ifdef LT_HAVE_NEON
+#define LT_SIMD_PICK_NEON_(b, fn) (b) == LT_SIMD_NEON ? fn##_neon:
+#else
+#define LT_SIMD_PICK_NEON_(b, fn)
+#endif
+
 #endif

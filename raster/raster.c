@@ -759,37 +759,9 @@ fail:
 
 /* ---- tiles ---- */
 
-static lt_rs_kernel_fn kernel_for(lt_simd_backend b)
-{
-    switch (b) {
-#ifdef LT_HAVE_SSE2
-    case LT_SIMD_SSE2: return lt_rs_kernel_sse2;
-#endif
-#ifdef LT_HAVE_AVX2
-    case LT_SIMD_AVX2: return lt_rs_kernel_avx2;
-#endif
-#ifdef LT_HAVE_NEON
-    case LT_SIMD_NEON: return lt_rs_kernel_neon;
-#endif
-    default: return lt_rs_kernel_scalar;
-    }
-}
+static lt_rs_kernel_fn kernel_for(lt_simd_backend b) { return LT_SIMD_PICK(b, lt_rs_kernel); }
 
-static lt_rs_resolve_fn resolve_for(lt_simd_backend b)
-{
-    switch (b) {
-#ifdef LT_HAVE_SSE2
-    case LT_SIMD_SSE2: return lt_rs_resolve_sse2;
-#endif
-#ifdef LT_HAVE_AVX2
-    case LT_SIMD_AVX2: return lt_rs_resolve_avx2;
-#endif
-#ifdef LT_HAVE_NEON
-    case LT_SIMD_NEON: return lt_rs_resolve_neon;
-#endif
-    default: return lt_rs_resolve_scalar;
-    }
-}
+static lt_rs_resolve_fn resolve_for(lt_simd_backend b) { return LT_SIMD_PICK(b, lt_rs_resolve); }
 
 void lt_raster_tile(lt_raster *r, int tile, int worker)
 {

@@ -4,18 +4,7 @@
 void lt_sifx_geo_lanes(lt_simd_backend be, const lt_sifx_tables *t, int m, int k, const int32_t *vert,
                        const int32_t *tri, const int32_t *b, lt_sifx_geo *g)
 {
-    switch (be) {
-#ifdef LT_HAVE_SSE2
-    case LT_SIMD_SSE2: lt_sifx_geo_n_sse2(t, m, k, vert, tri, b, g); return;
-#endif
-#ifdef LT_HAVE_AVX2
-    case LT_SIMD_AVX2: lt_sifx_geo_n_avx2(t, m, k, vert, tri, b, g); return;
-#endif
-#ifdef LT_HAVE_NEON
-    case LT_SIMD_NEON: lt_sifx_geo_n_neon(t, m, k, vert, tri, b, g); return;
-#endif
-    default: lt_sifx_geo_n_scalar(t, m, k, vert, tri, b, g); return;
-    }
+    LT_SIMD_PICK(be, lt_sifx_geo_n)(t, m, k, vert, tri, b, g);
 }
 
 void lt_sifx_geo_run(lt_simd_backend be, const lt_sifx_tables *t, int m, int k, const int32_t *vert,
