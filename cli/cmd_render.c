@@ -13,6 +13,7 @@
 #include "io/env.h"
 #include "io/exr_write.h"
 #include "io/fb_dump.h"
+#include "io/lmap_file.h"
 #include "io/scene.h"
 #include "io/tonemap.h"
 #include "platform/clock.h"
@@ -106,6 +107,18 @@ static int write_exr(const char *path, const lt_frame *f, int aovs, int as_float
     return lt_io_write_exr(path, w, h, ch, n, &o, err, errn);
 }
 
+/* Bytes of the frame's buffers, for checking that a change leaves every image as it was. */
+static void print_hashes(const lt_frame *f, int aovs)
+{
+    size_t n = (size_t)lt_frame_width(f) * (size_t)lt_frame_height(f);
+    printf("hash rgba %016llx\n", (unsigned long long)lt_fnv1a64(lt_frame_rgba(f), n * 4 * sizeof(float)));
+    if (aovs & LT_AOV_DEPTH)
+        printf("hash depth %016llx\n", (unsigned long long)lt_fnv1a64(lt_frame_depth(f), n * sizeof(float)));
+    if (aovs & LT_AOV_NORMAL)
+        printf("hash normal %016llx\n", (unsigned long long)lt_fnv1a64(lt_frame_normal(f), n * 3 * sizeof(float)));
+    if (aovs & LT_AOV_ID) printf("hash id %016llx\n", (unsigned long long)lt_fnv1a64(lt_frame_id(f), n * sizeof(uint32_t)));
+}
+
 int lt_cmd_render(int argc, char **argv)
 {
     static const lt_verb_info v = {
@@ -121,7 +134,7 @@ int lt_cmd_render(int argc, char **argv)
     const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
     const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "dominant";
     int tile = 0;
-    int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0;
+    int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0, hash = 0;
     double exposure = 0.0;
     lt_cli_common c = {0};
     const lt_opt opts[] = {
@@ -137,6 +150,7 @@ int lt_cmd_render(int argc, char **argv)
          .max = 64},
         {"output", LT_OPT_STRING, &out, "F.exr", "EXR output (half; --float for float)", .shortname = 'o'},
         {"float", LT_OPT_FLAG, &as_float, NULL, "store the EXR as float", .dst2 = NULL},
+        {"hash", LT_OPT_FLAG, &hash, NULL, "print the FNV-1a 64 of the float framebuffer and of each AOV", .dst2 = NULL},
         {"aov", LT_OPT_STRING, &aov_s, "LIST", "extra EXR layers: depth,normal,id,overdraw", .dst2 = NULL},
         {"png", LT_OPT_STRING, &png, "F.png", "tone-mapped PNG output", .dst2 = NULL},
         {"dump", LT_OPT_STRING, &dump, "F.raw", "framebuffer dump as a device holds it (+ F.raw.json)", .dst2 = NULL},
@@ -335,6 +349,8 @@ int lt_cmd_render(int argc, char **argv)
             goto done;
         }
     }
+
+    if (hash) print_hashes(fr, aovs);
 
     /* outputs */
     int defaults = !out && !png && !dump;
