@@ -135,8 +135,10 @@ static void print_parts(const lt_image *env, const lt_si_tables *si)
 static int render(lt_frame *fr, const lt_sifx_chart *ch, const lt_si_tables *si, lt_render_path p)
 {
     char err[256];
-    lt_render_shading sh = {p, si, &si->lspec, NULL, NULL, 1, 0};
-    if (lt_frame_render(fr, &ch->scene, &sh, NULL, err, sizeof err) != 0) {
+    lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = p, .si = si}, err, sizeof err);
+    int rc = sh ? lt_frame_render(fr, &ch->scene, sh, NULL, err, sizeof err) : -1;
+    lt_path_release(sh);
+    if (rc != 0) {
         fprintf(stderr, "render %s: %s\n", lt_render_path_name(p), err);
         return -1;
     }

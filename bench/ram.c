@@ -51,20 +51,22 @@ int main(int argc, char **argv)
     size_t c_frame = cur() - c0;
     /* a first si-u16 frame grows the raster's per-frame buffers (bins, triangle setup) and the
      * frame's world vertices; the si-fixed frame after it adds only its own integer set */
-    lt_render_shading su = {LT_PATH_SI_U16, &si, &si.lspec, NULL, NULL, 1, 0};
+    lt_path *su = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_U16, .si = &si}, err, sizeof err);
     c0 = cur();
-    if (lt_frame_render(fr, &ch.scene, &su, NULL, err, sizeof err) != 0) return 1;
+    if (!su || lt_frame_render(fr, &ch.scene, su, NULL, err, sizeof err) != 0) return 1;
     size_t c_raster = cur() - c0;
-    lt_render_shading sh = {LT_PATH_SI_FIXED, &si, &si.lspec, NULL, NULL, 1, 0};
+    lt_path_release(su);
+    /* si-fixed's integer set is built by its prepare, and counted with its first frame */
     size_t base = cur();
     lt_mem_reset_peak();
-    if (lt_frame_render(fr, &ch.scene, &sh, NULL, err, sizeof err) != 0) {
+    lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_FIXED, .si = &si}, err, sizeof err);
+    if (!sh || lt_frame_render(fr, &ch.scene, sh, NULL, err, sizeof err) != 0) {
         fprintf(stderr, "%s\n", err);
         return 1;
     }
     size_t c_first = cur() - base, p_render = lt_mem_get_stats().peak - base;
     lt_mem_reset_peak();
-    lt_frame_render(fr, &ch.scene, &sh, NULL, err, sizeof err);
+    lt_frame_render(fr, &ch.scene, sh, NULL, err, sizeof err);
     size_t p_second = lt_mem_get_stats().peak - cur();
     lt_frame_stats st = lt_frame_stats_get(fr);
     (void)st;
@@ -87,6 +89,7 @@ int main(int argc, char **argv)
     printf("  total live after the first frame (without the source environment): %zu\n",
            c_scene + c_si + c_frame + c_raster + c_first);
     lt_sifx_free(&fx);
+    lt_path_release(sh);
     lt_frame_destroy(fr);
     lt_si_free(&si);
     lt_sifx_chart_free(&ch);

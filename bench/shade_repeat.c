@@ -1,6 +1,6 @@
 /* bench/shade_repeat.c: for bench/qemu-insn.sh's difference method. Linked into bench/cross_render
  * with -Wl,--wrap=lt_si_shade_rgba,--wrap=lt_sifx_shade_px, it makes every call the frame makes
- * to its shading entry (render/frame.c -> lt_si_shade_rgba, render/si_fixed_frame.c ->
+ * to its shading entry (render/path_si.c -> lt_si_shade_rgba, render/path_si_fixed.c ->
  * lt_sifx_shade_px) run 1 + K times on the very same inputs, K from the environment variable
  * LT_SHADE_REPEAT (default 0). Both entries only write their outputs from const inputs, so the
  * image is unchanged and the extra guest instructions are exactly K times the entries' inclusive

@@ -215,7 +215,7 @@ int lt_bench_frame_main(int argc, char **argv)
 
     lt_session *sess[MAXL] = {0};
     for (int i = 0; i < nseg; i++) {
-        lt_session_opts so = {scene, env, w, h, segs[i], thr[0], 0, 0, NULL, 0};
+        lt_session_opts so = {scene, env, w, h, segs[i], thr[0], 0, 0, NULL, 0, 0};
         sess[i] = lt_session_open(&so, err, sizeof err);
         if (!sess[i]) {
             lt_cli_error(VERB, "%s", err);

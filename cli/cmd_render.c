@@ -10,19 +10,13 @@
 
 #include "cli/cmd_model.h"
 #include "cli/common.h"
-#include "io/env.h"
+#include "cli/session.h"
 #include "io/exr_write.h"
 #include "io/fb_dump.h"
 #include "io/lmap_file.h"
-#include "io/scene.h"
 #include "io/tonemap.h"
-#include "platform/clock.h"
-#include "platform/mem.h"
 #include "platform/simd_backend.h"
 #include "render/frame.h"
-#include "tables/env_dist.h"
-#include "tables/env_mip.h"
-#include "tables/lmap_spec.h"
 
 #define VERB "render"
 
@@ -45,12 +39,6 @@ static void progress_cb(void *ctx, double done)
     b[40] = 0;
     fprintf(stderr, "\r[%s] %3d%%", b, pct);
     fflush(stderr);
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
 }
 
 static int mkdir_one(const char *dir)
@@ -139,7 +127,7 @@ int lt_cmd_render(int argc, char **argv)
     lt_cli_common c = {0};
     const lt_opt opts[] = {
         {"scene", LT_OPT_STRING, &scene_s, "NAME|FILE", "chart (default), bunny, dragon, extremes, or a scene file", .dst2 = NULL},
-        {"path", LT_OPT_CHOICE, &path_s, "P", "shading path (default si-u16)", .choices = "is|fis|si-f32|si-f16|si-u16|si-u8|si-fixed", .dst2 = NULL},
+        {"path", LT_OPT_CHOICE, &path_s, "P", "shading path (default si-u16)", .choices = lt_render_path_choices(), .dst2 = NULL},
         {"spp", LT_OPT_INT, &spp, "N", "samples per pixel for is and fis (default 16)", .min = 1, .max = 1 << 20},
         {"model", LT_OPT_CHOICE, &model_s, "M", "diffuse lobe: reduced (default) or original (is, fis)",
          .choices = "reduced|original"},
@@ -181,158 +169,56 @@ int lt_cmd_render(int argc, char **argv)
         return 2;
     }
 
+    if (w > LT_RASTER_MAX_SIZE || h > LT_RASTER_MAX_SIZE) {
+        lt_cli_error(VERB, "--size %dx%d: each side must be at most %d", w, h, LT_RASTER_MAX_SIZE);
+        return 2;
+    }
+    if (tile != 0 && tile != 32 && tile != 64) {
+        lt_cli_error(VERB, "--tile %d: expected 32 or 64", tile);
+        return 2;
+    }
+
     char err[2048];
-    lt_scene sc;
-    lt_scene_opts so = {segments, NULL};
-    if (lt_scene_load(scene_s, &so, &sc, err, sizeof err) != 0) {
+    int ret = 1;
+    lt_session_times tm = {0};
+    char out_exr[1200], out_png[1200];
+    lt_session_opts so = {scene_s, env_s, w, h, segments, lt_cli_threads(&c), aovs, lspec, NULL, lt_cli_reflect(reflect_s),
+                          tile};
+    lt_session *s = lt_session_open(&so, err, sizeof err);
+    if (!s) {
         lt_cli_error(VERB, "%s", err);
         return 1;
     }
-    if (w > 0) {
-        sc.width = w;
-        sc.height = h;
-    }
-    if (sc.width > LT_RASTER_MAX_SIZE || sc.height > LT_RASTER_MAX_SIZE) {
-        lt_cli_error(VERB, "--size %dx%d: each side must be at most %d", sc.width, sc.height, LT_RASTER_MAX_SIZE);
-        lt_scene_free(&sc);
-        return 2;
-    }
-    int ret = 1;
-    lt_mesh *meshes = NULL;
-    lt_image env = {0};
-    lt_pool *pool = NULL;
-    lt_frame *fr = NULL;
-    lt_material *mats = NULL;
-    lt_render_draw *draws = NULL;
-    lt_raster_draw *rd = NULL;
-    lt_si_tables si;
-    memset(&si, 0, sizeof si);
-    lt_si_lmap bg = {0};
-    lt_env_pyramid pyr = {0};
-    lt_env_dist dist = {0};
-    lt_is_mat *ism = NULL;
-    double *ms = NULL;
-    char out_exr[1200], out_png[1200];
-    if (lt_scene_meshes_load(&sc, &meshes, err, sizeof err) != 0) {
+    const lt_scene *sc = lt_session_scene(s);
+    lt_session_shade sel = {.path = path, .spp = spp, .seed = (uint32_t)seed, .model = model,
+                            .lfmt = lfmt_s ? 1 + lt_lfmt_parse(lfmt_s) : 0};
+    if (lt_session_select(s, &sel, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
-    const char *envspec = env_s ? env_s : sc.env;
-    lt_io_image_info info;
-    if (lt_io_env_load(envspec, &env, &info, err, sizeof err) != 0) {
-        lt_cli_error(VERB, "%s", err);
-        goto done;
-    }
-    int threads = lt_cli_threads(&c);
-    pool = lt_pool_create(threads);
-    if (!pool) {
-        lt_cli_error(VERB, "cannot start %d threads", threads);
-        goto done;
-    }
-    mats = lt_calloc((size_t)(sc.nmaterials > 0 ? sc.nmaterials : 1), sizeof *mats);
-    draws = lt_calloc((size_t)(sc.ninstances > 0 ? sc.ninstances : 1), sizeof *draws);
-    rd = lt_calloc((size_t)(sc.ninstances > 0 ? sc.ninstances : 1), sizeof *rd);
-    if (!mats || !draws || !rd) {
-        lt_cli_error(VERB, "out of memory");
-        goto done;
-    }
-    for (int i = 0; i < sc.nmaterials; i++) {
-        const lt_scene_material *m = &sc.materials[i];
-        memcpy(mats[i].rho, m->rho, sizeof mats[i].rho);
-        memcpy(mats[i].r, m->r, sizeof mats[i].r);
-        memcpy(mats[i].g, m->g, sizeof mats[i].g);
-        mats[i].s = m->s;
-    }
-    lt_scene_draws(&sc, meshes, rd);
-    for (int i = 0; i < sc.ninstances; i++) {
-        draws[i].raster = rd[i];
-        draws[i].normals = meshes[sc.instances[i].mesh].normals;
-        draws[i].material = (uint32_t)sc.instances[i].material;
-    }
-    lt_render_scene rs;
-    memset(&rs, 0, sizeof rs);
-    rs.draws = draws;
-    rs.ndraws = sc.ninstances;
-    rs.materials = mats;
-    rs.nmaterials = sc.nmaterials;
-    lt_scene_camera_matrices(&sc, &rs.camera.raster);
-    memcpy(rs.camera.eye, sc.camera.eye, sizeof rs.camera.eye);
-    rs.camera.fov_deg = sc.camera.fov_deg;
-
-    lt_render_shading sh = {path, NULL, NULL, NULL, NULL, spp, (uint32_t)seed};
-    lt_is_ctx isc = {0};
-    uint64_t tprep = lt_clock_ns();
-    if (lt_render_path_is_si(path)) {
-        lt_si_opts o = {lt_render_path_dfmt(path), lfmt_s ? (lt_lfmt)lt_lfmt_parse(lfmt_s) : (lt_lfmt)-1, lspec, 0, 0, pool,
-                        (lt_si_reflect)lt_cli_reflect(reflect_s)};
-        if (lt_si_build(&si, &env, mats, sc.nmaterials > 0 ? sc.nmaterials : 0, &o, err, sizeof err) != 0) {
-            lt_cli_error(VERB, "%s", err);
-            goto done;
-        }
-        sh.si = &si;
-        sh.background = &si.lspec;
-    } else {
-        if (lt_env_pyramid_build(&pyr, &env) != 0 || (path == LT_PATH_IS && lt_env_dist_build(&dist, &env) != 0)) {
-            lt_cli_error(VERB, "out of memory preparing the environment");
-            goto done;
-        }
-        ism = lt_malloc((size_t)(sc.nmaterials > 0 ? sc.nmaterials : 1) * sizeof *ism);
-        if (!ism || lt_is_mats_prepare(mats, sc.nmaterials, model, ism) != 0) {
-            lt_cli_error(VERB, "out of memory preparing the materials");
-            goto done;
-        }
-        lt_lspec_opts lo = {lspec > 0 ? lspec : 256, 1, 1, pool, NULL, NULL};
-        lt_lmap m0;
-        if (lt_lspec_build(&m0, &pyr, &lo) != 0) {
-            lt_cli_error(VERB, "cannot build the background map");
-            goto done;
-        }
-        rc = lt_si_lmap_from(&bg, &m0, LT_LFMT_F32);
-        lt_lmap_free(&m0);
-        if (rc != 0) {
-            lt_cli_error(VERB, "out of memory");
-            goto done;
-        }
-        isc.env = &env;
-        isc.dist = path == LT_PATH_IS ? &dist : NULL;
-        isc.pyr = &pyr;
-        sh.is = &isc;
-        sh.is_mats = ism;
-        sh.background = &bg;
-    }
-    double prep_ms = lt_clock_ms_since(tprep);
-
-    if (tile != 0 && tile != 32 && tile != 64) {
-        lt_cli_error(VERB, "--tile %d: expected 32 or 64", tile);
-        goto done;
-    }
-    lt_frame_config fc = {sc.width, sc.height, tile, lt_pool_threads(pool), aovs};
-    fr = lt_frame_create(&fc, err, sizeof err);
-    if (!fr) {
-        lt_cli_error(VERB, "%s", err);
-        goto done;
-    }
+    double prep_ms = lt_session_prep_ms(s);
+    lt_frame *fr = lt_session_frame(s);
     progress pg = {!c.quiet && isatty(2) && !lt_render_path_is_si(path), 0, frames + (frames > 1), -1};
     if (pg.on) lt_frame_set_progress(fr, progress_cb, &pg);
-    ms = lt_malloc((size_t)frames * sizeof *ms);
-    if (!ms) goto done;
-    lt_frame_stats st = {0}, acc = {0};
     /* with --frames N > 1, one warm-up frame first (caches, page faults), not counted */
-    int warm = frames > 1 ? 1 : 0;
-    for (int i = -warm; i < frames; i++) {
-        pg.frame = i + warm;
-        if (lt_frame_render(fr, &rs, &sh, pool, err, sizeof err) != 0) {
-            if (pg.on) fputc('\n', stderr);
-            lt_cli_error(VERB, "%s", err);
-            goto done;
-        }
-        st = lt_frame_stats_get(fr);
-        if (i < 0) continue;
-        ms[i] = st.total_ms;
-        acc.vertex_ms += st.vertex_ms;
-        acc.bin_ms += st.bin_ms;
-        acc.raster_ms += st.raster_ms;
-        acc.shade_ms += st.shade_ms;
+    if (frames > 1 && lt_session_render(s, 1, NULL, err, sizeof err) != 0) {
+        if (pg.on) fputc('\n', stderr);
+        lt_cli_error(VERB, "%s", err);
+        goto done;
+    }
+    pg.frame = frames > 1;
+    if (lt_session_render(s, frames, &tm, err, sizeof err) != 0) {
+        if (pg.on) fputc('\n', stderr);
+        lt_cli_error(VERB, "%s", err);
+        goto done;
+    }
+    lt_frame_set_progress(fr, NULL, NULL);
+    lt_frame_stats st = lt_session_stats(s), acc = {0};
+    for (int i = 0; i < frames; i++) {
+        acc.vertex_ms += tm.vertex[i];
+        acc.bin_ms += tm.bin[i];
+        acc.raster_ms += tm.raster[i];
+        acc.shade_ms += tm.shade[i];
     }
     if (pg.on) {
         pg.frame = pg.frames - 1;
@@ -342,7 +228,7 @@ int lt_cmd_render(int argc, char **argv)
     /* the same check the tests make: nothing non-finite reaches the framebuffer */
     {
         const float *px = lt_frame_rgba(fr);
-        size_t n = (size_t)sc.width * sc.height * 4, bad = 0;
+        size_t n = (size_t)sc->width * sc->height * 4, bad = 0;
         for (size_t i = 0; i < n; i++) bad += !isfinite(px[i]);
         if (bad) {
             lt_cli_error(VERB, "internal error: %zu non-finite framebuffer values", bad);
@@ -356,8 +242,8 @@ int lt_cmd_render(int argc, char **argv)
     int defaults = !out && !png && !dump;
     if (defaults) {
         if (mkdir_one("out") != 0) goto done;
-        snprintf(out_exr, sizeof out_exr, "out/%s.exr", sc.name);
-        snprintf(out_png, sizeof out_png, "out/%s.png", sc.name);
+        snprintf(out_exr, sizeof out_exr, "out/%s.exr", sc->name);
+        snprintf(out_png, sizeof out_png, "out/%s.png", sc->name);
         out = out_exr;
         png = out_png;
     }
@@ -365,21 +251,22 @@ int lt_cmd_render(int argc, char **argv)
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
-    if (png && lt_tonemap_write_png(png, lt_frame_rgba(fr), sc.width, sc.height, 0, exposure, err, sizeof err) != 0) {
+    if (png && lt_tonemap_write_png(png, lt_frame_rgba(fr), sc->width, sc->height, 0, exposure, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
-    if (dump && lt_fb_dump_write(dump, lt_fb_format_parse(dump_fmt), lt_frame_rgba(fr), sc.width, sc.height, 0, exposure,
+    if (dump && lt_fb_dump_write(dump, lt_fb_format_parse(dump_fmt), lt_frame_rgba(fr), sc->width, sc->height, 0, exposure,
                                  0, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
 
-    qsort(ms, (size_t)frames, sizeof *ms, cmp_double);
-    double med = frames % 2 ? ms[frames / 2] : 0.5 * (ms[frames / 2 - 1] + ms[frames / 2]);
-    printf("%s %dx%d %s %s %d thread%s: %.2f ms/frame", sc.name, sc.width, sc.height, lt_render_path_name(path),
-           lt_simd_name(lt_simd_active()), lt_pool_threads(pool), lt_pool_threads(pool) == 1 ? "" : "s", med);
-    if (frames > 1) printf(" (median of %d after 1 warm-up, min %.2f, max %.2f)", frames, ms[0], ms[frames - 1]);
+    int threads = lt_session_threads(s);
+    double med = lt_session_median(tm.total, frames), mn = tm.total[0], mx = tm.total[frames - 1]; /* sorted */
+    printf("%s %dx%d %s %s %d thread%s: %.2f ms/frame", sc->name, sc->width, sc->height, lt_render_path_name(path),
+           lt_simd_name(lt_simd_active()), threads, threads == 1 ? "" : "s", med);
+    if (frames > 1) printf(" (median of %d after 1 warm-up, min %.2f, max %.2f)", frames, mn, mx);
+    else printf(" (one cold frame: --frames N for the warm median)");
     printf("\n");
     if (!c.quiet) {
         double k = 1.0 / frames;
@@ -387,14 +274,16 @@ int lt_cmd_render(int argc, char **argv)
                "%llu triangles\n",
                acc.vertex_ms * k, acc.bin_ms * k, acc.raster_ms * k, acc.shade_ms * k, (unsigned long long)st.shaded,
                (unsigned long long)st.background, (unsigned long long)st.triangles);
-        if (lt_render_path_is_si(path))
-            printf("tables: %.1f KB (D slices %.1f KB %s, L_spec %.1f KB %s x %d levels, SH %.1f KB), lobes%s%s%s; "
-                   "built in %.0f ms\n",
-                   lt_si_bytes(&si) / 1024.0, si.d_bytes / 1024.0, lt_tab_format_name(si.dfmt), si.lspec.bytes / 1024.0,
-                   lt_lfmt_name(si.lspec.fmt), si.lspec.levels, si.sh_bytes / 1024.0,
-                   (si.lobes & LT_SI_LOBE_SS) ? " ss" : "", (si.lobes & LT_SI_LOBE_MS) ? " ms" : "",
-                   (si.lobes & LT_SI_LOBE_D) ? " d" : "", prep_ms);
-        else
+        const lt_si_tables *si = lt_session_si(s);
+        if (si) {
+            printf("tables: %.1f KB (D slices %.1f KB %s, L_spec %.1f KB %s x %d levels, SH %.1f KB), lobes%s%s%s",
+                   lt_si_bytes(si) / 1024.0, si->d_bytes / 1024.0, lt_tab_format_name(si->dfmt), si->lspec.bytes / 1024.0,
+                   lt_lfmt_name(si->lspec.fmt), si->lspec.levels, si->sh_bytes / 1024.0,
+                   (si->lobes & LT_SI_LOBE_SS) ? " ss" : "", (si->lobes & LT_SI_LOBE_MS) ? " ms" : "",
+                   (si->lobes & LT_SI_LOBE_D) ? " d" : "");
+            if (path == LT_PATH_SI_FIXED) printf("; si-fixed reads its integer set of %.1f KB", lt_session_table_bytes(s) / 1024.0);
+            printf("; built in %.0f ms\n", prep_ms);
+        } else
             printf("%s: %d spp, %s model; prepared in %.0f ms\n", lt_render_path_name(path), spp, model_s, prep_ms);
         if (out) printf("wrote %s\n", out);
         if (png) printf("wrote %s\n", png);
@@ -402,19 +291,6 @@ int lt_cmd_render(int argc, char **argv)
     }
     ret = 0;
 done:
-    lt_free(ms);
-    lt_frame_destroy(fr);
-    lt_si_free(&si);
-    lt_si_lmap_free(&bg);
-    lt_env_pyramid_free(&pyr);
-    if (dist.p_uv) lt_env_dist_free(&dist);
-    lt_free(ism);
-    lt_free(rd);
-    lt_free(draws);
-    lt_free(mats);
-    if (pool) lt_pool_destroy(pool);
-    lt_image_free(&env);
-    if (meshes) lt_scene_meshes_free(meshes, sc.nmeshes);
-    lt_scene_free(&sc);
+    lt_session_close(s);
     return ret;
 }

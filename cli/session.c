@@ -13,7 +13,7 @@
 #include "io/heatmap.h"
 #include "platform/clock.h"
 #include "platform/mem.h"
-#include "render/si_fixed.h"
+#include "render/path_is_env.h"
 #include "shading/fresnel.h"
 #include "shading/model.h"
 #include "tables/env_dist.h"
@@ -24,7 +24,7 @@
 #include "tables/sh_env.h"
 
 #define MAX_SLOTS 8
-#define MAX_SI 32
+#define MAX_PATHS 48
 
 typedef struct slot {
     int threads;
@@ -32,14 +32,11 @@ typedef struct slot {
     lt_frame *frame;
 } slot;
 
-typedef struct si_entry {
-    lt_tab_format dfmt;
-    int mu_res;
-    int lspec_size;   /* L_spec level-0 size it was built with (resolved: never 0) */
-    int own_all;      /* 1: built by lt_si_build (lt_si_free); 0: rebaked D slices over a base's L_spec */
-    size_t fx_bytes;  /* si-fixed's integer tables built from these (0: not counted yet) */
-    lt_si_tables t;
-} si_entry;
+/* A prepared path, kept for the session's life (or until lt_session_drop_si for si paths). */
+typedef struct path_entry {
+    lt_session_shade key; /* resolved: no zero defaults */
+    lt_path *p;
+} path_entry;
 
 struct lt_session {
     lt_session_opts o;
@@ -54,18 +51,13 @@ struct lt_session {
     lt_render_scene rs;
     slot slots[MAX_SLOTS];
     int nslots, cur;
-    si_entry si[MAX_SI];
-    int nsi;
-    /* is / fis, built on first use */
+    path_entry paths[MAX_PATHS];
+    int npaths;
+    /* what every is / fis path reads besides its materials, built on first use */
     int is_ready;
-    lt_env_pyramid pyr;
-    lt_env_dist dist;
-    lt_is_mat *ism;
-    lt_si_lmap bg;
-    lt_is_ctx isc;
-    lt_render_shading sh;
+    lt_path_is_env is_env;
+    const lt_path *sel_path;
     lt_session_shade sel;
-    const lt_si_tables *sel_si;
     double prep_ms;
     uint8_t *mask;
     int mask_valid;
@@ -140,12 +132,6 @@ bad:
     return NULL;
 }
 
-static void si_entry_free(si_entry *e)
-{
-    if (e->own_all) lt_si_free(&e->t);
-    else lt_si_free_d(&e->t);
-}
-
 void lt_session_close(lt_session *s)
 {
     if (!s) return;
@@ -153,13 +139,8 @@ void lt_session_close(lt_session *s)
         lt_frame_destroy(s->slots[i].frame);
         if (s->slots[i].pool) lt_pool_destroy(s->slots[i].pool);
     }
-    lt_session_drop_si(s);
-    if (s->is_ready) {
-        lt_env_pyramid_free(&s->pyr);
-        if (s->dist.p_uv) lt_env_dist_free(&s->dist);
-        lt_si_lmap_free(&s->bg);
-    }
-    lt_free(s->ism);
+    for (int i = 0; i < s->npaths; i++) lt_path_release(s->paths[i].p);
+    if (s->is_ready) lt_path_is_env_free(&s->is_env);
     lt_free(s->times);
     lt_free(s->mask);
     lt_free(s->rd);
@@ -187,7 +168,7 @@ int lt_session_set_threads(lt_session *s, int threads, char *err, size_t errn)
         snprintf(err, errn, "cannot start %d threads", threads);
         return -1;
     }
-    lt_frame_config fc = {s->sc.width, s->sc.height, 0, lt_pool_threads(sl->pool), s->o.aovs};
+    lt_frame_config fc = {s->sc.width, s->sc.height, s->o.tile, lt_pool_threads(sl->pool), s->o.aovs};
     sl->frame = lt_frame_create(&fc, err, errn);
     if (!sl->frame) {
         lt_pool_destroy(sl->pool);
@@ -198,121 +179,122 @@ int lt_session_set_threads(lt_session *s, int threads, char *err, size_t errn)
     return 0;
 }
 
-/* ---- si tables at another mu resolution: lt_si_rebuild_d re-bakes the D slices over the
- * L_spec and SH of the 32-node build, so a resolution sweep does not prefilter L_spec again. */
+/* ---- prepared paths, cached by their resolved options. The session only decides what to
+ * lend: an si path at another mu resolution re-bakes the D slices over the LT_SI_MU_RES build
+ * (no second L_spec prefilter), si-fixed reads the si-u16 build, and every is / fis path reads
+ * one environment preparation. */
 
-static const lt_si_tables *si_get(lt_session *s, lt_tab_format f, int N, int L, char *err, size_t errn)
+static lt_session_shade resolve(const lt_session *s, const lt_session_shade *sh)
 {
-    for (int i = 0; i < s->nsi; i++)
-        if (s->si[i].dfmt == f && s->si[i].mu_res == N && s->si[i].lspec_size == L) return &s->si[i].t;
-    if (s->nsi >= MAX_SI - 1) {
-        fail(err, errn, "%s", "too many table variants in one session (lt_session_drop_si frees them)");
-        return NULL;
-    }
-    const lt_si_tables *base = NULL;
-    if (N != LT_SI_MU_RES) {
-        base = si_get(s, f, LT_SI_MU_RES, L, err, errn);
-        if (!base) return NULL;
-    }
-    si_entry *e = &s->si[s->nsi];
-    memset(e, 0, sizeof *e);
-    e->dfmt = f;
-    e->mu_res = N;
-    e->lspec_size = L;
+    lt_session_shade k = *sh;
+    int si = lt_render_path_is_si(k.path);
+    if (k.spp <= 0) k.spp = LT_PATH_SPP;
+    if (k.mu_res <= 0) k.mu_res = LT_SI_MU_RES;
+    if (k.lspec_size <= 0) k.lspec_size = s->o.lspec_size > 0 ? s->o.lspec_size : LT_PATH_LSPEC_SIZE;
+    if (si) k.spp = 0, k.seed = 0; /* the si paths take no samples */
+    else k.mu_res = 0, k.lfmt = 0;
+    return k;
+}
+
+static int same_key(const lt_session_shade *a, const lt_session_shade *b)
+{
+    return a->path == b->path && a->spp == b->spp && a->seed == b->seed && a->model == b->model && a->mu_res == b->mu_res &&
+           a->lspec_size == b->lspec_size && a->lfmt == b->lfmt;
+}
+
+static const lt_path *path_get(lt_session *s, const lt_session_shade *key, char *err, size_t errn);
+
+static int is_env_ready(lt_session *s, char *err, size_t errn)
+{
+    if (s->is_ready) return 0;
+    int L = s->o.lspec_size > 0 ? s->o.lspec_size : LT_PATH_LSPEC_SIZE;
     uint64_t t0 = lt_clock_ns();
-    lt_pool *pool = s->slots[s->cur].pool;
-    if (!base) {
-        lt_si_opts o = {f, (lt_lfmt)-1, L, 0, 0, pool, (lt_si_reflect)s->o.reflect};
-        if (lt_si_build(&e->t, &s->env, s->mats, s->sc.nmaterials, &o, err, errn) != 0) return NULL;
-        e->own_all = 1;
-    } else if (lt_si_rebuild_d(&e->t, base, s->mats, N, pool, err, errn) != 0)
-        return NULL;
+    if (lt_path_is_env_build(&s->is_env, &s->env, L, 1, s->slots[s->cur].pool, err, errn) != 0) return -1;
     s->prep_ms += lt_clock_ms_since(t0);
-    s->nsi++;
-    return &e->t;
+    s->is_ready = 1;
+    return 0;
+}
+
+/* What the path with this key may borrow from paths already prepared (preparing them first). */
+static int lend(lt_session *s, const lt_session_shade *k, lt_path_opts *o, char *err, size_t errn)
+{
+    if (!lt_render_path_is_si(k->path)) {
+        if (is_env_ready(s, err, errn) != 0) return -1;
+        o->is = &s->is_env.ctx;
+        o->background = &s->is_env.bg;
+        return 0;
+    }
+    if (k->path == LT_PATH_SI_FIXED) { /* the very tables of si-u16 */
+        lt_session_shade u = *k;
+        u.path = LT_PATH_SI_U16;
+        const lt_path *p = path_get(s, &u, err, errn);
+        if (!p) return -1;
+        o->si = lt_path_si(p);
+    } else if (k->mu_res != LT_SI_MU_RES) {
+        lt_session_shade b = *k;
+        b.mu_res = LT_SI_MU_RES;
+        const lt_path *p = path_get(s, &b, err, errn);
+        if (!p) return -1;
+        o->si_base = lt_path_si(p);
+    }
+    return 0;
+}
+
+static const lt_path *path_get(lt_session *s, const lt_session_shade *k, char *err, size_t errn)
+{
+    for (int i = 0; i < s->npaths; i++)
+        if (same_key(&s->paths[i].key, k)) return s->paths[i].p;
+    if (s->npaths >= MAX_PATHS - 2) {
+        fail(err, errn, "%s", "too many prepared paths in one session (lt_session_drop_si frees the si ones)");
+        return NULL;
+    }
+    lt_path_opts o = {.path = k->path, .env = &s->env, .mats = s->mats, .nmat = s->sc.nmaterials,
+                      .pool = s->slots[s->cur].pool, .spp = k->spp, .seed = k->seed, .model = k->model,
+                      .mu_res = k->mu_res, .lspec_size = k->lspec_size, .lfmt = k->lfmt,
+                      .reflect = (lt_si_reflect)s->o.reflect};
+    if (lend(s, k, &o, err, errn) != 0) return NULL;
+    lt_path *p = lt_path_prepare(&o, err, errn);
+    if (!p) return NULL;
+    s->prep_ms += lt_path_prep_ms(p);
+    s->paths[s->npaths].key = *k;
+    s->paths[s->npaths++].p = p;
+    return p;
 }
 
 void lt_session_drop_si(lt_session *s)
 {
-    for (int i = s->nsi - 1; i >= 0; i--) si_entry_free(&s->si[i]);
-    s->nsi = 0;
-    if (s->sel_si) { /* the selection pointed into what was freed: nothing is selected now */
-        s->sel_si = NULL;
-        s->sel.path = LT_PATH_COUNT;
-        memset(&s->sh, 0, sizeof s->sh);
+    int n = 0;
+    for (int i = 0; i < s->npaths; i++) {
+        if (!lt_render_path_is_si(s->paths[i].key.path)) {
+            s->paths[n++] = s->paths[i];
+            continue;
+        }
+        if (s->sel_path == s->paths[i].p) { /* the selection is freed: nothing is selected now */
+            s->sel_path = NULL;
+            s->sel.path = LT_PATH_COUNT;
+        }
+        lt_path_release(s->paths[i].p);
     }
-}
-
-static int is_prepare(lt_session *s, char *err, size_t errn)
-{
-    if (s->is_ready) return 0;
-    uint64_t t0 = lt_clock_ns();
-    if (lt_env_pyramid_build(&s->pyr, &s->env) != 0) return fail(err, errn, "%s", "out of memory preparing the environment");
-    if (lt_env_dist_build(&s->dist, &s->env) != 0) {
-        lt_env_pyramid_free(&s->pyr);
-        return fail(err, errn, "%s", "out of memory preparing the environment");
-    }
-    s->ism = lt_malloc((size_t)(s->sc.nmaterials > 0 ? s->sc.nmaterials : 1) * sizeof *s->ism);
-    lt_lspec_opts lo = {s->o.lspec_size > 0 ? s->o.lspec_size : 256, 1, 1, s->slots[s->cur].pool, NULL, NULL};
-    lt_lmap m0;
-    int bad = !s->ism || lt_is_mats_prepare(s->mats, s->sc.nmaterials, LT_MODEL_REDUCED, s->ism) != 0;
-    if (!bad && lt_lspec_build(&m0, &s->pyr, &lo) != 0) bad = 1;
-    else if (!bad) {
-        bad = lt_si_lmap_from(&s->bg, &m0, LT_LFMT_F32) != 0;
-        lt_lmap_free(&m0);
-    }
-    if (bad) {
-        lt_env_pyramid_free(&s->pyr);
-        lt_env_dist_free(&s->dist);
-        lt_free(s->ism);
-        s->ism = NULL;
-        return fail(err, errn, "%s", "cannot prepare the is/fis materials or the background map");
-    }
-    s->isc.env = &s->env;
-    s->isc.dist = &s->dist;
-    s->isc.pyr = &s->pyr;
-    s->is_ready = 1;
-    s->prep_ms += lt_clock_ms_since(t0);
-    return 0;
+    /* release in reverse order of preparation would matter only for lent tables; every lender of
+     * an si path is an si path too, and all of them go here together */
+    s->npaths = n;
 }
 
 int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size_t errn)
 {
     if ((unsigned)sh->path >= LT_PATH_COUNT) return fail(err, errn, "%s", "unknown shading path");
     s->prep_ms = 0;
-    lt_session_shade sel = *sh;
-    if (sel.spp <= 0) sel.spp = 16;
-    if (sel.mu_res <= 0) sel.mu_res = LT_SI_MU_RES;
-    memset(&s->sh, 0, sizeof s->sh);
-    s->sh.path = sel.path;
-    s->sh.spp = sel.spp;
-    s->sh.seed = sel.seed;
-    s->sel_si = NULL;
-    if (lt_render_path_is_si(sel.path)) {
-        if (sel.model != LT_MODEL_REDUCED)
-            return fail(err, errn, "%s", "the si paths render the reduced model only (original: is or fis)");
-        if (sel.mu_res < 2 || sel.mu_res > 4096) return fail(err, errn, "%s", "mu resolution out of 2..4096");
-        if (sel.lspec_size <= 0) sel.lspec_size = s->o.lspec_size > 0 ? s->o.lspec_size : 256;
-        if (sel.lspec_size < 8 || sel.lspec_size > 4096) return fail(err, errn, "%s", "L_spec size out of 8..4096");
-        const lt_si_tables *t = si_get(s, lt_render_path_dfmt(sel.path), sel.mu_res, sel.lspec_size, err, errn);
-        if (!t) return -1;
-        s->sh.si = t;
-        s->sh.background = &t->lspec;
-        s->sel_si = t;
-    } else {
-        if (is_prepare(s, err, errn) != 0) return -1;
-        for (int i = 0; i < s->sc.nmaterials; i++) lt_is_mat_set_model(&s->ism[i], sel.model);
-        s->sh.is = &s->isc;
-        s->sh.is_mats = s->ism;
-        s->sh.background = &s->bg;
-    }
-    s->sel = sel;
+    lt_session_shade k = resolve(s, sh);
+    const lt_path *p = path_get(s, &k, err, errn);
+    if (!p) return -1;
+    s->sel_path = p;
+    s->sel = k;
     return 0;
 }
 
 int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err, size_t errn)
 {
-    if ((unsigned)s->sel.path >= LT_PATH_COUNT) return fail(err, errn, "%s", "no shading path selected");
+    if (!s->sel_path) return fail(err, errn, "%s", "no shading path selected");
     if (frames < 0) frames = 0;
     if (frames * 5 > s->times_cap) {
         lt_free(s->times);
@@ -325,7 +307,7 @@ int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err,
     }
     slot *sl = &s->slots[s->cur];
     for (int i = 0; i < frames; i++) {
-        if (lt_frame_render(sl->frame, &s->rs, &s->sh, sl->pool, err, errn) != 0) return -1;
+        if (lt_frame_render(sl->frame, &s->rs, s->sel_path, sl->pool, err, errn) != 0) return -1;
         lt_frame_stats st = lt_frame_stats_get(sl->frame);
         s->times[i] = st.total_ms;
         s->times[frames + i] = st.vertex_ms;
@@ -355,30 +337,11 @@ lt_pool *lt_session_pool(const lt_session *s) { return s->slots[s->cur].pool; }
 lt_frame *lt_session_frame(const lt_session *s) { return s->slots[s->cur].frame; }
 const float *lt_session_rgba(const lt_session *s) { return lt_frame_rgba(s->slots[s->cur].frame); }
 lt_frame_stats lt_session_stats(const lt_session *s) { return lt_frame_stats_get(s->slots[s->cur].frame); }
-const lt_si_tables *lt_session_si(const lt_session *s) { return s->sel_si; }
+const lt_si_tables *lt_session_si(const lt_session *s) { return s->sel_path ? lt_path_si(s->sel_path) : NULL; }
+const lt_path *lt_session_path(const lt_session *s) { return s->sel_path; }
 double lt_session_prep_ms(const lt_session *s) { return s->prep_ms; }
 
-/* si-fixed builds its integer tables inside the frame from the si-u16 build; its bytes are those
- * of lt_sifx_build on the same tables (built once here, only to count them). */
-size_t lt_session_table_bytes(const lt_session *s)
-{
-    if (!s->sel_si) return 0;
-    if (s->sel.path != LT_PATH_SI_FIXED) return lt_si_bytes(s->sel_si);
-    for (int i = 0; i < s->nsi; i++)
-        if (&s->si[i].t == s->sel_si) {
-            si_entry *e = (si_entry *)&s->si[i];
-            if (!e->fx_bytes) {
-                lt_sifx_tables fx;
-                char err[256];
-                if (lt_sifx_build(&fx, &e->t, err, sizeof err) == 0) {
-                    e->fx_bytes = lt_sifx_bytes(&fx);
-                    lt_sifx_free(&fx);
-                }
-            }
-            return e->fx_bytes;
-        }
-    return 0;
-}
+size_t lt_session_table_bytes(const lt_session *s) { return s->sel_path ? lt_path_bytes(s->sel_path) : 0; }
 
 const uint8_t *lt_session_mask(lt_session *s)
 {

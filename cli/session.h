@@ -1,5 +1,5 @@
-/* cli/session.h: one "set up and render" layer for every verb that renders frames (bench, error,
- * report; render is meant to move onto it): a scene (built-in name or file), an environment (file
+/* cli/session.h: one "set up and render" layer for every verb that renders frames (render, bench,
+ * error, report, budget): a scene (built-in name or file), an environment (file
  * or studio), the shading of each path (si tables per format and mu resolution, the is/fis
  * context), one frame and one pool per thread count, and N frames rendered with their times.
  *
@@ -33,6 +33,7 @@ typedef struct lt_session_opts {
     int lspec_size;      /* L_spec level-0 size (0: 256) */
     const char *data_dir; /* shared data folder (NULL: the scene loader's search) */
     int reflect;         /* si: lt_si_reflect (0: the dominant direction) */
+    int tile;            /* tile size 32 or 64 (0: 32) */
 } lt_session_opts;
 
 /* How the selected path shades. */
@@ -43,6 +44,7 @@ typedef struct lt_session_shade {
     lt_model_kind model; /* is / fis diffuse lobe (si: reduced only) */
     int mu_res;          /* si: D-slice nodes along mu (0: LT_SI_MU_RES = 32) */
     int lspec_size;      /* si: L_spec level-0 size (0: the session's lspec_size) */
+    int lfmt;            /* si: 0 the path's L format, else 1 + lt_lfmt */
 } lt_session_shade;
 
 /* Times of the frames of one lt_session_render call, in ms (arrays of `frames`). */
@@ -83,6 +85,7 @@ lt_frame_stats lt_session_stats(const lt_session *s);  /* of the last frame */
 /* Bytes of the selected path's tables (si: D slices + L_spec + SH; is/fis: 0). */
 size_t lt_session_table_bytes(const lt_session *s);
 const lt_si_tables *lt_session_si(const lt_session *s); /* selected si tables, or NULL */
+const lt_path *lt_session_path(const lt_session *s);    /* the selected path, or NULL */
 double lt_session_prep_ms(const lt_session *s);         /* build time of the last select (0 if reused) */
 
 /* Median of n values (sorts v). */

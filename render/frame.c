@@ -8,14 +8,14 @@
 
 #include "platform/clock.h"
 #include "platform/mem.h"
-#include "render/fis.h"
-#include "render/si_fixed.h"
 
 #define PAD 16 /* SoA arrays hold a multiple of 16 entries: the widest SIMD chunk */
 
 typedef struct worker {
     /* SoA scratch for one tile, (tile^2 + PAD) entries each */
-    float *a[9];      /* p x y z, n x y z, out r g b */
+    float *a[6];      /* p x y z, n x y z */
+    void *scratch;    /* the path's, ops->scratch bytes per slot */
+    size_t scratch_bytes;
     int32_t *pix;     /* pixel index per slot */
     int32_t *order;   /* covered pixel indices in tile order */
     uint32_t *count;  /* per draw (ncount), zero between tiles */
@@ -39,40 +39,19 @@ struct lt_frame {
     size_t wv_cap;
     int xf_cap;
     const lt_render_scene *sc;
-    const lt_render_shading *sh;
+    const lt_path *path;
     float cam_rot[9]; /* camera -> world rotation, row-major */
     float tan_half, aspect;
     atomic_int tiles_done;
     void (*progress)(void *ctx, double done);
     void *progress_ctx;
     lt_frame_stats st;
-    lt_sifx_frame *fx; /* si-fixed: integer tables, vertices and scratch */
 };
-
-static const char *const path_names[LT_PATH_COUNT] = {"is", "fis", "si-f32", "si-f16", "si-u16", "si-u8", "si-fixed"};
-
-const char *lt_render_path_name(lt_render_path p) { return (unsigned)p < LT_PATH_COUNT ? path_names[p] : "?"; }
-int lt_render_path_parse(const char *s)
-{
-    for (int i = 0; i < LT_PATH_COUNT; i++)
-        if (s && strcmp(s, path_names[i]) == 0) return i;
-    return -1;
-}
-int lt_render_path_is_si(lt_render_path p) { return p >= LT_PATH_SI_F32 && p <= LT_PATH_SI_FIXED; }
-lt_tab_format lt_render_path_dfmt(lt_render_path p)
-{
-    switch (p) {
-    case LT_PATH_SI_F16: return LT_TAB_F16;
-    case LT_PATH_SI_U16:
-    case LT_PATH_SI_FIXED: return LT_TAB_U16;
-    case LT_PATH_SI_U8: return LT_TAB_U8;
-    default: return LT_TAB_F32;
-    }
-}
 
 static void worker_free(worker *w)
 {
-    for (int i = 0; i < 9; i++) lt_free_aligned(w->a[i]);
+    for (int i = 0; i < 6; i++) lt_free_aligned(w->a[i]);
+    lt_free_aligned(w->scratch);
     lt_free_aligned(w->pix);
     lt_free(w->order);
     lt_free(w->count);
@@ -94,7 +73,6 @@ void lt_frame_destroy(lt_frame *f)
     lt_free(f->rd);
     lt_free(f->wv);
     lt_free(f->voff);
-    lt_sifx_frame_free(f->fx);
     lt_free(f);
 }
 
@@ -124,7 +102,7 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
     size_t ts = (size_t)f->cfg.tile_size * (size_t)f->cfg.tile_size + PAD;
     for (int i = 0; ok && i < f->nw; i++) {
         worker *w = &f->w[i];
-        for (int k = 0; k < 9; k++) ok = ok && (w->a[k] = lt_malloc_aligned(ts * sizeof(float), 64)) != NULL;
+        for (int k = 0; k < 6; k++) ok = ok && (w->a[k] = lt_malloc_aligned(ts * sizeof(float), 64)) != NULL;
         w->pix = lt_malloc_aligned(ts * sizeof(int32_t), 64);
         w->order = lt_malloc(ts * sizeof(int32_t));
         w->distinct = lt_malloc(ts * sizeof(uint32_t));
@@ -163,8 +141,18 @@ static void normal_matrix(const float m[16], float out[9])
         for (int c = 0; c < 3; c++) out[r * 3 + c] = (float)((det != 0 && isfinite(det)) ? cof[r][c] * s : a[r][c]);
 }
 
-static int grow(lt_frame *f, const lt_render_scene *sc)
+static int grow(lt_frame *f, const lt_render_scene *sc, size_t scratch_per_slot)
 {
+    size_t sb = scratch_per_slot * ((size_t)f->cfg.tile_size * (size_t)f->cfg.tile_size + PAD);
+    for (int i = 0; i < f->nw; i++) {
+        worker *w = &f->w[i];
+        if (w->scratch_bytes >= sb) continue;
+        void *p = lt_malloc_aligned(sb, 64);
+        if (!p) return -1;
+        lt_free_aligned(w->scratch);
+        w->scratch = p;
+        w->scratch_bytes = sb;
+    }
     if (sc->ndraws > f->xf_cap) {
         float *x = lt_realloc(f->xf, (size_t)sc->ndraws * 21 * sizeof(float));
         if (x) f->xf = x;
@@ -204,51 +192,11 @@ static int grow(lt_frame *f, const lt_render_scene *sc)
     return 0;
 }
 
-static void shade_is(lt_frame *f, worker *w, int m, int base, int n)
+/* The background: the path's environment lookup along the primary rays of the tile's rows, and
+ * the AOVs' background values. Returns the pixels written. */
+static int tile_background(lt_frame *f, worker *w, const lt_raster_vis *vis, int x0, int y0, int x1, int y1)
 {
-    const lt_render_shading *sh = f->sh;
-    const float *eye = f->sc->camera.eye;
-    for (int i = base; i < base + n; i++) {
-        float nn[3] = {w->a[3][i], w->a[4][i], w->a[5][i]};
-        float v[3] = {eye[0] - w->a[0][i], eye[1] - w->a[1][i], eye[2] - w->a[2][i]};
-        float lv = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        float ln = sqrtf(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-        for (int k = 0; k < 3; k++) {
-            v[k] = lv > 0 ? v[k] / lv : (k == 2);
-            nn[k] = ln > 0 && isfinite(ln) ? nn[k] / ln : v[k];
-        }
-        float rgb[3] = {0, 0, 0};
-        if (f->sh->path == LT_PATH_IS)
-            lt_is_shade(sh->is, nn, v, &sh->is_mats[m], (uint32_t)w->pix[i], sh->seed, sh->spp, rgb);
-        else
-            lt_fis_shade(sh->is, nn, v, &sh->is_mats[m], (uint32_t)w->pix[i], sh->seed, sh->spp, rgb);
-        for (int k = 0; k < 3; k++) w->a[6 + k][i] = isfinite(rgb[k]) && rgb[k] > 0 ? (rgb[k] < 3e38f ? rgb[k] : 3e38f) : 0;
-    }
-}
-
-static void tile_task(void *ctx, int tile, int wi)
-{
-    lt_frame *f = ctx;
-    worker *w = &f->w[wi];
-    const lt_render_scene *sc = f->sc;
-    const lt_render_shading *sh = f->sh;
-    uint64_t t0 = lt_clock_ns();
-    lt_raster_tile(f->r, tile, wi);
-    uint64_t t1 = lt_clock_ns();
-    const lt_raster_vis *vis = lt_raster_vis_get(f->r);
-    int x0, y0, x1, y1;
-    lt_raster_tile_rect(f->r, tile, &x0, &y0, &x1, &y1);
     const int W = f->cfg.width;
-    if (sh->path == LT_PATH_SI_FIXED) { /* integer shading of the whole tile (render/si_fixed.h) */
-        lt_sifx_tile(f->fx, wi, vis, sc, f->voff, x0, y0, x1, y1, f->rgba, f->depth, f->normal, &w->shaded, &w->background);
-        w->raster_ns += t1 - t0;
-        w->shade_ns += lt_clock_ns() - t1;
-        int done = atomic_fetch_add(&f->tiles_done, 1) + 1;
-        if (wi == 0 && f->progress) f->progress(f->progress_ctx, (double)done / lt_raster_tile_count(f->r));
-        return;
-    }
-
-    /* 1. background pixels: the environment along the primary rays, in SIMD over the tile's rows */
     const float *R = f->cam_rot;
     const float sx = 2.0f * f->tan_half * f->aspect / (float)W, sy = 2.0f * f->tan_half / (float)f->cfg.height;
     const float ox = f->tan_half * f->aspect;
@@ -259,7 +207,7 @@ static void tile_task(void *ctx, int tile, int wi)
         br.ystep[i] = -sy * R[i * 3 + 1];
         br.step[i] = sx * R[i * 3];
     }
-    int nb = lt_si_background_rows(sh->background, &br);
+    int nb = f->path->ops->background(f->path->made.state, &br, w->scratch);
     if (nb > 0 && (f->depth || f->normal))
         for (int y = y0; y < y1; y++)
             for (int x = x0; x < x1; x++) {
@@ -268,13 +216,17 @@ static void tile_task(void *ctx, int tile, int wi)
                 if (f->depth) f->depth[p] = 1.0f;
                 if (f->normal) memset(f->normal + (size_t)p * 3, 0, 3 * sizeof(float));
             }
+    return nb;
+}
 
-    /* 2. covered pixels, counted per draw (a draw has one material, so each run is shaded with
-     * that material's broadcasts, and the attributes of a run come from one vertex array) */
+/* The tile's covered pixels into w->pix, grouped into runs of one draw (a draw has one material,
+ * and the attributes of a run come from one vertex array): w->distinct[0..nd) the draws in order
+ * of first appearance, w->count[d] their pixels. Returns the covered pixel count. */
+static int tile_runs(worker *w, const lt_raster_vis *vis, int W, int x0, int y0, int x1, int y1, int *ndraws)
+{
     const uint32_t *const vdraw = vis->draw;
     uint32_t *const count = w->count, *const distinct = w->distinct;
-    int32_t *const order = w->order;
-    int32_t *const start = w->start, *const pix = w->pix;
+    int32_t *const order = w->order, *const start = w->start, *const pix = w->pix;
     uint32_t one;
     int nc = lt_si_collect(vdraw, W, x0, y0, x1, y1, order, &one), nd = 0;
     if (one != LT_RASTER_NONE) { /* one draw in the tile (the usual case): tile order is sorted */
@@ -297,14 +249,21 @@ static void tile_task(void *ctx, int tile, int wi)
             pix[start[vdraw[p]]++] = p;
         }
     }
-    /* slots: each draw's pixels contiguous, attributes interpolated in SIMD run by run; the tail
-     * past the last run gets harmless values */
-    float *const a[6] = {w->a[0], w->a[1], w->a[2], w->a[3], w->a[4], w->a[5]};
+    *ndraws = nd;
+    return nc;
+}
+
+/* World position and normal of every covered pixel, run by run, into the slots (SIMD); the tail
+ * past the last run gets harmless values. Then the depth and normal AOVs. */
+static void tile_attributes(lt_frame *f, worker *w, const lt_raster_vis *vis, int nc, int nd)
+{
+    const lt_render_scene *sc = f->sc;
+    float *const *a = w->a;
     for (int32_t k = 0, base = 0; k < nd; k++) {
-        uint32_t d = distinct[k];
-        int n = (int)count[d];
+        uint32_t d = w->distinct[k];
+        int n = (int)w->count[d];
         float *o[6] = {a[0] + base, a[1] + base, a[2] + base, a[3] + base, a[4] + base, a[5] + base};
-        lt_si_interp(n, pix + base, vis->tri, vis->b1, vis->b2, sc->draws[d].raster.indices, f->wv + f->voff[d] * 6, o);
+        lt_si_interp(n, w->pix + base, vis->tri, vis->b1, vis->b2, sc->draws[d].raster.indices, f->wv + f->voff[d] * 6, o);
         base += n;
     }
     for (int i = nc; i < nc + PAD; i++) {
@@ -312,43 +271,61 @@ static void tile_task(void *ctx, int tile, int wi)
         a[5][i] = 1;
         a[2][i] = sc->camera.eye[2] - 1;
     }
-    if (f->depth || f->normal)
+    if (f->normal)
         for (int i = 0; i < nc; i++) {
-            int p = pix[i];
-            if (f->depth) f->depth[p] = (float)vis->depth[p] * (1.0f / (float)LT_RASTER_DEPTH_ONE);
-            if (f->normal) {
-                float *o = f->normal + (size_t)p * 3;
-                float l = sqrtf(a[3][i] * a[3][i] + a[4][i] * a[4][i] + a[5][i] * a[5][i]);
-                for (int k = 0; k < 3; k++) o[k] = l > 0 && isfinite(l) ? a[3 + k][i] / l : 0.0f;
-            }
+            float *o = f->normal + (size_t)w->pix[i] * 3;
+            float l = sqrtf(a[3][i] * a[3][i] + a[4][i] * a[4][i] + a[5][i] * a[5][i]);
+            for (int k = 0; k < 3; k++) o[k] = l > 0 && isfinite(l) ? a[3 + k][i] / l : 0.0f;
         }
-    /* 3. shade each draw's run, written straight into the framebuffer */
-    int32_t base = 0;
-    for (int k = 0; k < nd; k++) {
-        uint32_t d = distinct[k];
-        uint32_t m = sc->draws[d].material;
-        int n = (int)count[d];
-        count[d] = 0;
-        /* run [base, base + n): the kernels read up to PAD past the end; those slots belong to the
-         * next run or the scratch tail, and their results are ignored */
-        const float *pp[3] = {a[0] + base, a[1] + base, a[2] + base};
-        const float *nn[3] = {a[3] + base, a[4] + base, a[5] + base};
-        if (lt_render_path_is_si(sh->path)) {
-            lt_si_shade_rgba(sh->si, (int)m, n, pp, nn, sc->camera.eye, pix + base, f->rgba);
-        } else {
-            shade_is(f, w, (int)m, base, n);
-            float *const rgba = f->rgba;
-            const float *o0 = w->a[6] + base, *o1 = w->a[7] + base, *o2 = w->a[8] + base;
-            const int32_t *px_ = pix + base;
-            for (int i = 0; i < n; i++) {
-                float *px = rgba + (size_t)px_[i] * 4;
-                px[0] = o0[i];
-                px[1] = o1[i];
-                px[2] = o2[i];
-                px[3] = 1.0f;
-            }
+}
+
+/* One tile: raster, background, the covered pixels in runs, each run shaded by the path. */
+static void tile_task(void *ctx, int tile, int wi)
+{
+    lt_frame *f = ctx;
+    worker *w = &f->w[wi];
+    const lt_render_scene *sc = f->sc;
+    const lt_path *path = f->path;
+    uint64_t t0 = lt_clock_ns();
+    lt_raster_tile(f->r, tile, wi);
+    uint64_t t1 = lt_clock_ns();
+    const lt_raster_vis *vis = lt_raster_vis_get(f->r);
+    int x0, y0, x1, y1;
+    lt_raster_tile_rect(f->r, tile, &x0, &y0, &x1, &y1);
+    const int W = f->cfg.width;
+    int nb = tile_background(f, w, vis, x0, y0, x1, y1);
+    int nd, nc = tile_runs(w, vis, W, x0, y0, x1, y1, &nd);
+    const int world = (path->ops->flags & LT_PATH_WORLD) != 0;
+    if (world || f->normal) tile_attributes(f, w, vis, nc, nd);
+    if (f->depth)
+        for (int i = 0; i < nc; i++) {
+            int p = w->pix[i];
+            f->depth[p] = (float)vis->depth[p] * (1.0f / (float)LT_RASTER_DEPTH_ONE);
         }
-        base += n;
+    lt_path_run run = {0};
+    run.tri = vis->tri;
+    run.b1 = vis->b1;
+    run.b2 = vis->b2;
+    run.eye = sc->camera.eye;
+    run.rgba = f->rgba;
+    run.scratch = w->scratch;
+    run.worker = wi;
+    for (int k = 0, base = 0; k < nd; k++) {
+        uint32_t d = w->distinct[k];
+        run.n = (int)w->count[d];
+        w->count[d] = 0;
+        run.material = (int)sc->draws[d].material;
+        run.pix = w->pix + base;
+        /* the kernels read up to PAD past the end; those slots belong to the next run or the
+         * scratch tail, and their results are ignored */
+        const float *pp[3] = {w->a[0] + base, w->a[1] + base, w->a[2] + base};
+        const float *nn[3] = {w->a[3] + base, w->a[4] + base, w->a[5] + base};
+        run.p = world ? pp : NULL;
+        run.nrm = world ? nn : NULL;
+        run.indices = sc->draws[d].raster.indices;
+        run.vfirst = f->voff[d];
+        path->ops->shade_run(path->made.state, &run);
+        base += run.n;
     }
     uint64_t t2 = lt_clock_ns();
     w->raster_ns += t1 - t0;
@@ -377,7 +354,7 @@ static void world_task(void *ctx, int d, int wk)
     }
 }
 
-int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shading *sh, lt_pool *pool, char *err,
+int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path, lt_pool *pool, char *err,
                     unsigned long errn)
 {
     uint64_t t0 = lt_clock_ns();
@@ -385,13 +362,14 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shad
         if (err && errn) snprintf(err, errn, "the pool has %d threads, the frame was made for %d", lt_pool_threads(pool), f->nw);
         return -1;
     }
-    if (!sh->background || (lt_render_path_is_si(sh->path) && !sh->si) ||
-        (!lt_render_path_is_si(sh->path) && (!sh->is || !sh->is_mats))) {
-        if (err && errn) snprintf(err, errn, "the %s path is missing its tables or environment", lt_render_path_name(sh->path));
+    if (!path) {
+        if (err && errn) snprintf(err, errn, "no shading path");
         return -1;
     }
-    if (lt_render_path_is_si(sh->path) && sh->si->nmat < sc->nmaterials) {
-        if (err && errn) snprintf(err, errn, "the si tables hold %d materials, the scene has %d", sh->si->nmat, sc->nmaterials);
+    if (path->made.nmat < sc->nmaterials) {
+        if (err && errn)
+            snprintf(err, errn, "the %s path was prepared for %d materials, the scene has %d", lt_render_path_name(path->kind),
+                     path->made.nmat, sc->nmaterials);
         return -1;
     }
     for (int i = 0; i < sc->ndraws; i++)
@@ -399,7 +377,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shad
             if (err && errn) snprintf(err, errn, "draw %d: material %u out of range (or no normals)", i, sc->draws[i].material);
             return -1;
         }
-    if (grow(f, sc) != 0) {
+    if (grow(f, sc, path->ops->scratch) != 0) {
         if (err && errn) snprintf(err, errn, "out of memory");
         return -1;
     }
@@ -416,7 +394,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shad
     f->tan_half = (float)tan(sc->camera.fov_deg * 3.14159265358979323846 / 360.0);
     f->aspect = (float)f->cfg.width / (float)f->cfg.height;
     f->sc = sc;
-    f->sh = sh;
+    f->path = path;
     size_t vo = 0;
     for (int i = 0; i < sc->ndraws; i++) {
         f->voff[i] = vo;
@@ -428,9 +406,10 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shad
     else
         for (int i = 0; i < sc->ndraws; i++) world_task(f, i, 0);
     double world_ms = lt_clock_ms_since(tv);
-    if (sh->path == LT_PATH_SI_FIXED &&
-        lt_sifx_frame_begin(&f->fx, sh->si, sc, f->wv, vo, f->nw, f->cfg.tile_size, f->cfg.width, f->cfg.height, err, errn) != 0)
-        return -1;
+    if (path->ops->begin_frame) {
+        lt_path_frame pf = {sc, f->wv, vo, f->cfg.width, f->cfg.height, f->cfg.tile_size, f->nw};
+        if (path->ops->begin_frame(path->made.state, &pf, err, errn) != 0) return -1;
+    }
     for (int i = 0; i < f->nw; i++) f->w[i].raster_ns = f->w[i].shade_ns = f->w[i].shaded = f->w[i].background = 0;
     atomic_store(&f->tiles_done, 0);
 

@@ -4,7 +4,7 @@
  *
  *   lt_frame *f = lt_frame_create(&(lt_frame_config){.width = 1280, .height = 720, .workers = 2,
  *                                                     .aovs = LT_AOV_DEPTH}, err, sizeof err);
- *   per frame:  lt_frame_render(f, &scene, &shading, pool);
+ *   per frame:  lt_frame_render(f, &scene, path, pool);   (path: lt_path_prepare, render/path.h)
  *               lt_frame_rgba(f), lt_frame_aov_*(f), lt_frame_stats_get(f)
  *
  * Per frame: lt_raster_setup (vertex, clip, bin) once, then one pool task per tile: lt_raster_tile,
@@ -25,25 +25,8 @@
 
 #include "platform/threads.h"
 #include "raster/raster.h"
-#include "render/is.h"
 #include "render/material.h"
-#include "render/si.h"
-
-typedef enum lt_render_path {
-    LT_PATH_IS = 0,
-    LT_PATH_FIS,
-    LT_PATH_SI_F32,
-    LT_PATH_SI_F16,
-    LT_PATH_SI_U16,
-    LT_PATH_SI_U8,
-    LT_PATH_SI_FIXED, /* integer-only shading from the si-u16 tables (render/si_fixed.h) */
-    LT_PATH_COUNT
-} lt_render_path;
-
-const char *lt_render_path_name(lt_render_path p); /* "is", "fis", "si-f32", ... */
-int lt_render_path_parse(const char *s);           /* -1 if unknown */
-int lt_render_path_is_si(lt_render_path p);
-lt_tab_format lt_render_path_dfmt(lt_render_path p); /* the D-table format of an si path */
+#include "render/path.h"
 
 enum { LT_AOV_DEPTH = 1, LT_AOV_NORMAL = 2, LT_AOV_ID = 4, LT_AOV_OVERDRAW = 8 };
 
@@ -74,16 +57,6 @@ typedef struct lt_render_scene {
     lt_render_camera camera;
 } lt_render_scene;
 
-typedef struct lt_render_shading {
-    lt_render_path path;
-    const lt_si_tables *si;      /* si paths: built for the scene's materials */
-    const lt_si_lmap *background; /* every path: level 0 is the background (si: &si->lspec) */
-    const lt_is_ctx *is;         /* is / fis */
-    const lt_is_mat *is_mats;    /* is / fis: nmaterials prepared materials */
-    int spp;
-    uint32_t seed;
-} lt_render_shading;
-
 typedef struct lt_frame_stats {
     double total_ms;                      /* wall time of lt_frame_render */
     double vertex_ms, bin_ms;             /* wall (lt_raster_setup) */
@@ -99,7 +72,7 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
 void lt_frame_destroy(lt_frame *f);
 /* Renders one frame. Returns 0, or -1 with why (bad input, out of memory for the raster). A
  * progress callback, when set, is called from worker 0 with the fraction of tiles done. */
-int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_render_shading *sh, lt_pool *pool, char *err,
+int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path, lt_pool *pool, char *err,
                     unsigned long errn);
 void lt_frame_set_progress(lt_frame *f, void (*fn)(void *ctx, double done), void *ctx);
 

@@ -11,7 +11,7 @@
  *   - L_ms, L_d: the per-material SH9 of si-u16 with the SH constants folded in, Q16.16 (clamped to
  *     +-2^27, i.e. +-2048: far above any projected environment here).
  *
- * Integer boundary (per frame, outside the per-pixel loop, float allowed in si_fixed_frame.c):
+ * Integer boundary (per frame, outside the per-pixel loop, float allowed in path_si_fixed.c):
  *   - every world vertex: position relative to the eye and normal, each scaled by one per-frame
  *     power of two into int32 (|component| < 2^29);
  *   - the camera: primary-ray direction of pixel (x, y) = A + x Bx + y By, int64 at 2^30;
@@ -76,22 +76,5 @@ void lt_sifx_background_px(const lt_sifx_tables *t, const int64_t A[3], const in
  * rounding the direction to |d0| + |d1| + |d2| < 2^30 (relative error ~2^-29 before the final
  * rounding; within 0.511 Q16 LSB of the double map, test_si_fixed). */
 void lt_sifx_octa_texel(const int64_t d[3], int32_t N, int32_t *x, int32_t *y);
-
-/* ---- the frame's hook (si_fixed_frame.c) ---- */
-struct lt_render_scene;
-struct lt_raster_vis;
-typedef struct lt_sifx_frame lt_sifx_frame;
-/* Per frame: (re)builds the integer tables when si changed, converts the world vertices wv
- * (6 floats each, nv) and the camera, sizes the per-worker scratch. Returns 0 or -1 (err). */
-int lt_sifx_frame_begin(lt_sifx_frame **fp, const lt_si_tables *si, const struct lt_render_scene *sc,
-                        const float *wv, size_t nv, int workers, int tile, int width, int height, char *err,
-                        unsigned long errn);
-/* One tile: gathers, shades (covered and background pixels), writes rgba (and depth / normal when
- * non-NULL) for pixels of [x0, x1) x [y0, y1). voff: first vertex of each draw in wv. */
-void lt_sifx_tile(lt_sifx_frame *fx, int worker, const struct lt_raster_vis *vis, const struct lt_render_scene *sc,
-                  const size_t *voff, int x0, int y0, int x1, int y1, float *rgba, float *depth, float *normal,
-                  uint64_t *shaded, uint64_t *background);
-void lt_sifx_frame_free(lt_sifx_frame *fx);
-const lt_sifx_tables *lt_sifx_frame_tables(const lt_sifx_frame *fx);
 
 #endif

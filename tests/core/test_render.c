@@ -131,8 +131,10 @@ static lt_frame *render(const fixture *f, const lt_si_tables *t, lt_render_path 
     lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, 0};
     lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
     assert_non_null(fr);
-    lt_render_shading sh = {p, t, &t->lspec, NULL, NULL, 1, 1};
-    int rc = lt_frame_render(fr, &f->sc, &sh, pool, err, sizeof err);
+    lt_path *pa = lt_path_prepare(&(lt_path_opts){.path = p, .si = t}, err, sizeof err);
+    assert_non_null(pa);
+    int rc = lt_frame_render(fr, &f->sc, pa, pool, err, sizeof err);
+    lt_path_release(pa);
     if (rc) fprintf(stderr, "%s\n", err);
     assert_int_equal(rc, 0);
     return fr;
@@ -338,15 +340,23 @@ static void test_bad_input(void **state)
     lt_frame_config fc = {W, H, 32, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW};
     lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
     assert_non_null(fr);
-    lt_render_shading sh = {LT_PATH_SI_F32, &t, &t.lspec, NULL, NULL, 1, 1};
+    lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_F32, .si = &t}, err, sizeof err);
+    assert_non_null(sh);
+    /* tables lent in another D format than the path's are refused, with why */
+    assert_null(lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_U16, .si = &t}, err, sizeof err));
+    assert_non_null(strstr(err, "D format"));
     f.draws[1].material = 7;
-    assert_int_equal(lt_frame_render(fr, &f.sc, &sh, NULL, err, sizeof err), -1);
+    assert_int_equal(lt_frame_render(fr, &f.sc, sh, NULL, err, sizeof err), -1);
     assert_non_null(strstr(err, "material"));
     f.draws[1].material = 1;
-    sh.si = NULL;
-    assert_int_equal(lt_frame_render(fr, &f.sc, &sh, NULL, err, sizeof err), -1);
-    sh.si = &t;
-    assert_int_equal(lt_frame_render(fr, &f.sc, &sh, NULL, err, sizeof err), 0);
+    assert_int_equal(lt_frame_render(fr, &f.sc, NULL, NULL, err, sizeof err), -1);
+    /* a path prepared for fewer materials than the scene has */
+    f.sc.nmaterials = t.nmat + 1;
+    assert_int_equal(lt_frame_render(fr, &f.sc, sh, NULL, err, sizeof err), -1);
+    assert_non_null(strstr(err, "materials"));
+    f.sc.nmaterials = t.nmat;
+    assert_int_equal(lt_frame_render(fr, &f.sc, sh, NULL, err, sizeof err), 0);
+    lt_path_release(sh);
     /* AOVs: depth in [0, 1] with 1 on the background; unit normals on covered pixels */
     const float *d = lt_frame_depth(fr), *n = lt_frame_normal(fr);
     const uint32_t *dr = lt_frame_draw(fr), *od = lt_frame_overdraw(fr);

@@ -64,8 +64,10 @@ static float *render(const fix *f, lt_render_path p, int threads)
     lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = W, .height = H, .workers = threads}, err, sizeof err);
     assert_non_null(fr);
     lt_pool *pool = threads > 1 ? lt_pool_create(threads) : NULL;
-    lt_render_shading sh = {p, &f->si, &f->si.lspec, NULL, NULL, 1, 0};
-    assert_int_equal(lt_frame_render(fr, &f->ch.scene, &sh, pool, err, sizeof err), 0);
+    lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = p, .si = &f->si}, err, sizeof err);
+    assert_non_null(sh);
+    assert_int_equal(lt_frame_render(fr, &f->ch.scene, sh, pool, err, sizeof err), 0);
+    lt_path_release(sh);
     float *img = malloc(sizeof(float) * 4 * W * H);
     memcpy(img, lt_frame_rgba(fr), sizeof(float) * 4 * W * H);
     if (pool) lt_pool_destroy(pool);
@@ -77,8 +79,10 @@ static uint8_t *covered_mask(const fix *f)
 {
     char err[256];
     lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = W, .height = H, .workers = 1}, err, sizeof err);
-    lt_render_shading sh = {LT_PATH_SI_FIXED, &f->si, &f->si.lspec, NULL, NULL, 1, 0};
-    assert_int_equal(lt_frame_render(fr, &f->ch.scene, &sh, NULL, err, sizeof err), 0);
+    lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_FIXED, .si = &f->si}, err, sizeof err);
+    assert_non_null(sh);
+    assert_int_equal(lt_frame_render(fr, &f->ch.scene, sh, NULL, err, sizeof err), 0);
+    lt_path_release(sh);
     uint8_t *m = malloc(W * H);
     const uint32_t *d = lt_frame_draw(fr);
     for (int i = 0; i < W * H; i++) m[i] = d[i] != 0xffffffffu;

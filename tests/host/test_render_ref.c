@@ -118,16 +118,22 @@ static void compare_rf(const lt_material *m, const lt_image *env, int spp, lt_si
     lt_frame *a = lt_frame_create(&fc, err, sizeof err), *b = lt_frame_create(&fc, err, sizeof err);
     assert_non_null(a);
     assert_non_null(b);
-    lt_render_shading sh = {LT_PATH_SI_F32, &t, &t.lspec, NULL, NULL, 1, 1};
-    assert_int_equal(lt_frame_render(a, &s.sc, &sh, pool, err, sizeof err), 0);
+    lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_F32, .si = &t}, err, sizeof err);
+    assert_non_null(sh);
+    assert_int_equal(lt_frame_render(a, &s.sc, sh, pool, err, sizeof err), 0);
+    lt_path_release(sh);
 
     lt_env_dist dist;
     assert_int_equal(lt_env_dist_build(&dist, env), 0);
     lt_is_mat im;
     assert_int_equal(lt_is_mats_prepare(&s.mat, 1, LT_MODEL_REDUCED, &im), 0);
     lt_is_ctx isc = {env, &dist, NULL, 0, 0, 0, 0};
-    lt_render_shading shi = {LT_PATH_IS, NULL, &t.lspec, &isc, &im, spp, 7};
-    assert_int_equal(lt_frame_render(b, &s.sc, &shi, pool, err, sizeof err), 0);
+    lt_path *shi = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_IS, .nmat = 1, .spp = spp, .seed = 7, .is = &isc,
+                                                   .is_mats = &im, .background = &t.lspec},
+                                   err, sizeof err);
+    assert_non_null(shi);
+    assert_int_equal(lt_frame_render(b, &s.sc, shi, pool, err, sizeof err), 0);
+    lt_path_release(shi);
     const float *x = lt_frame_rgba(a), *y = lt_frame_rgba(b);
     const uint32_t *dr = lt_frame_draw(a);
     double se = 0, sr = 0, worst = 0;
@@ -272,8 +278,12 @@ static void test_is_furnace(void **state)
     char err[256];
     lt_frame_config fc = {W, H, 32, 2, 0};
     lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
-    lt_render_shading sh = {LT_PATH_IS, NULL, &bg, &isc, &im, 256, 3};
-    assert_int_equal(lt_frame_render(fr, &s.sc, &sh, pool, err, sizeof err), 0);
+    lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_IS, .nmat = 1, .spp = 256, .seed = 3, .is = &isc,
+                                                  .is_mats = &im, .background = &bg},
+                                  err, sizeof err);
+    assert_non_null(sh);
+    assert_int_equal(lt_frame_render(fr, &s.sc, sh, pool, err, sizeof err), 0);
+    lt_path_release(sh);
     const float *px = lt_frame_rgba(fr);
     double worst = 0, sum = 0;
     long n = 0;

@@ -1,0 +1,197 @@
+/* render/path_si_fixed.c: the si-fixed path (render/path.h, render/si_fixed.h). This unit is the
+ * integer boundary: once per frame (begin_frame) it converts the world vertices and the camera to
+ * integers; once per pixel it converts the raster's float barycentrics (b1, b2) to Q0.30 while it
+ * gathers a run. The shading itself is lt_sifx_shade_px / lt_sifx_background_px
+ * (si_fixed_px.nofp.c, integer only), and each run's Q16.16 result is converted to the float
+ * framebuffer after shading. Its integer tables are built once, in prepare, from the si-u16
+ * build of the scene. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fixedpoint/out.h"
+#include "platform/dmath.h"
+#include "platform/mem.h"
+#include "render/frame.h"
+#include "render/path_si_tables.h"
+#include "render/si_fixed.h"
+
+typedef struct fx_state {
+    lt_path_si_own si;
+    lt_sifx_tables t;
+    int32_t *vert; /* per frame: 6 int32 per world vertex (position - eye, normal) */
+    size_t vcap;
+    int64_t A[3], Bx[3], By[3];
+    int width;
+} fx_state;
+
+/* The worker's scratch, per tile pixel: xy 2, pix 1, tri 3, b 2, out 3 int32 and fout 3 floats. */
+#define SCRATCH_WORDS 14
+
+typedef struct fx_scratch {
+    int32_t *xy, *pix, *tri, *b, *out;
+    float *fout;
+} fx_scratch;
+
+static fx_scratch scratch_of(void *base, int n)
+{
+    int32_t *w = base;
+    size_t N = (size_t)n;
+    fx_scratch s = {w, w + 2 * N, w + 3 * N, w + 6 * N, w + 8 * N, (float *)(w + 11 * N)};
+    return s;
+}
+
+static void release(void *state)
+{
+    fx_state *s = state;
+    if (!s) return;
+    lt_sifx_free(&s->t);
+    lt_path_si_tables_free(&s->si);
+    lt_free(s->vert);
+    lt_free(s);
+}
+
+static int prepare(lt_path_made *out, const lt_path_opts *o, char *err, size_t errn)
+{
+    fx_state *s = lt_calloc(1, sizeof *s);
+    if (!s) {
+        if (err && errn) snprintf(err, errn, "out of memory");
+        return -1;
+    }
+    char e2[200];
+    if (lt_path_si_tables(&s->si, o, LT_TAB_U16, err, errn) != 0) {
+        lt_free(s);
+        return -1;
+    }
+    if (lt_sifx_build(&s->t, s->si.si, e2, sizeof e2) != 0) {
+        if (err && errn) snprintf(err, errn, "si-fixed: %s", e2);
+        release(s);
+        return -1;
+    }
+    out->state = s;
+    out->si = s->si.si;
+    out->nmat = s->t.nmat;
+    out->bytes = lt_sifx_bytes(&s->t);
+    return 0;
+}
+
+/* the power of two that brings max |x| below 2^29 */
+static double scale_for(double mx)
+{
+    if (!(mx > 0) || !isfinite(mx)) return 1.0;
+    int e;
+    frexp(mx, &e); /* mx < 2^e */
+    return ldexp(1.0, 29 - e);
+}
+
+static int32_t to_int(double x, double s)
+{
+    double v = floor(x * s + 0.5);
+    if (!(v > -536870912.0)) v = v < 0 ? -536870912.0 : 0.0; /* NaN -> 0 */
+    if (v > 536870912.0) v = 536870912.0;
+    return (int32_t)v;
+}
+
+static int begin_frame(void *state, const lt_path_frame *f, char *err, size_t errn)
+{
+    fx_state *s = state;
+    const lt_render_scene *sc = f->scene;
+    const float *wv = f->wv;
+    size_t nv = f->nv;
+    if (nv > s->vcap) {
+        int32_t *v = lt_realloc(s->vert, nv * 6 * sizeof(int32_t));
+        if (!v) {
+            if (err && errn) snprintf(err, errn, "si-fixed: out of memory");
+            return -1;
+        }
+        s->vert = v;
+        s->vcap = nv;
+    }
+    /* vertices: position - eye and normal, each at one power-of-two scale for the frame */
+    const float *eye = sc->camera.eye;
+    double pm = 0, nmx = 0;
+    for (size_t i = 0; i < nv; i++)
+        for (int k = 0; k < 3; k++) {
+            double p = fabs((double)wv[6 * i + k] - eye[k]), q = fabs((double)wv[6 * i + 3 + k]);
+            if (p > pm && isfinite(p)) pm = p;
+            if (q > nmx && isfinite(q)) nmx = q;
+        }
+    double ps = scale_for(pm), ns = scale_for(nmx);
+    for (size_t i = 0; i < nv; i++)
+        for (int k = 0; k < 3; k++) {
+            s->vert[6 * i + k] = to_int((double)wv[6 * i + k] - eye[k], ps);
+            s->vert[6 * i + 3 + k] = to_int((double)wv[6 * i + 3 + k], ns);
+        }
+    s->width = f->width;
+    /* camera: the primary ray of pixel (x, y) (the frame's background rays) = A + x Bx + y By */
+    const float *v = sc->camera.raster.view;
+    double R[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) R[i * 3 + j] = v[i * 4 + j];
+    double th = lt_dm_tan(sc->camera.fov_deg * 3.14159265358979323846 / 360.0),
+           asp = (double)f->width / (double)f->height;
+    double sx = 2.0 * th * asp / f->width, sy = 2.0 * th / f->height, ox = th * asp;
+    const double S = 1099511627776.0; /* 2^40 */
+    for (int k = 0; k < 3; k++) {
+        double a = R[3 * k] * (0.5 * sx - ox) + R[3 * k + 1] * (th - 0.5 * sy) - R[3 * k + 2];
+        s->A[k] = (int64_t)floor(a * S + 0.5);
+        s->Bx[k] = (int64_t)floor(R[3 * k] * sx * S + 0.5);
+        s->By[k] = (int64_t)floor(-R[3 * k + 1] * sy * S + 0.5);
+    }
+    return 0;
+}
+
+static void put_rgb(float *rgba, const int32_t *pix, const float *f, int n)
+{
+    for (int i = 0; i < n; i++) {
+        float *px = rgba + (size_t)pix[i] * 4;
+        px[0] = f[3 * i];
+        px[1] = f[3 * i + 1];
+        px[2] = f[3 * i + 2];
+        px[3] = 1.0f;
+    }
+}
+
+static int background(void *state, const lt_si_bgrect *r, void *scratch)
+{
+    const fx_state *s = state;
+    fx_scratch w = scratch_of(scratch, (r->x1 - r->x0) * (r->y1 - r->y0));
+    int nb = 0;
+    for (int y = r->y0; y < r->y1; y++)
+        for (int x = r->x0; x < r->x1; x++) {
+            int p = y * r->stride + x;
+            if (r->draw[p] != LT_RASTER_NONE) continue;
+            w.xy[2 * nb] = x;
+            w.xy[2 * nb + 1] = y;
+            w.pix[nb++] = p;
+        }
+    if (nb) {
+        lt_sifx_background_px(&s->t, s->A, s->Bx, s->By, nb, w.xy, w.out);
+        lt_fx_out_float(w.out, (size_t)nb * 3, w.fout);
+        put_rgb(r->rgba, w.pix, w.fout, nb);
+    }
+    return nb;
+}
+
+static void shade_run(void *state, const lt_path_run *run)
+{
+    const fx_state *s = state;
+    fx_scratch w = scratch_of(run->scratch, run->n);
+    for (int i = 0; i < run->n; i++) {
+        int p = run->pix[i];
+        const uint32_t *ix = run->indices + 3 * (size_t)run->tri[p];
+        for (int k = 0; k < 3; k++) w.tri[3 * i + k] = (int32_t)(run->vfirst + ix[k]);
+        /* the integer boundary: the raster's float barycentrics -> Q0.30 */
+        float bb[2] = {run->b1[p], run->b2[p]};
+        for (int k = 0; k < 2; k++) {
+            float c = bb[k] > 0 ? (bb[k] < 1 ? bb[k] : 1) : 0;
+            w.b[2 * i + k] = (int32_t)lrintf(c * 1073741824.0f);
+        }
+    }
+    lt_sifx_shade_px(&s->t, run->material, run->n, s->vert, w.tri, w.b, w.out);
+    lt_fx_out_float(w.out, (size_t)run->n * 3, w.fout);
+    put_rgb(run->rgba, run->pix, w.fout, run->n);
+}
+
+const lt_path_ops lt_path_si_fixed_ops = {LT_PATH_SI, SCRATCH_WORDS * sizeof(int32_t), prepare, begin_frame, background,
+                                          shade_run, release};
