@@ -1,5 +1,5 @@
 /* bench/cross_render.c: a core-only renderer for the low-end targets (scripts/cross-render.sh).
- * Links only liblutra.a (no OpenEXR): the chart from render/si_fixed_chart.h under the procedural
+ * Links only liblutra.a (no OpenEXR): the chart from render/chart_scene.h under the procedural
  * studio environment. Renders si-fixed on every SIMD backend available (they must agree bit for
  * bit) and si-u16, and prints checksums (FNV-1a of the float RGBA bytes), statistics and memory:
  *
@@ -26,7 +26,7 @@
 #include "render/frame.h"
 #include "render/metrics.h"
 #include "render/si_fixed.h"
-#include "render/si_fixed_chart.h"
+#include "render/chart_scene.h"
 #include "tables/env_image.h"
 #include "tables/env_mip.h"
 #include "tables/env_studio.h"
@@ -132,7 +132,7 @@ static void print_parts(const lt_image *env, const lt_si_tables *si)
     }
 }
 
-static int render(lt_frame *fr, const lt_sifx_chart *ch, const lt_si_tables *si, lt_render_path p)
+static int render(lt_frame *fr, const lt_chart_scene *ch, const lt_si_tables *si, lt_render_path p)
 {
     char err[256];
     lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = p, .si = si}, err, sizeof err);
@@ -166,9 +166,9 @@ int main(int argc, char **argv)
         }
     }
     char err[256];
-    lt_sifx_chart ch;
+    lt_chart_scene ch;
     lt_image env = {0};
-    if (lt_sifx_chart_make(&ch, segments, w, h) != 0 || lt_env_studio_make(&env, ew, eh) != 0) {
+    if (lt_chart_scene_make(&ch, segments, w, h) != 0 || lt_env_studio_make(&env, ew, eh) != 0) {
         fprintf(stderr, "cross_render: out of memory\n");
         return 1;
     }
@@ -326,6 +326,6 @@ int main(int argc, char **argv)
     lt_frame_destroy(fr);
     lt_si_free(&si);
     lt_image_free(&env);
-    lt_sifx_chart_free(&ch);
+    lt_chart_scene_free(&ch);
     return rc;
 }

@@ -16,7 +16,7 @@
 #include "platform/mem.h"
 #include "render/frame.h"
 #include "render/si_fixed.h"
-#include "render/si_fixed_chart.h"
+#include "render/chart_scene.h"
 #include "tables/env_image.h"
 #include "tables/env_studio.h"
 
@@ -32,9 +32,9 @@ int main(int argc, char **argv)
         else return fprintf(stderr, "ram: bad argument '%s' (usage: ram [--size WxH])\n", argv[i]), 2;
     }
     char err[256];
-    lt_sifx_chart ch;
+    lt_chart_scene ch;
     size_t c0 = cur();
-    if (lt_sifx_chart_make(&ch, 32, w, h) != 0) return 1;
+    if (lt_chart_scene_make(&ch, 32, w, h) != 0) return 1;
     size_t c_scene = cur() - c0;
     lt_image env = {0};
     c0 = cur();
@@ -92,7 +92,7 @@ int main(int argc, char **argv)
     lt_path_release(sh);
     lt_frame_destroy(fr);
     lt_si_free(&si);
-    lt_sifx_chart_free(&ch);
+    lt_chart_scene_free(&ch);
     lt_image_free(&env);
     return 0;
 }

@@ -190,7 +190,7 @@ static lt_session_shade resolve(const lt_session *s, const lt_session_shade *sh)
     int si = lt_render_path_is_si(k.path);
     if (k.spp <= 0) k.spp = LT_PATH_SPP;
     if (k.mu_res <= 0) k.mu_res = LT_SI_MU_RES;
-    if (k.lspec_size <= 0) k.lspec_size = s->o.lspec_size > 0 ? s->o.lspec_size : LT_PATH_LSPEC_SIZE;
+    if (k.lspec_size <= 0) k.lspec_size = s->o.lspec_size > 0 ? s->o.lspec_size : LT_LSPEC_DEFAULT_SIZE;
     if (si) k.spp = 0, k.seed = 0; /* the si paths take no samples */
     else k.mu_res = 0, k.lfmt = 0;
     return k;
@@ -207,7 +207,7 @@ static const lt_path *path_get(lt_session *s, const lt_session_shade *key, char 
 static int is_env_ready(lt_session *s, char *err, size_t errn)
 {
     if (s->is_ready) return 0;
-    int L = s->o.lspec_size > 0 ? s->o.lspec_size : LT_PATH_LSPEC_SIZE;
+    int L = s->o.lspec_size > 0 ? s->o.lspec_size : LT_LSPEC_DEFAULT_SIZE;
     uint64_t t0 = lt_clock_ns();
     if (lt_path_is_env_build(&s->is_env, &s->env, L, 1, s->slots[s->cur].pool, err, errn) != 0) return -1;
     s->prep_ms += lt_clock_ms_since(t0);

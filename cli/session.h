@@ -30,7 +30,7 @@ typedef struct lt_session_opts {
     int segments;        /* chart/extremes sphere segments; 0: 32 */
     int threads;         /* initial thread count (0: 1) */
     int aovs;            /* LT_AOV_* of every frame */
-    int lspec_size;      /* L_spec level-0 size (0: 256) */
+    int lspec_size;      /* L_spec level-0 size (0: LT_LSPEC_DEFAULT_SIZE) */
     const char *data_dir; /* shared data folder (NULL: the scene loader's search) */
     int reflect;         /* si: lt_si_reflect (0: the dominant direction) */
     int tile;            /* tile size 32 or 64 (0: 32) */

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "platform/mem.h"
+#include "render/chart.h"
 
 void lt_mesh_free(lt_mesh *m)
 {
@@ -25,8 +26,8 @@ int lt_mesh_uv_sphere(int segments, lt_mesh *m, char *err, size_t errn)
         snprintf(err, errn, "uv sphere: %d segments (expected an even number in 4..4096)", segments);
         return -1;
     }
-    const int S = segments, L = S / 2;
-    const uint32_t nv = (uint32_t)((L + 1) * (S + 1)), nt = (uint32_t)(S * (S - 2));
+    const int S = segments;
+    const uint32_t nv = lt_chart_sphere_nv(S), nt = lt_chart_sphere_nt(S);
     m->positions = lt_malloc(sizeof(float) * 3 * nv);
     m->normals = lt_malloc(sizeof(float) * 3 * nv);
     m->uvs = lt_malloc(sizeof(float) * 2 * nv);
@@ -36,38 +37,8 @@ int lt_mesh_uv_sphere(int segments, lt_mesh *m, char *err, size_t errn)
         snprintf(err, errn, "uv sphere: out of memory for %d segments", segments);
         return -1;
     }
-    const float pi = 3.14159265358979323846f;
-    for (int r = 0; r <= L; r++) {
-        float theta = pi * (float)r / (float)L;
-        for (int c = 0; c <= S; c++) {
-            float phi = 2.0f * pi * (float)c / (float)S;
-            size_t v = (size_t)(r * (S + 1) + c);
-            float *p = &m->positions[3 * v];
-            p[0] = sinf(theta) * cosf(phi);
-            p[1] = cosf(theta);
-            p[2] = -sinf(theta) * sinf(phi);
-            memcpy(&m->normals[3 * v], p, 3 * sizeof *p);
-            m->uvs[2 * v] = (float)c / (float)S;
-            m->uvs[2 * v + 1] = (float)r / (float)L;
-        }
-    }
-    uint32_t n = 0;
-    for (int r = 0; r < L; r++)
-        for (int c = 0; c < S; c++) {
-            uint32_t a = (uint32_t)(r * (S + 1) + c), b = a + 1;
-            uint32_t d = (uint32_t)((r + 1) * (S + 1) + c), e = d + 1;
-            /* counter-clockwise seen from outside; the pole rows keep one triangle per segment */
-            if (r != 0) {
-                m->indices[n++] = a;
-                m->indices[n++] = d;
-                m->indices[n++] = b;
-            }
-            if (r != L - 1) {
-                m->indices[n++] = b;
-                m->indices[n++] = d;
-                m->indices[n++] = e;
-            }
-        }
+    /* the chart's own generator (render/chart.h): the same bits on every target */
+    uint32_t n = 3 * (uint32_t)lt_chart_sphere(S, m->positions, m->normals, m->uvs, m->indices);
     m->nv = nv;
     m->nt = n / 3;
     return 0;

@@ -11,6 +11,7 @@
 
 #include "io/scene_internal.h"
 #include "platform/mem.h"
+#include "render/chart.h"
 
 const char *const lt_scene_builtin_names[] = {"chart", "bunny", "dragon", "extremes", NULL};
 
@@ -287,7 +288,7 @@ static int prim(lt_scene *sc, const char *name, lt_scene_mesh_kind kind, int n)
 
 static int segments_of(const lt_scene_opts *o, char *err, size_t errn)
 {
-    int s = o && o->segments ? o->segments : 32;
+    int s = o && o->segments ? o->segments : LT_CHART_SEGMENTS;
     if (s < 4 || s > 4096 || (s & 1)) {
         snprintf(err, errn, "sphere segments %d: expected an even number in 4..4096", s);
         return -1;
@@ -300,34 +301,35 @@ static int build_chart(lt_scene *sc, const lt_scene_opts *o, char *err, size_t e
 {
     int seg = segments_of(o, err, errn);
     if (seg < 0) return -1;
+    sc->width = LT_CHART_WIDTH;
+    sc->height = LT_CHART_HEIGHT;
     lt_scene_camera *c = &sc->camera;
     c->automatic = 0;
-    set3(c->eye, 0, 0, 25.5f);
+    set3(c->eye, 0, 0, LT_CHART_EYE_Z);
     set3(c->target, 0, 0, 0);
     set3(c->up, 0, 1, 0);
     set3(c->dir, 0, 0, 0);
-    c->fov_deg = 40;
-    c->znear = 0.1f;
-    c->zfar = 100;
+    c->fov_deg = (float)LT_CHART_FOV_DEG;
+    c->znear = (float)LT_CHART_ZNEAR;
+    c->zfar = (float)LT_CHART_ZFAR;
     int sphere = prim(sc, "sphere", LT_SCENE_MESH_SPHERE, seg);
     if (sphere < 0) goto oom;
-    static const double rho0 = 0.8, r0 = 0.04, g0 = 0.0, rho1 = 0.0;
-    static const double r1[3] = {0.955, 0.638, 0.538}, g1[3] = {0.9, 0.6, 0.5};
-    for (int row = 0; row < 7; row++) {
-        for (int col = 0; col < 7; col++) {
+    for (int row = 0; row < LT_CHART_ROWS; row++) {
+        for (int col = 0; col < LT_CHART_COLS; col++) {
             char name[32];
             snprintf(name, sizeof name, "r%dc%d", row, col);
             lt_scene_material *m = lt_scene_add_material(sc);
             if (!m) goto oom;
             snprintf(m->name, sizeof m->name, "%s", name);
-            double t = col / 6.0;
-            m->s = (float)(row / 6.0);
-            for (int k = 0; k < 3; k++) {
-                m->rho[k] = (float)((1 - t) * rho0 + t * rho1);
-                m->r[k] = (float)((1 - t) * r0 + t * r1[k]);
-                m->g[k] = (float)((1 - t) * g0 + t * g1[k]);
-            }
-            if (!inst(sc, sphere, sc->nmaterials - 1, (float)((col - 3) * 2.5), (float)((3 - row) * 2.5), 0, 1))
+            lt_material cm;
+            lt_chart_material(row, col, &cm);
+            m->s = cm.s;
+            memcpy(m->rho, cm.rho, sizeof m->rho);
+            memcpy(m->r, cm.r, sizeof m->r);
+            memcpy(m->g, cm.g, sizeof m->g);
+            float ctr[3];
+            lt_chart_centre(row, col, ctr);
+            if (!inst(sc, sphere, sc->nmaterials - 1, ctr[0], ctr[1], ctr[2], 1))
                 goto oom;
         }
     }

@@ -40,7 +40,7 @@ typedef struct lt_raster_config {
     int workers;   /* how many threads may call lt_raster_tile at once (worker < workers); 0 = 1 */
     int overdraw;  /* also fill vis.overdraw: fragments passing coverage, before the depth test */
 } lt_raster_config;
-#define LT_RASTER_DEFAULT_TILE 64
+#define LT_RASTER_DEFAULT_TILE 32 /* measured ~6% faster than 64 on the chart (docs/render.md) */
 
 typedef struct lt_raster_draw {
     const float *positions;   /* 3 * nv floats, object space */

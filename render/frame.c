@@ -84,7 +84,7 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
         return NULL;
     }
     f->cfg = *cfg;
-    if (f->cfg.tile_size == 0) f->cfg.tile_size = 32; /* measured ~6% faster than 64 on the chart (docs/render.md) */
+    if (f->cfg.tile_size == 0) f->cfg.tile_size = LT_RASTER_DEFAULT_TILE;
     if (f->cfg.workers <= 0) f->cfg.workers = 1;
     lt_raster_config rc = {cfg->width, cfg->height, f->cfg.tile_size, f->cfg.workers, (cfg->aovs & LT_AOV_OVERDRAW) != 0};
     f->r = lt_raster_create(&rc, err, errn);
@@ -201,7 +201,7 @@ static int tile_background(lt_frame *f, worker *w, const lt_raster_vis *vis, int
     const float sx = 2.0f * f->tan_half * f->aspect / (float)W, sy = 2.0f * f->tan_half / (float)f->cfg.height;
     const float ox = f->tan_half * f->aspect;
     /* camera ray (nx, ny, -1) with nx = (x + 1/2) sx - ox, ny = tan - (y + 1/2) sy, rotated to world */
-    lt_si_bgrect br = {x0, y0, x1, y1, W, vis->draw, f->rgba, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    lt_tile_bg br = {x0, y0, x1, y1, W, vis->draw, f->rgba, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     for (int i = 0; i < 3; i++) {
         br.base[i] = -ox * R[i * 3] + f->tan_half * R[i * 3 + 1] - R[i * 3 + 2];
         br.ystep[i] = -sy * R[i * 3 + 1];
@@ -228,7 +228,7 @@ static int tile_runs(worker *w, const lt_raster_vis *vis, int W, int x0, int y0,
     uint32_t *const count = w->count, *const distinct = w->distinct;
     int32_t *const order = w->order, *const start = w->start, *const pix = w->pix;
     uint32_t one;
-    int nc = lt_si_collect(vdraw, W, x0, y0, x1, y1, order, &one), nd = 0;
+    int nc = lt_tile_collect(vdraw, W, x0, y0, x1, y1, order, &one), nd = 0;
     if (one != LT_RASTER_NONE) { /* one draw in the tile (the usual case): tile order is sorted */
         memcpy(pix, order, (size_t)nc * sizeof *pix);
         count[one] = (uint32_t)nc;
@@ -263,7 +263,7 @@ static void tile_attributes(lt_frame *f, worker *w, const lt_raster_vis *vis, in
         uint32_t d = w->distinct[k];
         int n = (int)w->count[d];
         float *o[6] = {a[0] + base, a[1] + base, a[2] + base, a[3] + base, a[4] + base, a[5] + base};
-        lt_si_interp(n, w->pix + base, vis->tri, vis->b1, vis->b2, sc->draws[d].raster.indices, f->wv + f->voff[d] * 6, o);
+        lt_tile_interp(n, w->pix + base, vis->tri, vis->b1, vis->b2, sc->draws[d].raster.indices, f->wv + f->voff[d] * 6, o);
         base += n;
     }
     for (int i = nc; i < nc + PAD; i++) {

@@ -32,7 +32,7 @@ enum { LT_AOV_DEPTH = 1, LT_AOV_NORMAL = 2, LT_AOV_ID = 4, LT_AOV_OVERDRAW = 8 }
 
 typedef struct lt_frame_config {
     int width, height;
-    int tile_size; /* 32 or 64 (0: 32) */
+    int tile_size; /* 32 or 64 (0: LT_RASTER_DEFAULT_TILE) */
     int workers;   /* threads of the pool that will run frames (0: 1) */
     int aovs;      /* LT_AOV_* */
 } lt_frame_config;

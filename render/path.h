@@ -37,6 +37,7 @@
 #include "render/material.h"
 #include "render/si.h"
 #include "tables/env_image.h"
+#include "tables/lmap_spec.h"
 
 typedef enum lt_render_path {
 #define LT_PATH_DEF(e, name, ops, dfmt) LT_PATH_##e,
@@ -52,8 +53,8 @@ lt_tab_format lt_render_path_dfmt(lt_render_path p); /* the D-table format of an
 /* "is|fis|si-f32|..." in registration order (for option choices and messages). */
 const char *lt_render_path_choices(void);
 
-/* The L_spec level-0 size and the samples per texel when nothing says otherwise. */
-#define LT_PATH_LSPEC_SIZE 256
+/* The samples per pixel of is and fis when nothing says otherwise (the L_spec size:
+ * LT_LSPEC_DEFAULT_SIZE, tables/lmap_spec.h). */
 #define LT_PATH_SPP 16
 
 typedef struct lt_path_opts {
@@ -68,7 +69,7 @@ typedef struct lt_path_opts {
     lt_model_kind model;         /* the diffuse lobe (si: reduced only) */
     /* si paths */
     int mu_res;                  /* D-slice nodes along mu (0: LT_SI_MU_RES) */
-    int lspec_size;              /* L_spec level-0 size, also the background's (0: LT_PATH_LSPEC_SIZE) */
+    int lspec_size;              /* L_spec level-0 size, also the background's (0: LT_LSPEC_DEFAULT_SIZE) */
     int lfmt;                    /* 0: the path's default L format, else 1 + lt_lfmt */
     lt_si_reflect reflect;       /* 0: the dominant direction */
     /* lent parts: used as they are instead of built */
@@ -139,7 +140,7 @@ typedef struct lt_path_ops {
     int (*prepare)(lt_path_made *out, const lt_path_opts *o, char *err, size_t errn);
     int (*begin_frame)(void *state, const lt_path_frame *f, char *err, size_t errn); /* may be NULL */
     /* the environment into every background pixel of r; returns how many */
-    int (*background)(void *state, const lt_si_bgrect *r, void *scratch);
+    int (*background)(void *state, const lt_tile_bg *r, void *scratch);
     void (*shade_run)(void *state, const lt_path_run *run);
     void (*release)(void *state);
 } lt_path_ops;

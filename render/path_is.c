@@ -35,7 +35,7 @@ int lt_path_is_env_build(lt_path_is_env *e, const lt_image *env, int lspec_size,
         if (err && errn) snprintf(err, errn, "out of memory preparing the environment");
         return -1;
     }
-    lt_lspec_opts lo = {lspec_size > 0 ? lspec_size : LT_PATH_LSPEC_SIZE, 1, 1, pool, NULL, NULL};
+    lt_lspec_opts lo = {lspec_size > 0 ? lspec_size : LT_LSPEC_DEFAULT_SIZE, 1, 1, pool, NULL, NULL};
     lt_lmap m0;
     int bad = lt_lspec_build(&m0, &e->pyr, &lo) != 0;
     if (!bad) {
@@ -111,11 +111,11 @@ static int prepare(lt_path_made *out, const lt_path_opts *o, char *err, size_t e
     return 0;
 }
 
-static int background(void *state, const lt_si_bgrect *r, void *scratch)
+static int background(void *state, const lt_tile_bg *r, void *scratch)
 {
     (void)scratch;
     const is_state *s = state;
-    return lt_si_background_rows(s->bg, r);
+    return lt_tile_background(s->bg, r);
 }
 
 static void shade_run(void *state, const lt_path_run *run)

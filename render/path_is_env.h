@@ -16,7 +16,7 @@ typedef struct lt_path_is_env {
     lt_is_ctx ctx;    /* env, dist (or NULL), pyr */
 } lt_path_is_env;
 
-/* lspec_size: the background's size (0: LT_PATH_LSPEC_SIZE). Returns 0 or -1 with why. */
+/* lspec_size: the background's size (0: LT_LSPEC_DEFAULT_SIZE). Returns 0 or -1 with why. */
 int lt_path_is_env_build(lt_path_is_env *e, const lt_image *env, int lspec_size, int need_dist, lt_pool *pool,
                          char *err, size_t errn);
 void lt_path_is_env_free(lt_path_is_env *e);

@@ -25,11 +25,11 @@ static int prepare(lt_path_made *out, const lt_path_opts *o, char *err, size_t e
     return 0;
 }
 
-static int background(void *state, const lt_si_bgrect *r, void *scratch)
+static int background(void *state, const lt_tile_bg *r, void *scratch)
 {
     (void)scratch;
     const lt_path_si_own *s = state;
-    return lt_si_background_rows(&s->si->lspec, r);
+    return lt_tile_background(&s->si->lspec, r);
 }
 
 static void shade_run(void *state, const lt_path_run *run)

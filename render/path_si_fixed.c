@@ -152,7 +152,7 @@ static void put_rgb(float *rgba, const int32_t *pix, const float *f, int n)
     }
 }
 
-static int background(void *state, const lt_si_bgrect *r, void *scratch)
+static int background(void *state, const lt_tile_bg *r, void *scratch)
 {
     const fx_state *s = state;
     fx_scratch w = scratch_of(scratch, (r->x1 - r->x0) * (r->y1 - r->y0));

@@ -21,7 +21,7 @@ int lt_path_si_tables(lt_path_si_own *s, const lt_path_opts *o, lt_tab_format df
         return 0;
     }
     int N = o->mu_res > 0 ? o->mu_res : LT_SI_MU_RES;
-    int L = o->lspec_size > 0 ? o->lspec_size : LT_PATH_LSPEC_SIZE;
+    int L = o->lspec_size > 0 ? o->lspec_size : LT_LSPEC_DEFAULT_SIZE;
     if (N < 2 || N > 4096) return fail(err, errn, "mu resolution out of 2..4096");
     if (L < 8 || L > 4096) return fail(err, errn, "L_spec size out of 8..4096");
     if (o->si_base) {

@@ -32,6 +32,7 @@
 #include "tables/env_image.h"
 #include "tables/lmap.h"
 #include "tables/lut.h"
+#include "render/tile.h"
 
 #define LT_SI_MU_RES 32 /* mu nodes per slice (DESIGN.md: 32) */
 #define LT_SI_Q 9       /* quantities per material: [lobe * 3 + channel], lobes ss, ms, d */
@@ -88,7 +89,7 @@ typedef enum lt_si_reflect {
 typedef struct lt_si_opts {
     lt_tab_format dfmt;
     lt_lfmt lfmt;      /* <0: the path's default (lt_si_default_lfmt) */
-    int lspec_size;    /* level-0 size (0: 256) */
+    int lspec_size;    /* level-0 size (0: LT_LSPEC_DEFAULT_SIZE) */
     int lspec_samples; /* per texel (0: 128) */
     int lspec_levels;  /* 0: chosen from the materials' roughness */
     lt_pool *pool;
@@ -125,28 +126,9 @@ void lt_si_shade(const lt_si_tables *t, int m, int n, const float *const p[3], c
 /* The same, writing (r, g, b, 1) of slot i straight to rgba + 4 pix[i] for i < n (nothing else). */
 void lt_si_shade_rgba(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
                       const float eye[3], const int32_t *pix, float *rgba);
-/* Perspective-correct world attributes of n pixels of one draw (any path): out[k][i] =
- * b0 V[6 i0 + k] + b1 V[6 i1 + k] + b2 V[6 i2 + k] (k < 6: position, normal), with (b1, b2) and the
- * triangle of pixel pix[i] from the visibility buffer arrays, (i0, i1, i2) = indices[3 tri ..],
- * b0 = 1 - b1 - b2; evaluated unfused in this order, so bit-identical on every backend. Writes
- * only slots < n. */
-void lt_si_interp(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,
-                  const uint32_t *indices, const float *V, float *const out[6]);
-/* The covered pixels (draw != LT_RASTER_NONE) of [x0, x1) x [y0, y1) in row order, as pixel
- * indices y stride + x, into order (room for the rectangle's area + 16); returns how many. *one is
- * their common draw, or LT_RASTER_NONE when they are several (or none). */
-int lt_si_collect(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order, uint32_t *one);
-/* A rectangle of the framebuffer for the background pass: the ray through pixel centre
- * (x + 1/2, y + 1/2) is base + (y + 1/2) ystep + (x + 1/2) step (world, not unit). */
-typedef struct lt_si_bgrect {
-    int x0, y0, x1, y1;      /* [x0, x1) x [y0, y1) */
-    int stride;              /* pixels per row of draw and rgba */
-    const uint32_t *draw;    /* the visibility buffer's draw per pixel (LT_RASTER_NONE = background) */
-    float *rgba;             /* the framebuffer, 4 floats per pixel */
-    float base[3], ystep[3], step[3];
-} lt_si_bgrect;
-/* Writes the environment into every background pixel of the rectangle; returns how many. */
-int lt_si_background_rows(const lt_si_lmap *map, const lt_si_bgrect *r);
+/* The background lookup: level 0 of map (the mirror level, bilinear) into every background pixel
+ * of the rectangle, along its primary rays; returns how many. */
+int lt_tile_background(const lt_si_lmap *map, const lt_tile_bg *r);
 /* Background: n directions d (SoA, need not be unit) -> level 0 of map (the mirror level). */
 void lt_si_background(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
 

@@ -413,7 +413,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         return fail(err, errn, "out of memory building the environment pyramid");
     }
     int M = (t->lobes & LT_SI_LOBE_SS) ? (o->lspec_levels > 0 ? o->lspec_levels : lt_si_choose_levels(mats, nmat)) : 1;
-    lt_lspec_opts lo = {o->lspec_size > 0 ? o->lspec_size : 256, M, o->lspec_samples > 0 ? o->lspec_samples : 128,
+    lt_lspec_opts lo = {o->lspec_size > 0 ? o->lspec_size : LT_LSPEC_DEFAULT_SIZE, M, o->lspec_samples > 0 ? o->lspec_samples : 128,
                         o->pool, NULL, NULL};
     lt_lmap ls;
     int rc = lt_lspec_build(&ls, &pyr, &lo);

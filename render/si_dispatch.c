@@ -6,13 +6,9 @@
     void lt_si_shade_k_##b(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3], \
                            const float eye[3], float *const out[3]);                                             \
     void lt_si_background_k_##b(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]); \
-    int lt_si_background_rows_k_##b(const lt_si_lmap *map, const lt_si_bgrect *r);                            \
+    int lt_tile_background_k_##b(const lt_si_lmap *map, const lt_tile_bg *r);                                 \
     void lt_si_shade_rgba_k_##b(const lt_si_tables *t, int m, int n, const float *const p[3],                  \
-                                const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba); \
-    void lt_si_interp_k_##b(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,  \
-                            const uint32_t *indices, const float *V, float *const out[6]);                  \
-    int lt_si_collect_k_##b(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order,  \
-                            uint32_t *one);
+                                const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba);
 DECL(scalar)
 #ifdef LT_HAVE_SSE2
 DECL(sse2)
@@ -37,10 +33,10 @@ void lt_si_background(const lt_si_lmap *map, int n, const float *const d[3], flo
     LT_SIMD_PICK(be, lt_si_background_k)(map, n, d, out);
 }
 
-int lt_si_background_rows(const lt_si_lmap *map, const lt_si_bgrect *r)
+int lt_tile_background(const lt_si_lmap *map, const lt_tile_bg *r)
 {
     const lt_simd_backend be = lt_simd_active();
-    return LT_SIMD_PICK(be, lt_si_background_rows_k)(map, r);
+    return LT_SIMD_PICK(be, lt_tile_background_k)(map, r);
 }
 
 void lt_si_shade_rgba(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
@@ -48,18 +44,4 @@ void lt_si_shade_rgba(const lt_si_tables *t, int m, int n, const float *const p[
 {
     const lt_simd_backend be = lt_simd_active();
     LT_SIMD_PICK(be, lt_si_shade_rgba_k)(t, m, n, p, nrm, eye, pix, rgba);
-}
-
-void lt_si_interp(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,
-                  const uint32_t *indices, const float *V, float *const out[6])
-{
-    if (n <= 0) return;
-    const lt_simd_backend be = lt_simd_active();
-    LT_SIMD_PICK(be, lt_si_interp_k)(n, pix, tri, b1, b2, indices, V, out);
-}
-
-int lt_si_collect(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order, uint32_t *one)
-{
-    const lt_simd_backend be = lt_simd_active();
-    return LT_SIMD_PICK(be, lt_si_collect_k)(draw, stride, x0, y0, x1, y1, order, one);
 }

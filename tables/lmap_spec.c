@@ -146,7 +146,7 @@ int lt_lspec_build(lt_lmap *out, const lt_env_pyramid *src, const lt_lspec_opts 
 {
     lt_lspec_opts d = {0};
     if (!o) o = &d;
-    int n = o->size > 0 ? o->size : 256, m = o->levels > 0 ? o->levels : 8, ns = o->samples > 0 ? o->samples : 128;
+    int n = o->size > 0 ? o->size : LT_LSPEC_DEFAULT_SIZE, m = o->levels > 0 ? o->levels : 8, ns = o->samples > 0 ? o->samples : 128;
     if (m > LT_LMAP_MAX_LEVELS || n > 8192 || ns > 1 << 20) return -1;
     int sizes[LT_LMAP_MAX_LEVELS];
     lt_lspec_sizes(n, m, sizes);

@@ -15,8 +15,12 @@
 #include "tables/env_mip.h"
 #include "tables/lmap.h"
 
+/* The level-0 size of every L_spec map (and of the background, its level 0) when nothing says
+ * otherwise: the one definition, used by the bakes, the paths and the verbs. */
+#define LT_LSPEC_DEFAULT_SIZE 256
+
 typedef struct lt_lspec_opts {
-    int size;     /* N (default 256); a power of two is not required */
+    int size;     /* N (default LT_LSPEC_DEFAULT_SIZE); a power of two is not required */
     int levels;   /* M (default 8) */
     int samples;  /* S per texel (default 128) */
     lt_pool *pool; /* NULL: single-threaded */

@@ -1,8 +1,11 @@
 #!/bin/sh
 # Every shading path through the one path contract (render/path.h) renders the very bytes it
 # rendered before the contract existed: the FNV-1a 64 of the float framebuffer and of the depth,
-# normal and id AOVs (`lutra render --hash`), for every path and x86-64 SIMD backend, against the
-# hashes recorded at 5003483 (the last commit with the per-path frame code). The float paths
+# normal and id AOVs (`lutra render --hash`), for every path and x86-64 SIMD backend, against
+# recorded hashes. The contract (f9f1e9a) left all of them as they were at 5003483, the last
+# commit with the per-path frame code; they were recorded again once, when io's UV sphere became
+# the chart's one generator (render/chart.h: double and dmath instead of sinf/cosf, so every
+# vertex moved by an ulp or so and with it every image). The float paths
 # differ between backends by design (FMA, rsqrt; docs/render.md), so each backend has its own.
 # A change that alters an image on purpose records the new hashes here and says why in its
 # commit.
@@ -17,33 +20,33 @@ check() { # scene path backend expected-line
   if [ "$got" = "$4 " ]; then pass "$1 $2 $3 unchanged"
   else fail "$1 $2 $3 unchanged" "got: $got"; echo "  want: $4"; sed 's/^/  | /' "$T/err" | head -3; fi
 }
-check chart is scalar "rgba=346d9ebebab308a8 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart is sse2 "rgba=346d9ebebab308a8 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart is avx2 "rgba=34dea45c61571fe0 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart fis scalar "rgba=7da419a89a30073c depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart fis sse2 "rgba=7da419a89a30073c depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart fis avx2 "rgba=63df87c4c9dede30 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-f32 scalar "rgba=7f82e4de610dbaf2 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-f32 sse2 "rgba=ff8f71e14998d41e depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-f32 avx2 "rgba=ee348ef62ee06c8c depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-f16 scalar "rgba=4c1b9af7fb1b1a1a depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-f16 sse2 "rgba=0dbb2978a9fd6ec3 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-f16 avx2 "rgba=c716007817a92e3e depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-u16 scalar "rgba=69ccbd1c108c1a01 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-u16 sse2 "rgba=17262c9820cf1d25 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-u16 avx2 "rgba=eba9f15af962d872 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-u8 scalar "rgba=fd7ddae0a7533462 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-u8 sse2 "rgba=4099c2ad4b2e9596 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-u8 avx2 "rgba=f7324dff6b9aa490 depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-fixed scalar "rgba=b3a39b59969bd2ab depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-fixed sse2 "rgba=b3a39b59969bd2ab depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check chart si-fixed avx2 "rgba=b3a39b59969bd2ab depth=94a53e58dd44c833 normal=bdb40285332d9fe8 id=d80a822180874c43"
-check extremes is scalar "rgba=a1e0560de2c0fef8 depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
-check extremes is sse2 "rgba=a1e0560de2c0fef8 depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
-check extremes is avx2 "rgba=4da9cf94f43aa24a depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
-check extremes si-u16 scalar "rgba=eb3935df4e5084d6 depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
-check extremes si-u16 sse2 "rgba=4aed33af6358bd72 depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
-check extremes si-u16 avx2 "rgba=fc72c881d92fe0ca depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
-check extremes si-fixed scalar "rgba=9c400909393e47e3 depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
-check extremes si-fixed sse2 "rgba=9c400909393e47e3 depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
-check extremes si-fixed avx2 "rgba=9c400909393e47e3 depth=ecbdbe84544fe034 normal=fdcd3ab366714da0 id=85e494e6ecb9cbe5"
+check chart is scalar "rgba=f9726cb5cf47b739 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart is sse2 "rgba=f9726cb5cf47b739 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart is avx2 "rgba=19f72fe6ae0d4f91 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart fis scalar "rgba=602390e045ceede4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart fis sse2 "rgba=602390e045ceede4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart fis avx2 "rgba=41ba9dd904b1cb74 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 scalar "rgba=646b1f39c0552528 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 sse2 "rgba=b632b22eb4f8fd89 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 avx2 "rgba=c22a1960e08dd7b9 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 scalar "rgba=19b1e661010a20d6 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 sse2 "rgba=2d01631087bec0f0 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 avx2 "rgba=5c609cc1c4918880 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 scalar "rgba=d2fbae0b728a2cce depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 sse2 "rgba=622d3b023aa0e22d depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 avx2 "rgba=b6dc1998ce220bd8 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 scalar "rgba=98bb0db46b1b0fcc depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 sse2 "rgba=27fdea6c27e3dde4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 avx2 "rgba=fd74979111d417d7 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed scalar "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed sse2 "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed avx2 "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check extremes is scalar "rgba=1a14a7e96f09a768 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes is sse2 "rgba=1a14a7e96f09a768 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes is avx2 "rgba=03dd927a0609a7a2 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 scalar "rgba=e849e2ac4c7071e9 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 sse2 "rgba=412bb78ec65792e1 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 avx2 "rgba=d9437db064309e87 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed scalar "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed sse2 "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed avx2 "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"

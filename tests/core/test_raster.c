@@ -479,8 +479,9 @@ static void test_config(void **state)
     lt_raster_config ok = {37, 29, 0, 0, 0};
     lt_raster *r = lt_raster_create(&ok, err, sizeof err);
     assert_non_null(r);
-    assert_int_equal(lt_raster_tile_size(r), LT_RASTER_DEFAULT_TILE);
-    assert_int_equal(lt_raster_tile_count(r), 1);
+    const int T = LT_RASTER_DEFAULT_TILE;
+    assert_int_equal(lt_raster_tile_size(r), T);
+    assert_int_equal(lt_raster_tile_count(r), ((37 + T - 1) / T) * ((29 + T - 1) / T));
     assert_null(lt_raster_vis_get(r)->overdraw);
     /* an empty frame clears the buffer */
     lt_raster_camera cam = cam_identity();

@@ -19,7 +19,7 @@
 #include "render/frame.h"
 #include "render/metrics.h"
 #include "render/si_fixed.h"
-#include "render/si_fixed_chart.h"
+#include "render/chart_scene.h"
 #include "tables/env_image.h"
 #include "tables/env_studio.h"
 
@@ -35,14 +35,14 @@ static uint64_t fnv1a(const void *p, size_t n)
 }
 
 typedef struct fix {
-    lt_sifx_chart ch;
+    lt_chart_scene ch;
     lt_image env;
     lt_si_tables si;
 } fix;
 
 static void fix_make(fix *f, float sun_scale)
 {
-    assert_int_equal(lt_sifx_chart_make(&f->ch, 16, W, H), 0);
+    assert_int_equal(lt_chart_scene_make(&f->ch, 16, W, H), 0);
     assert_int_equal(lt_env_studio_make(&f->env, 128, 64), 0);
     if (sun_scale != 1.0f)
         for (int i = 0; i < 128 * 64 * 3; i++) f->env.rgb[i] *= sun_scale;
@@ -55,7 +55,7 @@ static void fix_free(fix *f)
 {
     lt_si_free(&f->si);
     lt_image_free(&f->env);
-    lt_sifx_chart_free(&f->ch);
+    lt_chart_scene_free(&f->ch);
 }
 
 static float *render(const fix *f, lt_render_path p, int threads)
