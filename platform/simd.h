@@ -43,6 +43,9 @@
  *    only those lanes. Lanes that are off are never touched, so a vector may run past the end
  *    of a buffer (or start before it) into unmapped memory.
  *  - gather reads base[idx[i]] per lane; lt_vf_gather_mask reads only masked lanes (others 0),
+ *  - lt_vi_gather4(base, idx, out) reads the four consecutive words base[idx[i] + k], k < 4, of
+ *    each lane into out[k] (a row gather: 16-byte loads and a transpose where the ISA has them);
+ *    all four must be in bounds
  *    so off lanes may hold any index.
  * docs/simd.md has the whole story, with an example kernel.
  */

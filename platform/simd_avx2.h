@@ -164,11 +164,52 @@ static inline lt_vi lt_vf_round_vi(lt_vf a) { return _mm256_cvtps_epi32(a); }
 /* movemask: bit i = sign bit of lane i */
 static inline int lt_vi_movemask(lt_vi m) { return _mm256_movemask_ps(_mm256_castsi256_ps(m)); }
 
-/* gather: vgatherdps / vpgatherdd; the masked form reads no memory for lanes that are off */
+/* gather. The hardware gathers (vgatherdps / vpgatherdd) are slower than eight scalar loads on
+ * the CPUs measured here (AMD Zen-class: a gather from L1 4.0-4.9 ns per 8 lanes, eight loads
+ * 2.9 ns; whole si-u16 frames: docs/simd.md), so the default is the loads, which give the same
+ * bits; -DLT_AVX2_HW_GATHER=1 builds the hardware form to measure it again. The masked form
+ * stays the hardware one: it must read no memory for lanes that are off. */
+#ifndef LT_AVX2_HW_GATHER
+#define LT_AVX2_HW_GATHER 0
+#endif
+#if LT_AVX2_HW_GATHER
 static inline lt_vf lt_vf_gather(const float *base, lt_vi idx) { return _mm256_i32gather_ps(base, idx, 4); }
 static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
 {
     return _mm256_i32gather_epi32((const int *)base, idx, 4);
+}
+#else
+static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
+{
+    __m128i lo = _mm256_castsi256_si128(idx), hi = _mm256_extracti128_si256(idx, 1);
+    /* two indices per 64-bit extract: the low half sign-extended by the cast, the high by the shift */
+    long long a = _mm_cvtsi128_si64(lo), b = _mm_extract_epi64(lo, 1);
+    long long c = _mm_cvtsi128_si64(hi), d = _mm_extract_epi64(hi, 1);
+    return _mm256_setr_epi32(base[(int32_t)a], base[a >> 32], base[(int32_t)b], base[b >> 32], base[(int32_t)c],
+                             base[c >> 32], base[(int32_t)d], base[d >> 32]);
+}
+static inline lt_vf lt_vf_gather(const float *base, lt_vi idx)
+{
+    return _mm256_castsi256_ps(lt_vi_gather((const int32_t *)base, idx));
+}
+#endif
+/* four consecutive words per lane: eight 16-byte loads paired into 256-bit rows (lanes i and
+ * i + 4) and a 4x4 transpose in each half */
+static inline void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
+{
+    int32_t i[8];
+    _mm256_storeu_si256((__m256i *)i, idx);
+#define LT_AVX2_ROW(a, b)                                                                                     \
+    _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128((const __m128i *)(base + i[a]))),          \
+                            _mm_loadu_si128((const __m128i *)(base + i[b])), 1)
+    __m256i r0 = LT_AVX2_ROW(0, 4), r1 = LT_AVX2_ROW(1, 5), r2 = LT_AVX2_ROW(2, 6), r3 = LT_AVX2_ROW(3, 7);
+#undef LT_AVX2_ROW
+    __m256i t0 = _mm256_unpacklo_epi32(r0, r1), t1 = _mm256_unpackhi_epi32(r0, r1);
+    __m256i t2 = _mm256_unpacklo_epi32(r2, r3), t3 = _mm256_unpackhi_epi32(r2, r3);
+    out[0] = _mm256_unpacklo_epi64(t0, t2);
+    out[1] = _mm256_unpackhi_epi64(t0, t2);
+    out[2] = _mm256_unpacklo_epi64(t1, t3);
+    out[3] = _mm256_unpackhi_epi64(t1, t3);
 }
 static inline lt_vf lt_vf_gather_mask(const float *base, lt_vi idx, lt_vi m)
 {

@@ -301,6 +301,19 @@ static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
     for (int k = 0; k < 4; k++) t[k] = base[i[k]];
     return vld1q_s32(t);
 }
+/* four consecutive words per lane: four 16-byte loads and a 4x4 transpose */
+static inline void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
+{
+    int32_t i[4];
+    vst1q_s32(i, idx);
+    int32x4_t r0 = vld1q_s32(base + i[0]), r1 = vld1q_s32(base + i[1]), r2 = vld1q_s32(base + i[2]),
+              r3 = vld1q_s32(base + i[3]);
+    int32x4x2_t a = vtrnq_s32(r0, r1), b = vtrnq_s32(r2, r3); /* a0 b0 a2 b2 | a1 b1 a3 b3 */
+    out[0] = vcombine_s32(vget_low_s32(a.val[0]), vget_low_s32(b.val[0]));
+    out[1] = vcombine_s32(vget_low_s32(a.val[1]), vget_low_s32(b.val[1]));
+    out[2] = vcombine_s32(vget_high_s32(a.val[0]), vget_high_s32(b.val[0]));
+    out[3] = vcombine_s32(vget_high_s32(a.val[1]), vget_high_s32(b.val[1]));
+}
 static inline lt_vf lt_vf_gather_mask(const float *base, lt_vi idx, lt_vi m)
 {
     int32_t i[4];

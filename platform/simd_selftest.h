@@ -69,6 +69,8 @@ typedef struct lt_simd_selftest {
      * n must be a multiple of `lanes` for the unmasked forms. */
     void (*gather)(const float *base, const int32_t *idx, const int32_t *m, float *out, int n);
     void (*gather_i)(const int32_t *base, const int32_t *idx, int32_t *out, int n);
+    /* out[4 i + k] = base[idx[i] + k] (lt_vi_gather4); n a multiple of `lanes`. */
+    void (*gather4)(const int32_t *base, const int32_t *idx, int32_t *out, int n);
     /* For each of nvec vectors of masks: out[3v] = movemask, out[3v+1] = any, out[3v+2] = all. */
     void (*movemask)(const int32_t *m, int32_t *out, int nvec);
     /* out[v] = hsum of a[v*lanes .. v*lanes+lanes). */

@@ -194,6 +194,17 @@ static void st_gather(const float *base, const int32_t *idx, const int32_t *m, f
     }
 }
 
+static void st_gather4(const int32_t *base, const int32_t *idx, int32_t *out, int n)
+{
+    int32_t t[4][LT_W];
+    for (int i = 0; i + LT_W <= n; i += LT_W) {
+        lt_vi o[4];
+        lt_vi_gather4(base, lt_vi_loadu(idx + i), o);
+        for (int k = 0; k < 4; k++) lt_vi_storeu(t[k], o[k]);
+        for (int l = 0; l < LT_W; l++)
+            for (int k = 0; k < 4; k++) out[4 * (i + l) + k] = t[k][l];
+    }
+}
 static void st_gather_i(const int32_t *base, const int32_t *idx, int32_t *out, int n)
 {
     for (int i = 0; i + LT_W <= n; i += LT_W) lt_vi_storeu(out + i, lt_vi_gather(base, lt_vi_loadu(idx + i)));
@@ -244,5 +255,5 @@ const lt_simd_selftest LT_SIMD_FN(lt_simd_selftest_table) = {
     LT_SIMD_NAME, LT_W, LT_SIMD_ALIGN,
     st_fop, st_cop, st_iop, st_i2f,
     st_load_mask, st_store_mask, st_load_mask_i, st_store_mask_i,
-    st_gather, st_gather_i, st_movemask, st_hsum, st_basic,
+    st_gather, st_gather_i, st_gather4, st_movemask, st_hsum, st_basic,
 };

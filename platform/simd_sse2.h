@@ -260,6 +260,20 @@ static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
     lt_vi_storeu(i, idx);
     return _mm_setr_epi32(base[i[0]], base[i[1]], base[i[2]], base[i[3]]);
 }
+/* four consecutive words per lane: four loads and a 4x4 transpose */
+static inline void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
+{
+    int32_t i[4];
+    lt_vi_storeu(i, idx);
+    __m128i r0 = _mm_loadu_si128((const __m128i *)(base + i[0])), r1 = _mm_loadu_si128((const __m128i *)(base + i[1]));
+    __m128i r2 = _mm_loadu_si128((const __m128i *)(base + i[2])), r3 = _mm_loadu_si128((const __m128i *)(base + i[3]));
+    __m128i t0 = _mm_unpacklo_epi32(r0, r1), t1 = _mm_unpackhi_epi32(r0, r1);
+    __m128i t2 = _mm_unpacklo_epi32(r2, r3), t3 = _mm_unpackhi_epi32(r2, r3);
+    out[0] = _mm_unpacklo_epi64(t0, t2);
+    out[1] = _mm_unpackhi_epi64(t0, t2);
+    out[2] = _mm_unpacklo_epi64(t1, t3);
+    out[3] = _mm_unpackhi_epi64(t1, t3);
+}
 static inline lt_vf lt_vf_gather_mask(const float *base, lt_vi idx, lt_vi m)
 {
     int32_t i[4];

@@ -64,6 +64,38 @@ static inline rgb_v texel(const lt_si_lmap *map, lt_vi idx)
     return o;
 }
 
+/* Texels i and i + 1 (the two taps of one row of a bilinear lookup), as they are stored next to
+ * each other: f32 and f16 with two row gathers of four words (tables/lmap.h layouts), RGB9E5 with
+ * two plain gathers (a row gather could read past the last level's end). The same bits as two
+ * texel() calls. */
+static inline void texel_pair(const lt_si_lmap *map, lt_vi idx, rgb_v *a, rgb_v *b)
+{
+    if (map->fmt == LT_LFMT_F32) {
+        const int32_t *f = map->data;
+        lt_vi i3 = lt_vi_add(lt_vi_add(idx, idx), idx), p[4], q[4];
+        lt_vi_gather4(f, i3, p);                         /* a.r a.g a.b b.r */
+        lt_vi_gather4(f, lt_vi_add(i3, lt_vi_set1(2)), q); /* a.b b.r b.g b.b */
+        a->r = lt_vi_as_vf(p[0]);
+        a->g = lt_vi_as_vf(p[1]);
+        a->b = lt_vi_as_vf(p[2]);
+        b->r = lt_vi_as_vf(q[1]);
+        b->g = lt_vi_as_vf(q[2]);
+        b->b = lt_vi_as_vf(q[3]);
+    } else if (map->fmt == LT_LFMT_F16) {
+        lt_vi p[4];
+        lt_vi_gather4((const int32_t *)map->data, lt_vi_add(idx, idx), p); /* a.w0 a.w1 b.w0 b.w1 */
+        a->r = half_lo(p[0]);
+        a->g = half_hi(p[0]);
+        a->b = half_lo(p[1]);
+        b->r = half_lo(p[2]);
+        b->g = half_hi(p[2]);
+        b->b = half_lo(p[3]);
+    } else {
+        *a = texel(map, idx);
+        *b = texel(map, lt_vi_add(idx, lt_vi_set1(1)));
+    }
+}
+
 /* Octahedral (u, v) of a direction (tables/lmap.h), clamped to [0, 1] (NaN -> 0). */
 static inline void octa(lt_vf x, lt_vf y, lt_vf z, lt_vf *u, lt_vf *v)
 {
@@ -95,9 +127,10 @@ static inline rgb_v bilinear(const lt_si_lmap *map, int32_t off, int32_t n, lt_v
     lt_vi x0 = lt_vf_to_vi(flx), y0 = lt_vf_to_vi(fly);
     lt_vi stride = lt_vi_set1(n + 2);
     lt_vi i00 = lt_vi_add(lt_vi_set1(off), lt_vi_add(lt_vi_mullo(y0, stride), x0));
-    lt_vi i10 = lt_vi_add(i00, lt_vi_set1(1));
-    lt_vi i01 = lt_vi_add(i00, stride), i11 = lt_vi_add(i01, lt_vi_set1(1));
-    rgb_v a = texel(map, i00), b = texel(map, i10), c = texel(map, i01), d = texel(map, i11);
+    lt_vi i01 = lt_vi_add(i00, stride); /* the taps: i00, i00 + 1, i01, i01 + 1 */
+    rgb_v a, b, c, d;
+    texel_pair(map, i00, &a, &b);
+    texel_pair(map, i01, &c, &d);
     rgb_v o;
     lt_vf top, bot;
     top = lt_vf_lerp(a.r, b.r, tx);

@@ -32,11 +32,20 @@ void LT_SIMD_FN(lt_tile_interp_k)(int n, const int32_t *pix, const uint32_t *tri
         lt_vi o0 = lt_vi_mullo(lt_vi_gather(ix, t3), six);
         lt_vi o1 = lt_vi_mullo(lt_vi_gather(ix, lt_vi_add(t3, lt_vi_set1(1))), six);
         lt_vi o2 = lt_vi_mullo(lt_vi_gather(ix, lt_vi_add(t3, lt_vi_set1(2))), six);
+        /* each vertex's six floats as two row gathers (words 0..3 and 2..5) */
+        lt_vf v[3][6];
+        const lt_vi o[3] = {o0, o1, o2};
+        for (int j = 0; j < 3; j++) {
+            lt_vi a[4], b[4];
+            lt_vi_gather4((const int32_t *)V, o[j], a);
+            lt_vi_gather4((const int32_t *)V, lt_vi_add(o[j], lt_vi_set1(2)), b);
+            for (int k = 0; k < 4; k++) v[j][k] = lt_vi_as_vf(a[k]);
+            v[j][4] = lt_vi_as_vf(b[2]);
+            v[j][5] = lt_vi_as_vf(b[3]);
+        }
         for (int k = 0; k < 6; k++) {
-            lt_vi kk = lt_vi_set1(k);
-            lt_vf r = lt_vf_add(lt_vf_mul(c0, lt_vf_gather(V, lt_vi_add(o0, kk))),
-                                lt_vf_mul(c1, lt_vf_gather(V, lt_vi_add(o1, kk))));
-            r = lt_vf_add(r, lt_vf_mul(c2, lt_vf_gather(V, lt_vi_add(o2, kk))));
+            lt_vf r = lt_vf_add(lt_vf_mul(c0, v[0][k]), lt_vf_mul(c1, v[1][k]));
+            r = lt_vf_add(r, lt_vf_mul(c2, v[2][k]));
             if (left >= LT_W)
                 lt_vf_storeu(out[k] + i, r);
             else

@@ -874,6 +874,13 @@ static void test_gather(void **state)
         t->gather(tf, idx, m, of, N);
         for (int i = 0; i < N; i++)
             if (!same_bits(of[i], m[i] ? tf[idx[i]] : 0.0f)) bad++;
+        /* the row gather: four consecutive words per lane (idx < TABLE - 3 keeps them in bounds) */
+        static int32_t o4[4 * N];
+        for (int i = 0; i < N; i++) idx[i] = idx[i] % (TABLE - 3);
+        t->gather4(ti, idx, o4, N);
+        for (int i = 0; i < N; i++)
+            for (int q = 0; q < 4; q++)
+                if (o4[4 * i + q] != ti[idx[i] + q]) bad++;
         t->gather(tf, idx, NULL, of, 13); /* a partial vector */
         for (int i = 0; i < 13; i++)
             if (!same_bits(of[i], tf[idx[i]])) bad++;
