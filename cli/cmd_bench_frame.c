@@ -20,12 +20,14 @@
 
 int lt_bench_frame_main(int argc, char **argv);
 
+enum { NSTAGE = 5 }; /* vertex, bin, raster, background, shade */
+
 typedef struct cfgrow {
     int seg_i;           /* index into the segment list */
     int path;            /* lt_render_path, or -1 for the peer */
     int threads;
     lt_simd_backend simd;
-    double *ms, *st[4];  /* per measured frame (peer: one median per round) */
+    double *ms, *st[NSTAGE];  /* per measured frame (peer: one median per round) */
     int n;
     double pmin, pmax;   /* peer: min/max over its rounds */
     uint64_t shaded;
@@ -237,8 +239,8 @@ int lt_bench_frame_main(int argc, char **argv)
             for (int t = 0; t < nt; t++) cfg[k++] = (cfgrow){si, -1, thr[t], best, NULL, {0}, 0, INFINITY, 0, 0, 0};
     }
     for (int i = 0; i < ncfg; i++) {
-        cfg[i].ms = lt_calloc((size_t)(per * rounds) * 5, sizeof(double));
-        for (int j = 0; j < 4; j++) cfg[i].st[j] = cfg[i].ms + (size_t)(j + 1) * (size_t)(per * rounds);
+        cfg[i].ms = lt_calloc((size_t)(per * rounds) * (NSTAGE + 1), sizeof(double));
+        for (int j = 0; j < NSTAGE; j++) cfg[i].st[j] = cfg[i].ms + (size_t)(j + 1) * (size_t)(per * rounds);
     }
     if (!quiet) {
         printf("lutra bench --stage frame: %s %dx%d, %d frames per configuration (%d rounds of %d) after %d warm-up; "
@@ -296,7 +298,8 @@ int lt_bench_frame_main(int argc, char **argv)
                 c->st[0][c->n] = tm.vertex[f];
                 c->st[1][c->n] = tm.bin[f];
                 c->st[2][c->n] = tm.raster[f];
-                c->st[3][c->n] = tm.shade[f];
+                c->st[3][c->n] = tm.background[f];
+                c->st[4][c->n] = tm.shade[f];
                 c->n++;
             }
             c->shaded = lt_session_stats(s).shaded;
@@ -304,8 +307,8 @@ int lt_bench_frame_main(int argc, char **argv)
 
     /* report */
     if (!quiet)
-        printf("%-8s %-8s %-7s %3s %9s %9s %9s %8s %8s %8s %8s %9s\n", "scene", "path", "simd", "thr", "median_ms",
-               "min_ms", "max_ms", "vertex", "bin", "raster", "shade", "Mpix/s");
+        printf("%-8s %-8s %-7s %3s %9s %9s %9s %8s %8s %8s %8s %8s %9s\n", "scene", "path", "simd", "thr", "median_ms",
+               "min_ms", "max_ms", "vertex", "bin", "raster", "bg", "shade", "Mpix/s");
     lt_text js = {0};
     lt_text_printf(&js, "[\n");
     double *med = lt_calloc((size_t)ncfg, sizeof *med);
@@ -314,9 +317,9 @@ int lt_bench_frame_main(int argc, char **argv)
         cfgrow *c = &cfg[i];
         if (c->failed || c->n == 0) continue;
         double mn = c->path < 0 ? c->pmin : vmin(c->ms, c->n), mx = c->path < 0 ? c->pmax : vmax(c->ms, c->n);
-        double st[4] = {NAN, NAN, NAN, NAN};
+        double st[NSTAGE] = {NAN, NAN, NAN, NAN, NAN};
         if (c->path >= 0)
-            for (int j = 0; j < 4; j++) st[j] = lt_session_median(c->st[j], c->n);
+            for (int j = 0; j < NSTAGE; j++) st[j] = lt_session_median(c->st[j], c->n);
         double m = lt_session_median(c->ms, c->n);
         med[i] = m;
         double mpix = (double)c->shaded / (m * 1e3);
@@ -324,8 +327,8 @@ int lt_bench_frame_main(int argc, char **argv)
         snprintf(sname, sizeof sname, "%s%d", lt_session_scene(sess[c->seg_i])->name, segs[c->seg_i]);
         const char *pname = c->path < 0 ? "llvmpipe" : lt_render_path_name((lt_render_path)c->path);
         const char *bname = c->path < 0 ? "llvm" : lt_simd_name(c->simd);
-        printf("%-8s %-8s %-7s %3d %9.2f %9.2f %9.2f %8.2f %8.2f %8.2f %8.2f %9.2f\n", sname, pname, bname, c->threads, m, mn,
-               mx, st[0], st[1], st[2], st[3], mpix);
+        printf("%-8s %-8s %-7s %3d %9.2f %9.2f %9.2f %8.2f %8.2f %8.2f %8.2f %8.2f %9.2f\n", sname, pname, bname, c->threads,
+               m, mn, mx, st[0], st[1], st[2], st[3], st[4], mpix);
         lt_text_printf(&js,
                        "%s  {\"scene\": \"%s\", \"segments\": %d, \"path\": \"%s\", \"threads\": %d, \"simd\": \"%s\", "
                        "\"width\": %d, \"height\": %d, \"frames\": %d, \"median_ms\": %.4f, \"min_ms\": %.4f, "
@@ -333,15 +336,19 @@ int lt_bench_frame_main(int argc, char **argv)
                        first ? "" : ",\n", lt_session_scene(sess[c->seg_i])->name, segs[c->seg_i], pname, c->threads,
                        bname, W, H, c->path < 0 ? c->n * per : c->n, m, mn, mx, mpix, (unsigned long long)c->shaded);
         if (c->path < 0)
-            lt_text_printf(&js, "\"stages\": {\"vertex\": null, \"bin\": null, \"raster\": null, \"shade\": null}}");
+            lt_text_printf(&js, "\"stages\": {\"vertex\": null, \"bin\": null, \"raster\": null, \"background\": null, "
+                                "\"shade\": null}}");
         else
-            lt_text_printf(&js, "\"spp\": %d, \"stages\": {\"vertex\": %.4f, \"bin\": %.4f, \"raster\": %.4f, \"shade\": %.4f}}",
-                           lt_render_path_is_si((lt_render_path)c->path) ? 0 : spp, st[0], st[1], st[2], st[3]);
+            lt_text_printf(&js,
+                           "\"spp\": %d, \"stages\": {\"vertex\": %.4f, \"bin\": %.4f, \"raster\": %.4f, \"background\": %.4f, "
+                           "\"shade\": %.4f}}",
+                           lt_render_path_is_si((lt_render_path)c->path) ? 0 : spp, st[0], st[1], st[2], st[3], st[4]);
         first = 0;
     }
     lt_text_printf(&js, "\n]\n");
     if (!quiet)
-        printf("stage columns: medians in ms (raster and shade: summed over workers / worker count); Mpix/s: shaded "
+        printf("stage columns: medians in ms (raster, bg = background and shade = covered pixels: summed over workers / "
+               "worker count); Mpix/s: shaded "
                "(covered) pixels / median frame time; llvmpipe: median of its %d round medians\n",
                rounds);
     if (peer_ok) {
@@ -364,7 +371,8 @@ int lt_bench_frame_main(int argc, char **argv)
             }
             printf("\n");
         }
-        printf("targets (issue 7): si-u16 on avx2 with 2 threads >= 10x at 32 segments, >= 5x at 128 (ratios above: %s)\n",
+        printf("targets (issue 12): si-u16 on avx2 with 2 threads at <= 0.15x llvmpipe's ms at 32 segments (ratio >= 6.7x, "
+               "goal 10x), <= 0.2x at 128 (>= 5x) (ratios above: %s)\n",
                lt_simd_name(best));
     }
     if (json && lt_text_write(VERB, &js, json) != 0) status = 1;

@@ -11,6 +11,7 @@
 #include "cli/cmd_model.h"
 #include "cli/common.h"
 #include "cli/session.h"
+#include "platform/clock.h"
 #include "io/exr_write.h"
 #include "io/fb_dump.h"
 #include "io/lmap_file.h"
@@ -218,6 +219,7 @@ int lt_cmd_render(int argc, char **argv)
         acc.vertex_ms += tm.vertex[i];
         acc.bin_ms += tm.bin[i];
         acc.raster_ms += tm.raster[i];
+        acc.background_ms += tm.background[i];
         acc.shade_ms += tm.shade[i];
     }
     if (pg.on) {
@@ -247,19 +249,27 @@ int lt_cmd_render(int argc, char **argv)
         out = out_exr;
         png = out_png;
     }
+    /* each output timed apart: they can cost more than the frame */
+    double exr_ms = 0, png_ms = 0, dump_ms = 0;
+    uint64_t to = lt_clock_ns();
     if (out && write_exr(out, fr, aovs, as_float, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
+    exr_ms = lt_clock_ms_since(to);
+    to = lt_clock_ns();
     if (png && lt_tonemap_write_png(png, lt_frame_rgba(fr), sc->width, sc->height, 0, exposure, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
+    png_ms = lt_clock_ms_since(to);
+    to = lt_clock_ns();
     if (dump && lt_fb_dump_write(dump, lt_fb_format_parse(dump_fmt), lt_frame_rgba(fr), sc->width, sc->height, 0, exposure,
                                  0, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
+    dump_ms = lt_clock_ms_since(to);
 
     int threads = lt_session_threads(s);
     double med = lt_session_median(tm.total, frames), mn = tm.total[0], mx = tm.total[frames - 1]; /* sorted */
@@ -270,10 +280,15 @@ int lt_cmd_render(int argc, char **argv)
     printf("\n");
     if (!c.quiet) {
         double k = 1.0 / frames;
-        printf("stages (mean): vertex %.2f  bin %.2f  raster %.2f  shade %.2f ms; %llu shaded + %llu background px, "
-               "%llu triangles\n",
-               acc.vertex_ms * k, acc.bin_ms * k, acc.raster_ms * k, acc.shade_ms * k, (unsigned long long)st.shaded,
-               (unsigned long long)st.background, (unsigned long long)st.triangles);
+        printf("stages (mean): vertex %.2f  bin %.2f  raster %.2f  background %.2f  shade %.2f ms; %llu shaded + %llu "
+               "background px, %llu triangles\n",
+               acc.vertex_ms * k, acc.bin_ms * k, acc.raster_ms * k, acc.background_ms * k, acc.shade_ms * k,
+               (unsigned long long)st.shaded, (unsigned long long)st.background, (unsigned long long)st.triangles);
+        printf("output:");
+        if (out) printf(" exr %.2f ms", exr_ms);
+        if (png) printf(" png %.2f ms", png_ms);
+        if (dump) printf(" dump %.2f ms", dump_ms);
+        printf("\n");
         const lt_si_tables *si = lt_session_si(s);
         if (si) {
             printf("tables: %.1f KB (D slices %.1f KB %s, L_spec %.1f KB %s x %d levels, SH %.1f KB), lobes%s%s%s",

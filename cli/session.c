@@ -294,26 +294,24 @@ int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size
 
 int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err, size_t errn)
 {
+    enum { NT = 6 }; /* total, vertex, bin, raster, background, shade */
     if (!s->sel_path) return fail(err, errn, "%s", "no shading path selected");
     if (frames < 0) frames = 0;
-    if (frames * 5 > s->times_cap) {
+    if (frames * NT > s->times_cap) {
         lt_free(s->times);
-        s->times = lt_malloc((size_t)frames * 5 * sizeof *s->times);
+        s->times = lt_malloc((size_t)frames * NT * sizeof *s->times);
         if (!s->times) {
             s->times_cap = 0;
             return fail(err, errn, "%s", "out of memory");
         }
-        s->times_cap = frames * 5;
+        s->times_cap = frames * NT;
     }
     slot *sl = &s->slots[s->cur];
     for (int i = 0; i < frames; i++) {
         if (lt_frame_render(sl->frame, &s->rs, s->sel_path, sl->pool, err, errn) != 0) return -1;
         lt_frame_stats st = lt_frame_stats_get(sl->frame);
-        s->times[i] = st.total_ms;
-        s->times[frames + i] = st.vertex_ms;
-        s->times[2 * frames + i] = st.bin_ms;
-        s->times[3 * frames + i] = st.raster_ms;
-        s->times[4 * frames + i] = st.shade_ms;
+        const double v[NT] = {st.total_ms, st.vertex_ms, st.bin_ms, st.raster_ms, st.background_ms, st.shade_ms};
+        for (int k = 0; k < NT; k++) s->times[k * frames + i] = v[k];
     }
     if (frames > 0) s->mask_valid = 0, s->rendered = 1;
     if (t) {
@@ -322,7 +320,8 @@ int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err,
         t->vertex = s->times + frames;
         t->bin = s->times + 2 * frames;
         t->raster = s->times + 3 * frames;
-        t->shade = s->times + 4 * frames;
+        t->background = s->times + 4 * frames;
+        t->shade = s->times + 5 * frames;
     }
     return 0;
 }

@@ -22,7 +22,7 @@ typedef struct worker {
     int32_t *start;   /* per draw slot start */
     uint32_t *distinct;
     size_t ncount;
-    uint64_t raster_ns, shade_ns, shaded, background;
+    uint64_t raster_ns, bg_ns, shade_ns, shaded, background;
 } worker;
 
 struct lt_frame {
@@ -294,6 +294,7 @@ static void tile_task(void *ctx, int tile, int wi)
     lt_raster_tile_rect(f->r, tile, &x0, &y0, &x1, &y1);
     const int W = f->cfg.width;
     int nb = tile_background(f, w, vis, x0, y0, x1, y1);
+    uint64_t tb = lt_clock_ns();
     int nd, nc = tile_runs(w, vis, W, x0, y0, x1, y1, &nd);
     const int world = (path->ops->flags & LT_PATH_WORLD) != 0;
     if (world || f->normal) tile_attributes(f, w, vis, nc, nd);
@@ -329,7 +330,8 @@ static void tile_task(void *ctx, int tile, int wi)
     }
     uint64_t t2 = lt_clock_ns();
     w->raster_ns += t1 - t0;
-    w->shade_ns += t2 - t1;
+    w->bg_ns += tb - t1;
+    w->shade_ns += t2 - tb;
     w->shaded += (uint64_t)nc;
     w->background += (uint64_t)nb;
     int done = atomic_fetch_add(&f->tiles_done, 1) + 1;
@@ -410,7 +412,8 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
         lt_path_frame pf = {sc, f->wv, vo, f->cfg.width, f->cfg.height, f->cfg.tile_size, f->nw};
         if (path->ops->begin_frame(path->made.state, &pf, err, errn) != 0) return -1;
     }
-    for (int i = 0; i < f->nw; i++) f->w[i].raster_ns = f->w[i].shade_ns = f->w[i].shaded = f->w[i].background = 0;
+    for (int i = 0; i < f->nw; i++)
+        f->w[i].raster_ns = f->w[i].bg_ns = f->w[i].shade_ns = f->w[i].shaded = f->w[i].background = 0;
     atomic_store(&f->tiles_done, 0);
 
     lt_raster_draw *rd = f->rd;
@@ -427,9 +430,10 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
     lt_raster_stats rs = lt_raster_stats_get(f->r);
     memset(&f->st, 0, sizeof f->st);
     int used = pool ? lt_pool_threads(pool) : 1;
-    uint64_t rn = 0, sn = 0;
+    uint64_t rn = 0, bn = 0, sn = 0;
     for (int i = 0; i < f->nw; i++) {
         rn += f->w[i].raster_ns;
+        bn += f->w[i].bg_ns;
         sn += f->w[i].shade_ns;
         f->st.shaded += f->w[i].shaded;
         f->st.background += f->w[i].background;
@@ -437,6 +441,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
     f->st.vertex_ms = rs.vertex_ms + world_ms;
     f->st.bin_ms = rs.bin_ms;
     f->st.raster_ms = (double)rn / 1e6 / used;
+    f->st.background_ms = (double)bn / 1e6 / used;
     f->st.shade_ms = (double)sn / 1e6 / used;
     f->st.triangles = rs.tris_in;
     f->st.fragments = rs.fragments;

@@ -60,7 +60,8 @@ typedef struct lt_render_scene {
 typedef struct lt_frame_stats {
     double total_ms;                      /* wall time of lt_frame_render */
     double vertex_ms, bin_ms;             /* wall (lt_raster_setup) */
-    double raster_ms, shade_ms;           /* summed over workers, divided by the worker count */
+    double raster_ms, background_ms, shade_ms; /* summed over workers, divided by the worker count;
+                                                  shade: the covered pixels (runs, attributes, AOVs) */
     uint64_t shaded, background;          /* pixels */
     uint64_t triangles;                   /* submitted */
     uint64_t fragments;                   /* passing coverage */
