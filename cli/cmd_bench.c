@@ -39,7 +39,7 @@ typedef struct bench_cfg {
 /* One measured configuration: per-frame medians. */
 typedef struct bench_result {
     double vertex_ms, bin_ms, raster_ms, total_ms, total_min, total_max;
-    uint64_t fragments, covered, setup_tris;
+    uint64_t fragments, covered, setup_tris, bin_entries;
 } bench_result;
 
 static int cmp_double(const void *a, const void *b)
@@ -158,6 +158,7 @@ static int stage_raster(const bench_cfg *cfg, bench_scene *s, lt_simd_backend b,
         v[3 * n + f] = total;
         out->fragments = st.fragments;
         out->setup_tris = st.setup_tris;
+        out->bin_entries = st.bin_entries;
     }
     if (rc2 == 0) {
         const lt_raster_vis *vis = lt_raster_vis_get(r);
@@ -205,20 +206,23 @@ int lt_cmd_bench(int argc, char **argv)
     if (!raster_stage) return lt_bench_frame_main(argc, argv);
     const char *verb = argv[0];
     const char *stage = "raster", *scenes = "chart32,chart128,dragon", *threads = "1,2", *tiles = "32,64";
-    const char *backends = "all", *data = NULL;
+    const char *backends = "all", *data = NULL, *scenes_old = NULL, *backends_old = NULL;
     int frames = 15, warmup = 3, w = 1280, h = 720, quiet = 0;
+    /* the flags are spelled as `bench --stage frame` spells them (--scene, --simd, lists where a
+     * list fits); --scenes and --backends stay as aliases so existing scripts keep working */
     static const lt_verb_info v = {
-        "bench --stage raster", "--stage raster [--scenes LIST] [--backends LIST] [--threads LIST] [--tiles LIST] [--frames N]",
+        "bench", "--stage raster [--scene LIST] [--simd LIST] [--threads LIST] [--tiles LIST] [--frames N]",
         "Measures throughput with medians over --frames frames after --warmup frames, for every\n"
         "combination of scene, SIMD backend, tile size and thread count. Stage 'raster' reports\n"
-        "vertex/bin/raster ms per frame, triangles/s and Mpixel/s (viewport pixels resolved into the\n"
-        "visibility buffer per second). Scenes: chart32, chart128 (DESIGN.md 6: 49 UV spheres, camera\n"
-        "at z = 25.5, fov 40, back faces culled), dragon (dragon_100k.obj framed to fill the view).",
-        "lutra bench --stage raster --scenes chart32 --threads 1,2"};
+        "vertex/bin/raster ms per frame, triangles/s, Mpixel/s (viewport pixels resolved into the\n"
+        "visibility buffer per second), the triangles set up and the triangle-tile pairs binned.\n"
+        "Scenes: chart32, chart128 (DESIGN.md 6: 49 UV spheres, camera at z = 25.5, fov 40, back\n"
+        "faces culled), dragon (dragon_100k.obj framed to fill the view).",
+        "lutra bench --stage raster --scene chart32,dragon --simd avx2 --threads 1,2"};
     const lt_opt opts[] = {
         {"stage", LT_OPT_CHOICE, &stage, "S", "what to time: raster", .choices = "raster"},
-        {"scenes", LT_OPT_STRING, &scenes, "LIST", "chart32,chart128,dragon (or chartN for N segments)", .shortname = 0},
-        {"backends", LT_OPT_STRING, &backends, "LIST", "SIMD backends, or 'all' available (default)", .shortname = 0},
+        {"scene", LT_OPT_STRING, &scenes, "LIST", "chart32,chart128,dragon (or chartN for N segments, bunny)", .shortname = 0},
+        {"simd", LT_OPT_STRING, &backends, "LIST", "SIMD backends, or 'all' available (default)", .shortname = 0},
         {"threads", LT_OPT_STRING, &threads, "LIST", "thread counts (default 1,2)", .shortname = 0},
         {"tiles", LT_OPT_STRING, &tiles, "LIST", "tile sizes, 32 and/or 64 (default both)", .shortname = 0},
         {"frames", LT_OPT_INT, &frames, "N", "measured frames per configuration (default 15)", .min = 1, .max = 100000},
@@ -226,10 +230,15 @@ int lt_cmd_bench(int argc, char **argv)
         {"size", LT_OPT_SIZE, &w, "WxH", "viewport (default 1280x720)", .dst2 = &h},
         {"data", LT_OPT_STRING, &data, "DIR", "test data folder holding meshes/ (default $LUTRA_DATA or ../shared/data)", .shortname = 0},
         {"quiet", LT_OPT_FLAG, &quiet, NULL, "no header lines", .shortname = 0},
+        {"scenes", LT_OPT_STRING, &scenes_old, "LIST", "old spelling of --scene", .shortname = 0},
+        {"backends", LT_OPT_STRING, &backends_old, "LIST", "old spelling of --simd", .shortname = 0},
         {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
     if (rc) return rc > 0 ? 0 : 2;
     if (lt_cli_apply_common(verb, NULL) != 0) return 2;
+    if (scenes_old) scenes = scenes_old;
+    if (backends_old) backends = backends_old;
+    const char *simd_flag = backends_old ? "--backends" : "--simd", *scene_flag = scenes_old ? "--scenes" : "--scene";
     bench_cfg cfg = {.width = w, .height = h, .frames = frames, .warmup = warmup};
     if (w > LT_RASTER_MAX_SIZE || h > LT_RASTER_MAX_SIZE) {
         lt_cli_error(verb, "--size: at most %dx%d", LT_RASTER_MAX_SIZE, LT_RASTER_MAX_SIZE);
@@ -252,13 +261,13 @@ int lt_cmd_bench(int argc, char **argv)
         for (int i = 0; i < n; i++) {
             char e[160];
             if (lt_simd_set_by_name(items[i], e, sizeof e) != 0) {
-                lt_cli_error(verb, "--backends: %s", e);
+                lt_cli_error(verb, "%s: %s", simd_flag, e);
                 return 2;
             }
             cfg.backends[cfg.nbackends++] = lt_simd_active();
         }
         if (n <= 0) {
-            lt_cli_error(verb, "--backends: expected a list such as 'scalar,avx2' or 'all'");
+            lt_cli_error(verb, "%s: expected a list such as 'scalar,avx2' or 'all'", simd_flag);
             return 2;
         }
     }
@@ -271,15 +280,15 @@ int lt_cmd_bench(int argc, char **argv)
     snprintf(sbuf, sizeof sbuf, "%s", scenes);
     int ns = lt_opts_split(sbuf, snames, MAX_LIST);
     if (ns <= 0) {
-        lt_cli_error(verb, "--scenes: expected a list such as 'chart32,dragon'");
+        lt_cli_error(verb, "%s: expected a list such as 'chart32,dragon'", scene_flag);
         return 2;
     }
     if (!quiet) {
         printf("lutra bench --stage %s: %s\n", stages[si].name, stages[si].summary);
         printf("%dx%d, median of %d frames after %d warm-up; %s, %d cores online\n", w, h, frames, warmup, LT_ARCH,
                lt_cpu_online());
-        printf("%-9s %8s %-7s %4s %3s %8s %8s %8s %8s %8s %8s %9s %9s\n", "scene", "tris", "backend", "tile", "thr",
-               "vert_ms", "bin_ms", "rast_ms", "total", "min", "max", "Mtri/s", "Mpix/s");
+        printf("%-9s %8s %-7s %4s %3s %8s %8s %8s %8s %8s %8s %9s %9s %8s %9s\n", "scene", "tris", "backend", "tile", "thr",
+               "vert_ms", "bin_ms", "rast_ms", "total", "min", "max", "Mtri/s", "Mpix/s", "setup", "pairs");
     }
     int status = 0;
     for (int i = 0; i < ns; i++) {
@@ -291,7 +300,7 @@ int lt_cmd_bench(int argc, char **argv)
             char *e;
             long seg = strtol(snames[i] + 5, &e, 10);
             if (*e || seg < 4 || seg > 4096 || seg % 2) {
-                lt_cli_error(verb, "--scenes: '%s' (chartN needs an even N in 4..4096)", snames[i]);
+                lt_cli_error(verb, "%s: '%s' (chartN needs an even N in 4..4096)", scene_flag, snames[i]);
                 return 2;
             }
             src = scene_chart(&s, (int)seg, w, h, err, sizeof err);
@@ -306,7 +315,7 @@ int lt_cmd_bench(int argc, char **argv)
                 continue;
             }
         } else {
-            lt_cli_error(verb, "--scenes: unknown scene '%s' (expected chartN, dragon or bunny)", snames[i]);
+            lt_cli_error(verb, "%s: unknown scene '%s' (expected chartN, dragon or bunny)", scene_flag, snames[i]);
             return 2;
         }
         if (src != 0) {
@@ -324,10 +333,11 @@ int lt_cmd_bench(int argc, char **argv)
                         continue;
                     }
                     double sec = res.total_ms / 1e3;
-                    printf("%-9s %8llu %-7s %4d %3d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.2f %9.1f\n", s.name,
+                    printf("%-9s %8llu %-7s %4d %3d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9.2f %9.1f %8llu %9llu\n", s.name,
                            (unsigned long long)s.tris, lt_simd_name(cfg.backends[b]), cfg.tiles[t], cfg.threads[th],
                            res.vertex_ms, res.bin_ms, res.raster_ms, res.total_ms, res.total_min, res.total_max,
-                           (double)s.tris / sec / 1e6, (double)w * h / sec / 1e6);
+                           (double)s.tris / sec / 1e6, (double)w * h / sec / 1e6,
+                           (unsigned long long)res.setup_tris, (unsigned long long)res.bin_entries);
                     fflush(stdout);
                 }
         scene_free(&s);
