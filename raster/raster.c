@@ -25,11 +25,16 @@ enum {
 #define OC_CLIP (OC_NEAR | OC_FAR | OC_W | OC_GXL | OC_GXR | OC_GYB | OC_GYT)
 #define NPLANES 11
 
+/* A snapped vertex: what triangle setup reads. */
+typedef struct snapv {
+    int32_t X, Y; /* window position in subpixels */
+    double z;     /* window depth in [0, 1] */
+    double iw;    /* 1 / w */
+} snapv;
+
 typedef struct rs_vert {
     float c[4];
-    int32_t X, Y;
-    double z;  /* window depth in [0, 1] */
-    double iw; /* 1 / w */
+    snapv s; /* set when the vertex needs no clipping */
     uint32_t oc;
 } rs_vert;
 
@@ -55,7 +60,7 @@ typedef struct rs_worker {
 
 struct lt_raster {
     lt_raster_config cfg;
-    int T, tiles_x, tiles_y, ntiles;
+    int T, tshift, tiles_x, tiles_y, ntiles; /* T = 1 << tshift */
     float gx, gy;
     double sw, sh;
     rs_vert *verts;
@@ -202,6 +207,7 @@ lt_raster *lt_raster_create(const lt_raster_config *cfg, char *err, unsigned lon
     r->cfg.tile_size = T;
     r->cfg.workers = cfg->workers ? cfg->workers : 1;
     r->T = T;
+    r->tshift = T == 32 ? 5 : 6;
     r->tiles_x = (cfg->width + T - 1) / T;
     r->tiles_y = (cfg->height + T - 1) / T;
     r->ntiles = r->tiles_x * r->tiles_y;
@@ -330,55 +336,80 @@ static void vertex_task(void *ctx, int piece, int worker)
             const float px = p[0], py = p[1], pz = p[2];
             for (int k = 0; k < 4; k++) o->c[k] = m[k] * px + m[4 + k] * py + m[8 + k] * pz + m[12 + k];
             o->oc = outcode(o->c, gx, gy);
-            if (!(o->oc & (OC_CLIP | OC_NAN))) snap(r, o->c, &o->X, &o->Y, &o->z, &o->iw);
+            if (!(o->oc & (OC_CLIP | OC_NAN))) snap(r, o->c, &o->s.X, &o->s.Y, &o->s.z, &o->s.iw);
         }
     }
 }
 
 /* ---- triangle setup ---- */
 
+/* A vertex of a clipped polygon with its barycentrics in the original triangle. */
 typedef struct sv {
-    int32_t X, Y;
-    double z, iw;
-    double b1, b2; /* barycentrics of this vertex in the original triangle */
+    snapv s;
+    double b1, b2;
 } sv;
 
+static int64_t area2(const snapv *a, const snapv *b, const snapv *c)
+{
+    return ((int64_t)b->X - a->X) * ((int64_t)c->Y - a->Y) - ((int64_t)b->Y - a->Y) * ((int64_t)c->X - a->X);
+}
+
+/* Bounding boxes are clamped to the viewport, so they are never negative: the tile index is a
+ * shift, not a division. */
 static void bin_count(const lt_raster *r, rs_chunk *ch, const lt_rs_tri *t)
 {
-    int tx0 = t->minx / r->T, tx1 = t->maxx / r->T, ty0 = t->miny / r->T, ty1 = t->maxy / r->T;
+    const int sh = r->tshift;
+    int tx0 = t->minx >> sh, tx1 = t->maxx >> sh, ty0 = t->miny >> sh, ty1 = t->maxy >> sh;
     for (int ty = ty0; ty <= ty1; ty++)
         for (int tx = tx0; tx <= tx1; tx++) ch->counts[ty * r->tiles_x + tx]++;
     ch->nentries += (size_t)((tx1 - tx0 + 1) * (ty1 - ty0 + 1));
 }
 
-/* Sets up one (possibly clipped) triangle; returns 0, or -1 when the chunk's array is full. */
-static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, uint32_t draw, uint32_t tri,
-                     int identity)
+/* Edge k of t from a to b, for a box under 2^14 subpixels a side (see setup_tri): int32. The
+ * fill rule's bias and the 1/16 scaling are folded into c; returns E at the anchor centre. */
+static inline double edge_small(lt_rs_tri *t, int k, const snapv *a, const snapv *b, int32_t cx, int32_t cy)
 {
-    int64_t area = ((int64_t)in[1].X - in[0].X) * ((int64_t)in[2].Y - in[0].Y) -
-                   ((int64_t)in[1].Y - in[0].Y) * ((int64_t)in[2].X - in[0].X);
-    if (area == 0) {
-        ch->st.degenerate++;
-        return 0;
-    }
-    /* front faces are counter-clockwise in NDC, which is area < 0 with y pointing down */
-    if (cull && area > 0) {
-        ch->st.culled++;
-        return 0;
-    }
-    int64_t xmin = in[0].X, xmax = in[0].X, ymin = in[0].Y, ymax = in[0].Y;
-    for (int k = 1; k < 3; k++) {
-        if (in[k].X < xmin) xmin = in[k].X;
-        if (in[k].X > xmax) xmax = in[k].X;
-        if (in[k].Y < ymin) ymin = in[k].Y;
-        if (in[k].Y > ymax) ymax = in[k].Y;
-    }
-    int64_t minx = floor_div16(xmin - LT_RS_HALF + 15), maxx = floor_div16(xmax - LT_RS_HALF);
-    int64_t miny = floor_div16(ymin - LT_RS_HALF + 15), maxy = floor_div16(ymax - LT_RS_HALF);
-    if (minx < 0) minx = 0;
-    if (miny < 0) miny = 0;
-    if (maxx > r->cfg.width - 1) maxx = r->cfg.width - 1;
-    if (maxy > r->cfg.height - 1) maxy = r->cfg.height - 1;
+    const int32_t dx = b->X - a->X, dy = b->Y - a->Y;
+    const int32_t e = dx * (cy - a->Y) - dy * (cx - a->X);
+    const int topleft = dy < 0 || (dy == 0 && dx > 0);
+    t->c[k] = (e - (topleft ? 0 : 1)) >> 4;
+    t->dx[k] = dx;
+    t->dy[k] = dy;
+    return (double)e;
+}
+
+/* The same in int64, for any box within the 2^30 budget; flags edges too long for 32-bit lanes. */
+static inline double edge_wide(lt_rs_tri *t, int k, const snapv *a, const snapv *b, int64_t cx, int64_t cy)
+{
+    const int64_t dx = (int64_t)b->X - a->X, dy = (int64_t)b->Y - a->Y;
+    const int64_t e = dx * (cy - a->Y) - dy * (cx - a->X);
+    const int topleft = dy < 0 || (dy == 0 && dx > 0);
+    t->c[k] = floor_div16(e - (topleft ? 0 : 1));
+    t->dx[k] = (int32_t)dx;
+    t->dy[k] = (int32_t)dy;
+    if (dx >= LT_RS_EDGE32 || dx <= -LT_RS_EDGE32 || dy >= LT_RS_EDGE32 || dy <= -LT_RS_EDGE32) t->flags |= LT_RS_BIG;
+    return (double)e;
+}
+
+/* Sets up one triangle of non-zero integer area (the caller has computed it, and culled). p: its
+ * snapped vertices in input order; bc: their barycentrics in the draw's original triangle (b1, b2
+ * of vertex k at bc[2k], bc[2k+1]), or NULL when it is that triangle (vertex k has b_k = 1).
+ * Returns 0, or -1 when the chunk's array is full. */
+static int setup_tri(const lt_raster *r, rs_chunk *ch, const snapv *const p[3], const double *bc, uint32_t draw,
+                     uint32_t tri)
+{
+    /* |X|, |Y| < 2^30, so the box and its pixel rounding fit in int32 */
+    const int32_t x0 = p[0]->X, x1 = p[1]->X, x2 = p[2]->X, y0 = p[0]->Y, y1 = p[1]->Y, y2 = p[2]->Y;
+    const int32_t xmin = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
+    const int32_t xmax = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
+    const int32_t ymin = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
+    const int32_t ymax = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
+    /* pixels whose centre (16 p + 8) lies in [min, max]; arithmetic shifts are floor division */
+    const int32_t uminx = (xmin - LT_RS_HALF + 15) >> 4, umaxx = (xmax - LT_RS_HALF) >> 4;
+    const int32_t uminy = (ymin - LT_RS_HALF + 15) >> 4, umaxy = (ymax - LT_RS_HALF) >> 4;
+    const int32_t minx = uminx < 0 ? 0 : uminx, miny = uminy < 0 ? 0 : uminy;
+    const int32_t maxx = umaxx > r->cfg.width - 1 ? r->cfg.width - 1 : umaxx;
+    const int32_t maxy = umaxy > r->cfg.height - 1 ? r->cfg.height - 1 : umaxy;
     if (minx > maxx || miny > maxy) {
         ch->st.no_pixel++;
         return 0;
@@ -387,51 +418,58 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, u
         ch->overflow = 1;
         return -1;
     }
-    /* canonical order: sort by (Y, X), then orient so that area > 0 */
-    int s[3] = {0, 1, 2};
-    for (int i = 0; i < 2; i++)
-        for (int j = 0; j < 2 - i; j++) {
-            const sv *a = &in[s[j]], *b = &in[s[j + 1]];
-            if (a->Y > b->Y || (a->Y == b->Y && a->X > b->X)) {
-                int tmp = s[j];
-                s[j] = s[j + 1];
-                s[j + 1] = tmp;
-            }
-        }
-    const sv *v[3] = {&in[s[0]], &in[s[1]], &in[s[2]]};
-    int64_t a2 = ((int64_t)v[1]->X - v[0]->X) * ((int64_t)v[2]->Y - v[0]->Y) -
-                 ((int64_t)v[1]->Y - v[0]->Y) * ((int64_t)v[2]->X - v[0]->X);
+    /* canonical order: by (Y, X), then oriented so that area > 0. The three keys differ (the area
+     * is not zero), so each vertex's rank is the number of keys below its own. */
+    const int64_t key0 = (int64_t)y0 * 4294967296 + ((int64_t)x0 + 2147483648),
+                  key1 = (int64_t)y1 * 4294967296 + ((int64_t)x1 + 2147483648),
+                  key2 = (int64_t)y2 * 4294967296 + ((int64_t)x2 + 2147483648);
+    int pos[3]; /* canonical position of input vertex i */
+    pos[0] = (key1 < key0) + (key2 < key0);
+    pos[1] = (key0 < key1) + (key2 < key1);
+    pos[2] = 3 - pos[0] - pos[1];
+    int s[3]; /* input vertex at canonical position j */
+    s[pos[0]] = 0;
+    s[pos[1]] = 1;
+    s[pos[2]] = 2;
+    const snapv *v[3] = {p[s[0]], p[s[1]], p[s[2]]};
+    int64_t a2 = area2(v[0], v[1], v[2]);
     if (a2 < 0) {
-        const sv *tmp = v[1];
+        const snapv *tmp = v[1];
         v[1] = v[2];
         v[2] = tmp;
         int ts = s[1];
         s[1] = s[2];
         s[2] = ts;
+        pos[s[1]] = 1;
+        pos[s[2]] = 2;
         a2 = -a2;
     }
     lt_rs_tri *t = &ch->tris[ch->ntris];
-    t->ox = (int32_t)minx;
-    t->oy = (int32_t)miny;
-    t->minx = (int32_t)minx;
-    t->miny = (int32_t)miny;
-    t->maxx = (int32_t)maxx;
-    t->maxy = (int32_t)maxy;
+    t->ox = minx;
+    t->oy = miny;
+    t->minx = minx;
+    t->miny = miny;
+    t->maxx = maxx;
+    t->maxy = maxy;
     t->draw = draw;
     t->tri = tri;
-    t->flags = 0;
-    const int64_t cx = 16 * (int64_t)t->ox + LT_RS_HALF, cy = 16 * (int64_t)t->oy + LT_RS_HALF;
+    /* The whole (unclamped) box inside one screen-aligned 8x8 block: the kernel's small path
+     * rasters it in one pass with no classification, and the block never straddles tiles. */
+    t->flags = (uminx >> 3) == (umaxx >> 3) && (uminy >> 3) == (umaxy >> 3) ? LT_RS_SMALL : 0;
     double eo[3];
-    for (int k = 0; k < 3; k++) {
-        const sv *a = v[k == 2 ? 0 : k + 1], *b = v[k == 0 ? 2 : k - 1];
-        int64_t dx = (int64_t)b->X - a->X, dy = (int64_t)b->Y - a->Y;
-        int64_t e = dx * (cy - a->Y) - dy * (cx - a->X); /* exact edge function at the anchor centre */
-        int topleft = dy < 0 || (dy == 0 && dx > 0);
-        t->c[k] = floor_div16(e - (topleft ? 0 : 1));
-        t->dx[k] = (int32_t)dx;
-        t->dy[k] = (int32_t)dy;
-        if (dx >= LT_RS_EDGE32 || dx <= -LT_RS_EDGE32 || dy >= LT_RS_EDGE32 || dy <= -LT_RS_EDGE32) t->flags |= LT_RS_BIG;
-        eo[k] = (double)e;
+    /* Edge k runs from v[k+1] to v[k-1]. E at the anchor centre (cx, cy), which lies inside the
+     * vertex box: with the box under 2^14 subpixels a side, |E| < 2 * 2^14 * 2^14 = 2^29, so
+     * int32 is exact (as llvmpipe's 32-bit path when the box allows); larger boxes take int64. */
+    if ((int64_t)xmax - xmin < 16384 && (int64_t)ymax - ymin < 16384) {
+        const int32_t cx = 16 * minx + LT_RS_HALF, cy = 16 * miny + LT_RS_HALF;
+        eo[0] = edge_small(t, 0, v[1], v[2], cx, cy);
+        eo[1] = edge_small(t, 1, v[2], v[0], cx, cy);
+        eo[2] = edge_small(t, 2, v[0], v[1], cx, cy);
+    } else {
+        const int64_t cx = 16 * (int64_t)minx + LT_RS_HALF, cy = 16 * (int64_t)miny + LT_RS_HALF;
+        eo[0] = edge_wide(t, 0, v[1], v[2], cx, cy);
+        eo[1] = edge_wide(t, 1, v[2], v[0], cx, cy);
+        eo[2] = edge_wide(t, 2, v[0], v[1], cx, cy);
     }
     /* depth plane in units of 2^-30, through the canonical vertices, anchored at (ox, oy) */
     const double zs = (double)LT_RASTER_DEPTH_ONE;
@@ -448,37 +486,38 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const sv *in, int cull, u
     t->za = round_even(zo);
     t->zx = round_even(za);
     t->zy = round_even(zb);
-    /* barycentric planes: n = sum_k q_k * E_k / area, with q = (b1, b2, 1) / w of vertex k */
-    double inv = 1.0 / (double)a2;
-    double n[3][3] = {{0}};
-    double pl[3][3];
-    for (int k = 0; k < 3; k++) {
-        pl[k][0] = eo[k];
-        pl[k][1] = -16.0 * (double)t->dy[k];
-        pl[k][2] = 16.0 * (double)t->dx[k];
-    }
-    if (identity) {
+    /* barycentric planes: n = sum_k q_k * E_k / area, with q = (b1, b2, 1) / w of vertex k; the
+     * terms are written out (no loops over k and j) but summed in the same order, so the bits are
+     * those of the loops they replace */
+    const double inv = 1.0 / (double)a2;
+    const double pl[3][3] = {{eo[0], -16.0 * (double)t->dy[0], 16.0 * (double)t->dx[0]},
+                             {eo[1], -16.0 * (double)t->dy[1], 16.0 * (double)t->dx[1]},
+                             {eo[2], -16.0 * (double)t->dy[2], 16.0 * (double)t->dx[2]}};
+    const double iw0 = v[0]->iw, iw1 = v[1]->iw, iw2 = v[2]->iw;
+    if (!bc) {
         /* unclipped: b1 and b2 are input vertices 1 and 2, so n1 and n2 have one term each (the
          * general sum below adds only exact zeros to it, so both give the same bits) */
-        int k1 = s[0] == 1 ? 0 : s[1] == 1 ? 1 : 2, k2 = s[0] == 2 ? 0 : s[1] == 2 ? 1 : 2;
-        const double iw0 = v[0]->iw, iw1 = v[1]->iw, iw2 = v[2]->iw;
+        const double a[3][3] = {{iw0 * pl[0][0], iw0 * pl[0][1], iw0 * pl[0][2]},
+                                {iw1 * pl[1][0], iw1 * pl[1][1], iw1 * pl[1][2]},
+                                {iw2 * pl[2][0], iw2 * pl[2][1], iw2 * pl[2][2]}};
+        const double *a1 = a[pos[1]], *a2r = a[pos[2]];
         for (int j = 0; j < 3; j++) {
-            double a[3] = {iw0 * pl[0][j], iw1 * pl[1][j], iw2 * pl[2][j]};
-            n[0][j] = a[k1];
-            n[1][j] = a[k2];
-            n[2][j] = ((0.0 + a[0]) + a[1]) + a[2];
+            t->n1[j] = (float)(a1[j] * inv);
+            t->n2[j] = (float)(a2r[j] * inv);
+            t->nw[j] = (float)((((0.0 + a[0][j]) + a[1][j]) + a[2][j]) * inv);
         }
     } else {
+        double n[3][3] = {{0}};
         for (int k = 0; k < 3; k++) {
-            double q[3] = {v[k]->b1 * v[k]->iw, v[k]->b2 * v[k]->iw, v[k]->iw};
+            double q[3] = {bc[2 * s[k]] * v[k]->iw, bc[2 * s[k] + 1] * v[k]->iw, v[k]->iw};
             for (int m = 0; m < 3; m++)
                 for (int j = 0; j < 3; j++) n[m][j] += q[m] * pl[k][j];
         }
-    }
-    for (int j = 0; j < 3; j++) {
-        t->n1[j] = (float)(n[0][j] * inv);
-        t->n2[j] = (float)(n[1][j] * inv);
-        t->nw[j] = (float)(n[2][j] * inv);
+        for (int j = 0; j < 3; j++) {
+            t->n1[j] = (float)(n[0][j] * inv);
+            t->n2[j] = (float)(n[1][j] * inv);
+            t->nw[j] = (float)(n[2][j] * inv);
+        }
     }
     ch->ntris++;
     ch->st.setup_tris++;
@@ -533,13 +572,24 @@ static int clip_tri(const lt_raster *r, rs_chunk *ch, const rs_vert *const vin[3
     }
     sv s[3 + NPLANES];
     for (int i = 0; i < n; i++) {
-        snap(r, buf[cur][i].c, &s[i].X, &s[i].Y, &s[i].z, &s[i].iw);
+        snap(r, buf[cur][i].c, &s[i].s.X, &s[i].s.Y, &s[i].s.z, &s[i].s.iw);
         s[i].b1 = buf[cur][i].b1;
         s[i].b2 = buf[cur][i].b2;
     }
     for (int i = 1; i + 1 < n; i++) {
-        sv t3[3] = {s[0], s[i], s[i + 1]};
-        if (setup_tri(r, ch, t3, cull, draw, tri, 0) != 0) return -1;
+        const snapv *t3[3] = {&s[0].s, &s[i].s, &s[i + 1].s};
+        int64_t area = area2(t3[0], t3[1], t3[2]);
+        if (area == 0) {
+            ch->st.degenerate++;
+            continue;
+        }
+        /* front faces are counter-clockwise in NDC, which is area < 0 with y pointing down */
+        if (cull && area > 0) {
+            ch->st.culled++;
+            continue;
+        }
+        const double bc[6] = {s[0].b1, s[0].b2, s[i].b1, s[i].b2, s[i + 1].b1, s[i + 1].b2};
+        if (setup_tri(r, ch, t3, bc, draw, tri) != 0) return -1;
     }
     return 0;
 }
@@ -584,9 +634,9 @@ static void setup_task(void *ctx, int ci, int worker)
             ch->st.clipped++;
             rc = clip_tri(r, ch, vv, clip, dr->cull_back, (uint32_t)d, t);
         } else {
-            /* cull before copying anything: about half of a closed mesh goes here */
-            int64_t area = ((int64_t)vv[1]->X - vv[0]->X) * ((int64_t)vv[2]->Y - vv[0]->Y) -
-                           ((int64_t)vv[1]->Y - vv[0]->Y) * ((int64_t)vv[2]->X - vv[0]->X);
+            /* cull before touching anything else: about half of a closed mesh goes here */
+            const snapv *p[3] = {&vv[0]->s, &vv[1]->s, &vv[2]->s};
+            int64_t area = area2(p[0], p[1], p[2]);
             if (area == 0) {
                 ch->st.degenerate++;
                 continue;
@@ -595,16 +645,7 @@ static void setup_task(void *ctx, int ci, int worker)
                 ch->st.culled++;
                 continue;
             }
-            sv s[3];
-            for (int k = 0; k < 3; k++) {
-                s[k].X = vv[k]->X;
-                s[k].Y = vv[k]->Y;
-                s[k].z = vv[k]->z;
-                s[k].iw = vv[k]->iw;
-                s[k].b1 = k == 1;
-                s[k].b2 = k == 2;
-            }
-            rc = setup_tri(r, ch, s, dr->cull_back, (uint32_t)d, t, 1);
+            rc = setup_tri(r, ch, p, NULL, (uint32_t)d, t);
         }
         if (rc != 0) return; /* array full: the caller grows it and runs the chunk again */
     }
@@ -624,7 +665,8 @@ static void bin_task(void *ctx, int ci, int worker)
     /* counts[i] is now the start of tile i; filling advances it to the start of tile i + 1 */
     for (size_t i = 0; i < ch->ntris; i++) {
         const lt_rs_tri *t = &ch->tris[i];
-        int tx0 = t->minx / r->T, tx1 = t->maxx / r->T, ty0 = t->miny / r->T, ty1 = t->maxy / r->T;
+        const int sh = r->tshift;
+        int tx0 = t->minx >> sh, tx1 = t->maxx >> sh, ty0 = t->miny >> sh, ty1 = t->maxy >> sh;
         for (int ty = ty0; ty <= ty1; ty++)
             for (int tx = tx0; tx <= tx1; tx++) ch->entries[ch->counts[ty * r->tiles_x + tx]++] = (uint32_t)i;
     }

@@ -18,7 +18,10 @@
 #define LT_RS_REF_CHUNK_SHIFT 24
 #define LT_RS_REF_INDEX_MASK 0xffffffu
 
-enum { LT_RS_BIG = 1 };
+enum {
+    LT_RS_BIG = 1,   /* an edge too long for the 32-bit lanes: the exact 64-bit loop */
+    LT_RS_SMALL = 2, /* the whole bounding box lies in one screen-aligned 8x8 block */
+};
 
 /* One triangle ready to raster, in canonical vertex order (sorted by (y, x), then oriented so
  * that the interior has every edge function >= 0): the same for any input vertex order. */
