@@ -453,9 +453,13 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const snapv *const p[3], 
     t->maxy = maxy;
     t->draw = draw;
     t->tri = tri;
-    /* The whole (unclamped) box inside one screen-aligned 8x8 block: the kernel's small path
-     * rasters it in one pass with no classification, and the block never straddles tiles. */
-    t->flags = (uminx >> 3) == (umaxx >> 3) && (uminy >> 3) == (umaxy >> 3) ? LT_RS_SMALL : 0;
+    /* The whole (unclamped) box at most 16x16 pixels and inside one tile: the kernel's small
+     * path rasters it in one pass with no classification against the tile (its only one), in
+     * int32 (its edges are shorter than 17 * 16 subpixels). */
+    const int sh = r->tshift;
+    t->flags = umaxx - uminx < 16 && umaxy - uminy < 16 && (uminx >> sh) == (umaxx >> sh) && (uminy >> sh) == (umaxy >> sh)
+                   ? LT_RS_SMALL
+                   : 0;
     double eo[3];
     /* Edge k runs from v[k+1] to v[k-1]. E at the anchor centre (cx, cy), which lies inside the
      * vertex box: with the box under 2^14 subpixels a side, |E| < 2 * 2^14 * 2^14 = 2^29, so

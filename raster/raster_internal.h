@@ -20,7 +20,7 @@
 
 enum {
     LT_RS_BIG = 1,   /* an edge too long for the 32-bit lanes: the exact 64-bit loop */
-    LT_RS_SMALL = 2, /* the whole bounding box lies in one screen-aligned 8x8 block */
+    LT_RS_SMALL = 2, /* the whole bounding box is at most 16x16 pixels and lies in one tile */
 };
 
 /* One triangle ready to raster, in canonical vertex order (sorted by (y, x), then oriented so

@@ -15,33 +15,46 @@
 
 static inline int32_t wrap32(int64_t v) { return (int32_t)(uint32_t)(uint64_t)v; }
 
-/* Bits set in a lane mask of at most 8 bits, branch-free (no popcnt in the SSE2/NEON baselines) */
-static inline int popcount4(int m)
-{
-    unsigned x = (unsigned)m;
-    x = x - ((x >> 1) & 0x55u);
-    x = (x & 0x33u) + ((x >> 2) & 0x33u);
-    return (int)((x + (x >> 4)) & 0x0fu);
-}
-
 typedef struct edge32 {
     int32_t e, sx, sy; /* value at the block origin, step per +x pixel, per +y pixel */
 } edge32;
 
-/* Depth test and write for the lanes in cov (all ones = candidate). */
-static inline int frag(lt_rs_job *job, int off, lt_vi cov, lt_vi z, lt_vi refv)
+/* The tile buffers in locals: stores through them then cannot force reloads of job's fields. */
+typedef struct tilebuf {
+    int32_t *depth, *ref, *overdraw;
+    int T;
+} tilebuf;
+
+static inline tilebuf tilebuf_of(const lt_rs_job *job)
 {
-    int32_t *dp = job->depth + off;
-    int32_t *rp = (int32_t *)(void *)(job->ref + off);
+    tilebuf b = {job->depth, (int32_t *)(void *)job->ref, (int32_t *)(void *)job->overdraw, job->T};
+    return b;
+}
+
+/* Depth test and write for the lanes in cov (all ones = candidate). The caller counts the
+ * fragments by subtracting cov (-1 per covered lane) from a lane counter, summed once at the
+ * end: no per-vector popcount (SSE2 and NEON baselines have none). */
+static inline void frag(const tilebuf *b, int off, lt_vi cov, lt_vi z, lt_vi refv)
+{
+    int32_t *dp = b->depth + off, *rp = b->ref + off;
     lt_vi zb = lt_vi_load(dp);
     lt_vi pass = lt_vi_and(cov, lt_vi_lt(z, zb));
     lt_vi_store(dp, lt_vi_select(pass, z, zb));
     lt_vi_store(rp, lt_vi_select(pass, refv, lt_vi_load(rp)));
-    if (job->overdraw) {
-        int32_t *op = (int32_t *)(void *)(job->overdraw + off);
+    if (b->overdraw) {
+        int32_t *op = b->overdraw + off;
         lt_vi_store(op, lt_vi_sub(lt_vi_load(op), cov));
     }
-    return popcount4(lt_vi_movemask(cov));
+}
+
+/* Sum of the lanes of a fragment counter (each lane at most 64 * 64). */
+static inline uint64_t lanes_sum(lt_vi cnt)
+{
+    int32_t l[LT_W];
+    lt_vi_storeu(l, cnt);
+    int32_t s = 0;
+    for (int i = 0; i < LT_W; i++) s += l[i];
+    return (uint64_t)(uint32_t)s;
 }
 
 /* The crop (rows r0..r1, lane groups from c0 to c1 inclusive, within the 8x8 block) skips pixels
@@ -50,7 +63,8 @@ typedef struct crop { int r0, r1, c0, c1; } crop;
 
 static void block_full(lt_rs_job *job, int bx, int by, int32_t z0, int32_t zx, int32_t zy, lt_vi refv, crop k)
 {
-    const int T = job->T;
+    const tilebuf b = tilebuf_of(job);
+    const int T = b.T;
     lt_vi ones = lt_vi_set1(-1);
     lt_vi zlane = lt_vi_mullo(lt_vi_iota(), lt_vi_set1(zx));
     int n = 0;
@@ -59,7 +73,8 @@ static void block_full(lt_rs_job *job, int bx, int by, int32_t z0, int32_t zx, i
         for (int v = k.c0; v <= k.c1; v += LT_W) {
             int32_t zv = (int32_t)((uint32_t)zr + (uint32_t)zx * (uint32_t)v);
             lt_vi z = lt_vi_add(lt_vi_set1(zv), zlane);
-            n += frag(job, (by + r) * T + bx + v, ones, z, refv);
+            frag(&b, (by + r) * T + bx + v, ones, z, refv);
+            n += LT_W;
         }
     }
     job->fragments += (uint64_t)n;
@@ -73,7 +88,8 @@ static inline int32_t at(const edge32 *e, int c, int r)
 static void block_partial(lt_rs_job *job, int bx, int by, const edge32 *ed, int32_t z0, int32_t zx, int32_t zy,
                           lt_vi refv, crop k)
 {
-    const int T = job->T;
+    const tilebuf b = tilebuf_of(job);
+    const int T = b.T;
     lt_vi iota = lt_vi_iota();
     lt_vi zlane = lt_vi_mullo(iota, lt_vi_set1(zx));
     lt_vi e0 = lt_vi_add(lt_vi_set1(at(&ed[0], k.c0, k.r0)), lt_vi_mullo(iota, lt_vi_set1(ed[0].sx)));
@@ -83,8 +99,7 @@ static void block_partial(lt_rs_job *job, int bx, int by, const edge32 *ed, int3
     lt_vi w0 = lt_vi_set1((int32_t)((uint32_t)ed[0].sx * LT_W));
     lt_vi w1 = lt_vi_set1((int32_t)((uint32_t)ed[1].sx * LT_W));
     lt_vi w2 = lt_vi_set1((int32_t)((uint32_t)ed[2].sx * LT_W));
-    lt_vi ones = lt_vi_set1(-1);
-    int n = 0;
+    lt_vi ones = lt_vi_set1(-1), cnt = lt_vi_zero();
     for (int r = k.r0; r <= k.r1; r++) {
         int32_t zr = (int32_t)((uint32_t)z0 + (uint32_t)zy * (uint32_t)r);
         lt_vi a0 = e0, a1 = e1, a2 = e2;
@@ -94,7 +109,9 @@ static void block_partial(lt_rs_job *job, int bx, int by, const edge32 *ed, int3
             if (lt_vi_movemask(out) != (1 << LT_W) - 1) {
                 int32_t zv = (int32_t)((uint32_t)zr + (uint32_t)zx * (uint32_t)v);
                 lt_vi z = lt_vi_add(lt_vi_set1(zv), zlane);
-                n += frag(job, (by + r) * T + bx + v, lt_vi_xor(out, ones), z, refv);
+                lt_vi cov = lt_vi_xor(out, ones);
+                frag(&b, (by + r) * T + bx + v, cov, z, refv);
+                cnt = lt_vi_sub(cnt, cov);
             }
             a0 = lt_vi_add(a0, w0);
             a1 = lt_vi_add(a1, w1);
@@ -104,7 +121,7 @@ static void block_partial(lt_rs_job *job, int bx, int by, const edge32 *ed, int3
         e1 = lt_vi_add(e1, s1);
         e2 = lt_vi_add(e2, s2);
     }
-    job->fragments += (uint64_t)n;
+    job->fragments += lanes_sum(cnt);
 }
 
 /* Exact 64-bit loop for triangles with very long edges: scalar, rare. */
@@ -133,8 +150,35 @@ static void rect_big(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref, int x0, i
     job->fragments += n;
 }
 
+/* The small-triangle path (LT_RS_SMALL): the whole bounding box is at most 16x16 pixels and lies
+ * in this tile (the only one it was binned to), and its edges are shorter than 17 * 16 subpixels,
+ * so every edge value over the box fits int32. One pass over the box rows from its lane-aligned
+ * corner (one or two vectors per row with 8 lanes), with no classification against the tile and
+ * no 64-bit arithmetic. Each pixel gets the exact edge and depth values of the general path (the
+ * same integers modulo 2^32), so the bits are the same. */
+static void raster_small(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
+{
+    const int x0 = t->minx - job->tx, y0 = t->miny - job->ty, x1 = t->maxx - job->tx, y1 = t->maxy - job->ty;
+    const int cx0 = x0 & ~(LT_W - 1);
+    const uint32_t ox = (uint32_t)(cx0 - x0); /* -(0..LT_W-1) modulo 2^32: the anchor is (x0, y0) */
+    edge32 eb[3];
+    for (int k = 0; k < 3; k++) {
+        eb[k].sx = -t->dy[k];
+        eb[k].sy = t->dx[k];
+        eb[k].e = (int32_t)((uint32_t)wrap32(t->c[k]) + (uint32_t)eb[k].sx * ox);
+    }
+    const int32_t zx = wrap32(t->zx), zy = wrap32(t->zy);
+    const int32_t zb = (int32_t)((uint32_t)wrap32(t->za) + (uint32_t)zx * ox);
+    const crop ck = {0, y1 - y0, 0, x1 - cx0};
+    block_partial(job, cx0, y0, eb, zb, zx, zy, lt_vi_set1((int32_t)ref), ck);
+}
+
 static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
 {
+    if (t->flags & LT_RS_SMALL) {
+        raster_small(job, t, ref);
+        return;
+    }
     const int T = job->T;
     int x0 = t->minx - job->tx, y0 = t->miny - job->ty;
     int x1 = t->maxx - job->tx, y1 = t->maxy - job->ty;
