@@ -610,48 +610,62 @@ static void setup_task(void *ctx, int ci, int worker)
     ch->overflow = 0;
     if (ch->t0 >= ch->t1) return;
     int d = 0;
-    while (ch->t0 >= r->tbase[d + 1]) d++;
-    for (uint64_t g = ch->t0; g < ch->t1; g++) {
+    /* one draw's run of triangles at a time, with its vertex base, index pointer, cull flag and
+     * the drop counters in locals: the stores of setup then cannot force reloads of them */
+    for (uint64_t g = ch->t0; g < ch->t1;) {
         while (g >= r->tbase[d + 1]) d++;
         const lt_raster_draw *dr = &r->draws[d];
+        const uint64_t gend = ch->t1 < r->tbase[d + 1] ? ch->t1 : r->tbase[d + 1];
+        const rs_vert *vb = &r->verts[r->vbase[d]];
+        const uint32_t nv = dr->nv;
+        const int cull = dr->cull_back;
         uint32_t t = (uint32_t)(g - r->tbase[d]);
         const uint32_t *ix = &dr->indices[3 * (size_t)t];
-        ch->st.tris_in++;
-        if (ix[0] >= dr->nv || ix[1] >= dr->nv || ix[2] >= dr->nv) {
-            ch->st.bad_index++;
-            continue;
-        }
-        const rs_vert *vv[3] = {&r->verts[r->vbase[d] + ix[0]], &r->verts[r->vbase[d] + ix[1]],
-                                &r->verts[r->vbase[d] + ix[2]]};
-        uint32_t o0 = vv[0]->oc, o1 = vv[1]->oc, o2 = vv[2]->oc;
-        if ((o0 | o1 | o2) & OC_NAN) {
-            ch->st.nonfinite++;
-            continue;
-        }
-        if (o0 & o1 & o2 & OC_REJECT) {
-            ch->st.outside++;
-            continue;
-        }
-        uint32_t clip = (o0 | o1 | o2) & OC_CLIP;
-        int rc;
-        if (clip) {
-            ch->st.clipped++;
-            rc = clip_tri(r, ch, vv, clip, dr->cull_back, (uint32_t)d, t);
-        } else {
-            /* cull before touching anything else: about half of a closed mesh goes here */
-            const snapv *p[3] = {&vv[0]->s, &vv[1]->s, &vv[2]->s};
-            int64_t area = area2(p[0], p[1], p[2]);
-            if (area == 0) {
-                ch->st.degenerate++;
+        uint64_t bad = 0, nonfinite = 0, outside = 0, degenerate = 0, culled = 0;
+        int rc = 0;
+        ch->st.tris_in += gend - g;
+        for (; g < gend; g++, t++, ix += 3) {
+            const uint32_t i0 = ix[0], i1 = ix[1], i2 = ix[2];
+            if (i0 >= nv || i1 >= nv || i2 >= nv) {
+                bad++;
                 continue;
             }
-            if (dr->cull_back && area > 0) {
-                ch->st.culled++;
+            const rs_vert *vv[3] = {&vb[i0], &vb[i1], &vb[i2]};
+            const uint32_t o0 = vv[0]->oc, o1 = vv[1]->oc, o2 = vv[2]->oc;
+            if ((o0 | o1 | o2) & OC_NAN) {
+                nonfinite++;
                 continue;
             }
-            rc = setup_tri(r, ch, p, NULL, (uint32_t)d, t);
+            if (o0 & o1 & o2 & OC_REJECT) {
+                outside++;
+                continue;
+            }
+            const uint32_t clip = (o0 | o1 | o2) & OC_CLIP;
+            if (clip) {
+                ch->st.clipped++;
+                rc = clip_tri(r, ch, vv, clip, cull, (uint32_t)d, t);
+            } else {
+                /* cull before touching anything else: about half of a closed mesh goes here */
+                const snapv *p[3] = {&vv[0]->s, &vv[1]->s, &vv[2]->s};
+                const int64_t area = area2(p[0], p[1], p[2]);
+                if (area == 0) {
+                    degenerate++;
+                    continue;
+                }
+                if (cull && area > 0) {
+                    culled++;
+                    continue;
+                }
+                rc = setup_tri(r, ch, p, NULL, (uint32_t)d, t);
+            }
+            if (rc != 0) break; /* array full: the caller grows it and runs the chunk again */
         }
-        if (rc != 0) return; /* array full: the caller grows it and runs the chunk again */
+        ch->st.bad_index += bad;
+        ch->st.nonfinite += nonfinite;
+        ch->st.outside += outside;
+        ch->st.degenerate += degenerate;
+        ch->st.culled += culled;
+        if (rc != 0) return;
     }
 }
 
