@@ -360,6 +360,11 @@ static void bin_count(const lt_raster *r, rs_chunk *ch, const lt_rs_tri *t)
 {
     const int sh = r->tshift;
     int tx0 = t->minx >> sh, tx1 = t->maxx >> sh, ty0 = t->miny >> sh, ty1 = t->maxy >> sh;
+    if (t->flags & LT_RS_SMALL) { /* one tile, no loop */
+        ch->counts[ty0 * r->tiles_x + tx0]++;
+        ch->nentries++;
+        return;
+    }
     for (int ty = ty0; ty <= ty1; ty++)
         for (int tx = tx0; tx <= tx1; tx++) ch->counts[ty * r->tiles_x + tx]++;
     ch->nentries += (size_t)((tx1 - tx0 + 1) * (ty1 - ty0 + 1));
@@ -685,6 +690,10 @@ static void bin_task(void *ctx, int ci, int worker)
         const lt_rs_tri *t = &ch->tris[i];
         const int sh = r->tshift;
         int tx0 = t->minx >> sh, tx1 = t->maxx >> sh, ty0 = t->miny >> sh, ty1 = t->maxy >> sh;
+        if (t->flags & LT_RS_SMALL) {
+            ch->entries[ch->counts[ty0 * r->tiles_x + tx0]++] = (uint32_t)i;
+            continue;
+        }
         for (int ty = ty0; ty <= ty1; ty++)
             for (int tx = tx0; tx <= tx1; tx++) ch->entries[ch->counts[ty * r->tiles_x + tx]++] = (uint32_t)i;
     }

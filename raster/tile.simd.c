@@ -161,16 +161,45 @@ static void raster_small(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
     const int x0 = t->minx - job->tx, y0 = t->miny - job->ty, x1 = t->maxx - job->tx, y1 = t->maxy - job->ty;
     const int cx0 = x0 & ~(LT_W - 1);
     const uint32_t ox = (uint32_t)(cx0 - x0); /* -(0..LT_W-1) modulo 2^32: the anchor is (x0, y0) */
-    edge32 eb[3];
-    for (int k = 0; k < 3; k++) {
-        eb[k].sx = -t->dy[k];
-        eb[k].sy = t->dx[k];
-        eb[k].e = (int32_t)((uint32_t)wrap32(t->c[k]) + (uint32_t)eb[k].sx * ox);
-    }
     const int32_t zx = wrap32(t->zx), zy = wrap32(t->zy);
-    const int32_t zb = (int32_t)((uint32_t)wrap32(t->za) + (uint32_t)zx * ox);
-    const crop ck = {0, y1 - y0, 0, x1 - cx0};
-    block_partial(job, cx0, y0, eb, zb, zx, zy, lt_vi_set1((int32_t)ref), ck);
+    if (x1 - cx0 >= LT_W) {
+        /* more than one vector per row: the general box walk */
+        edge32 eb[3];
+        for (int k = 0; k < 3; k++) {
+            eb[k].sx = -t->dy[k];
+            eb[k].sy = t->dx[k];
+            eb[k].e = (int32_t)((uint32_t)wrap32(t->c[k]) + (uint32_t)eb[k].sx * ox);
+        }
+        const int32_t zb = (int32_t)((uint32_t)wrap32(t->za) + (uint32_t)zx * ox);
+        const crop ck = {0, y1 - y0, 0, x1 - cx0};
+        block_partial(job, cx0, y0, eb, zb, zx, zy, lt_vi_set1((int32_t)ref), ck);
+        return;
+    }
+    /* one vector per row (every such box with 8 lanes, most with 4): lane i is pixel
+     * (cx0 + i, y0 + r), at ox + i from the anchor in x and r in y */
+    const tilebuf b = tilebuf_of(job);
+    const lt_vi lx = lt_vi_add(lt_vi_iota(), lt_vi_set1((int32_t)ox));
+    lt_vi e0 = lt_vi_add(lt_vi_set1(wrap32(t->c[0])), lt_vi_mullo(lx, lt_vi_set1(-t->dy[0])));
+    lt_vi e1 = lt_vi_add(lt_vi_set1(wrap32(t->c[1])), lt_vi_mullo(lx, lt_vi_set1(-t->dy[1])));
+    lt_vi e2 = lt_vi_add(lt_vi_set1(wrap32(t->c[2])), lt_vi_mullo(lx, lt_vi_set1(-t->dy[2])));
+    lt_vi z = lt_vi_add(lt_vi_set1(wrap32(t->za)), lt_vi_mullo(lx, lt_vi_set1(zx)));
+    const lt_vi s0 = lt_vi_set1(t->dx[0]), s1 = lt_vi_set1(t->dx[1]), s2 = lt_vi_set1(t->dx[2]), sz = lt_vi_set1(zy);
+    const lt_vi refv = lt_vi_set1((int32_t)ref), ones = lt_vi_set1(-1);
+    lt_vi cnt = lt_vi_zero();
+    int off = y0 * b.T + cx0;
+    for (int r = y0; r <= y1; r++, off += b.T) {
+        const lt_vi out = lt_vi_sra(lt_vi_or(lt_vi_or(e0, e1), e2), 31);
+        if (lt_vi_movemask(out) != (1 << LT_W) - 1) {
+            const lt_vi cov = lt_vi_xor(out, ones);
+            frag(&b, off, cov, z, refv);
+            cnt = lt_vi_sub(cnt, cov);
+        }
+        e0 = lt_vi_add(e0, s0);
+        e1 = lt_vi_add(e1, s1);
+        e2 = lt_vi_add(e2, s2);
+        z = lt_vi_add(z, sz);
+    }
+    job->fragments += lanes_sum(cnt);
 }
 
 static void raster_tri(lt_rs_job *job, const lt_rs_tri *t, uint32_t ref)
