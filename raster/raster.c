@@ -482,11 +482,13 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const snapv *const p[3], 
     }
     /* depth plane in units of 2^-30, through the canonical vertices, anchored at (ox, oy) */
     const double zs = (double)LT_RASTER_DEPTH_ONE;
-    double u0 = ((double)v[0]->X - LT_RS_HALF) / 16.0, w0 = ((double)v[0]->Y - LT_RS_HALF) / 16.0;
-    double du1 = ((double)v[1]->X - v[0]->X) / 16.0, dv1 = ((double)v[1]->Y - v[0]->Y) / 16.0;
-    double du2 = ((double)v[2]->X - v[0]->X) / 16.0, dv2 = ((double)v[2]->Y - v[0]->Y) / 16.0;
+    /* scaling by powers of two is exact, so multiplying by 1/16 and 1/256 gives the bits of the
+     * divisions it replaces, at a fraction of their latency */
+    double u0 = ((double)v[0]->X - LT_RS_HALF) * 0.0625, w0 = ((double)v[0]->Y - LT_RS_HALF) * 0.0625;
+    double du1 = ((double)v[1]->X - v[0]->X) * 0.0625, dv1 = ((double)v[1]->Y - v[0]->Y) * 0.0625;
+    double du2 = ((double)v[2]->X - v[0]->X) * 0.0625, dv2 = ((double)v[2]->Y - v[0]->Y) * 0.0625;
     double z0 = v[0]->z * zs, dz1 = v[1]->z * zs - z0, dz2 = v[2]->z * zs - z0;
-    double D = (double)a2 / 256.0;
+    double D = (double)a2 * 0.00390625;
     double za = (dz1 * dv2 - dz2 * dv1) / D, zb = (du1 * dz2 - du2 * dz1) / D;
     const double slim = 1099511627776.0; /* 2^40 */
     za = clampd(za, -slim, slim);
