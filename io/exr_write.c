@@ -92,6 +92,8 @@ int lt_io_write_exr(const char *path, int w, int h, const lt_exr_channel *ch, in
         rc = exr_add_part(ctxt, "", o->tile > 0 ? EXR_STORAGE_TILED : EXR_STORAGE_SCANLINE, &part);
     }
     if (rc == EXR_ERR_SUCCESS) rc = exr_initialize_required_attr_simple(ctxt, part, w, h, (exr_compression_t)comp);
+    if (rc == EXR_ERR_SUCCESS && (comp == EXR_COMPRESSION_ZIP || comp == EXR_COMPRESSION_ZIPS))
+        rc = exr_set_zip_compression_level(ctxt, part, LT_IO_EXR_ZIP_LEVEL);
     if (rc == EXR_ERR_SUCCESS && o->tile > 0)
         rc = exr_set_tile_descriptor(ctxt, part, (uint32_t)o->tile, (uint32_t)o->tile, EXR_TILE_ONE_LEVEL, EXR_TILE_ROUND_DOWN);
     for (int c = 0; c < nch && rc == EXR_ERR_SUCCESS; c++)

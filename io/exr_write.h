@@ -22,6 +22,11 @@ typedef struct lt_exr_channel {
     size_t line_stride;  /* bytes between rows (0: pixel_stride * w) */
 } lt_exr_channel;
 
+/* The deflate level of ZIP and ZIPS. Level 1 instead of OpenEXR's default: chart 1280x720 half
+ * RGBA, ZIP, 68 ms and 1.27 MB against 161-204 ms and 1.06 MB (docs/outputs.md has the sweep of
+ * every compression and level). */
+#define LT_IO_EXR_ZIP_LEVEL 1
+
 typedef struct lt_exr_write_opts {
     const char *compression; /* NULL or "zip"; none|rle|zips|zip|piz|pxr24|b44|b44a (dwaa|dwab: see below) */
     int tile;                /* 0: scanline; N: tiled N x N, one level */

@@ -38,6 +38,11 @@ int lt_io_write_png_rgba8(const char *path, int w, int h, const uint8_t *rgba, s
     lt_io_atomic a;
     if (lt_io_atomic_open(&a, path, err, errn) != 0) return -1;
     sink s = {a.f, 0};
+    /* the "up" filter on every row at zlib quality 4, instead of stb's default (each row tried with
+     * all five filters, quality 8): on chart 1280x720, 55.8 ms and 450 KB against 91.6 ms and
+     * 442 KB (docs/outputs.md has the whole sweep) */
+    stbi_write_force_png_filter = 2;
+    stbi_write_png_compression_level = 4;
     int ok = stbi_write_png_to_func(put, &s, w, h, 4, rgba, (int)stride);
     if (!ok || s.bad) {
         snprintf(err, errn, "%s: PNG write failed: %s", path, s.bad ? strerror(errno) : "encoder error");

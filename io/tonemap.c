@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "io/png.h"
 #include "platform/mem.h"
@@ -62,17 +63,67 @@ static uint8_t to8(double x, double scale)
 
 uint8_t lt_tonemap_to_srgb8(double x, double exposure) { return to8(x, scale_of(exposure)); }
 
+static float float_of(uint32_t b)
+{
+    float f;
+    memcpy(&f, &b, sizeof f);
+    return f;
+}
+
+/* to8 is non-decreasing in x (exposure, filmic, OETF and rounding all are), so over the floats it
+ * is a step function with at most 255 steps: thr[q] is the smallest positive float with
+ * to8 >= q, found by bisection over the bit patterns of the positive floats (ordered like their
+ * values), and to8(x) is the number of steps at or below x: the very value of the double chain,
+ * for every float, at 8 compares instead of a pow(). Entries past 255 are NaN (no compare holds). */
+void lt_tonemap_lut_make(lt_tonemap_lut *t, double exposure)
+{
+    double e = scale_of(exposure);
+    for (int q = 0; q < LT_TONEMAP_LUT_N; q++) t->thr[q] = NAN;
+    uint32_t lo = 1; /* the thresholds ascend, so each search starts where the last one ended */
+    for (int q = 1; q <= 255; q++) {
+        uint32_t a = lo, b = 0x7f800000u; /* +Inf maps to 255 */
+        while (a < b) {
+            uint32_t m = a + (b - a) / 2;
+            if (to8(float_of(m), e) >= q) b = m;
+            else a = m + 1;
+        }
+        t->thr[q] = float_of(a);
+        lo = a;
+    }
+    /* the count at the first float of each bucket of 2^16 bit patterns: a lookup starts there and
+     * steps over the (rare) thresholds inside its bucket */
+    for (uint32_t i = 0; i < 32768; i++) {
+        float x = float_of(i << 16);
+        unsigned c = 0;
+        if (x > 0)
+            for (unsigned s = 128; s; s >>= 1)
+                if (x >= t->thr[c + s]) c += s;
+        t->bucket[i] = (uint8_t)c;
+    }
+}
+
+uint8_t lt_tonemap_lut_apply(const lt_tonemap_lut *t, float x)
+{
+    if (!(x > 0)) return 0; /* NaN, zero, negative */
+    uint32_t b;
+    memcpy(&b, &x, sizeof b);
+    unsigned c = t->bucket[b >> 16];
+    while (x >= t->thr[c + 1]) c++; /* thr[256] is NaN: stops at 255 */
+    return (uint8_t)c;
+}
+
 void lt_tonemap_rgba_to_srgb8(const float *rgba, int w, int h, size_t stride, double exposure, uint8_t *out,
                               size_t out_stride)
 {
     if (!stride) stride = 16 * (size_t)w;
     if (!out_stride) out_stride = 4 * (size_t)w;
-    double e = scale_of(exposure);
+    lt_tonemap_lut t;
+    lt_tonemap_lut_make(&t, exposure);
     for (int y = 0; y < h; y++) {
         const float *src = (const float *)((const unsigned char *)rgba + (size_t)y * stride);
         uint8_t *dst = out + (size_t)y * out_stride;
         for (int x = 0; x < w; x++) {
-            for (int k = 0; k < 3; k++) dst[4 * x + k] = to8(src[4 * x + k], e);
+            for (int k = 0; k < 3; k++) dst[4 * x + k] = lt_tonemap_lut_apply(&t, src[4 * x + k]);
             dst[4 * x + 3] = 255;
         }
     }

@@ -29,8 +29,21 @@ double lt_tonemap_srgb_eotf(double v);
 /* The whole chain for one linear value: exposure, filmic, sRGB, round to 0..255. */
 uint8_t lt_tonemap_to_srgb8(double x, double exposure);
 
+/* The whole chain as a table for one exposure: the float thresholds of the 255 steps of the
+ * 8-bit result, so lt_tonemap_lut_apply(t, x) == lt_tonemap_to_srgb8(x, exposure) for every float
+ * x (test_tonemap_lut) at a table load and a compare instead of a pow(). Making one costs about
+ * 8000 evaluations of the chain. 33 KB: allocate it, or keep it static, on small stacks. */
+#define LT_TONEMAP_LUT_N 384
+typedef struct lt_tonemap_lut {
+    float thr[LT_TONEMAP_LUT_N]; /* [q]: smallest float with result >= q (q = 1..255); NaN elsewhere */
+    uint8_t bucket[32768];       /* the result at the first positive float of each 2^16 bit patterns */
+} lt_tonemap_lut;
+void lt_tonemap_lut_make(lt_tonemap_lut *t, double exposure);
+uint8_t lt_tonemap_lut_apply(const lt_tonemap_lut *t, float x);
+
 /* An RGBA float framebuffer (row 0 at the top; stride in bytes, 0: 16 * w) to 8-bit sRGB RGBA
- * (out_stride in bytes, 0: 4 * w); alpha is 255. Exact per value (no lookup table). */
+ * (out_stride in bytes, 0: 4 * w); alpha is 255. Exact per value (through lt_tonemap_lut, which
+ * equals the double chain). */
 void lt_tonemap_rgba_to_srgb8(const float *rgba, int w, int h, size_t stride, double exposure, uint8_t *out,
                               size_t out_stride);
 
