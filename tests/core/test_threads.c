@@ -8,6 +8,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "platform/mem.h"
 #include "platform/threads.h"
@@ -92,12 +93,58 @@ static void test_many_jobs_and_empty(void **state)
     lt_pool_destroy(p);
 }
 
+/* Jobs far apart in time (the workers have gone to sleep) and jobs whose last index outlasts the
+ * spin (the caller goes to sleep on the join): each index still runs exactly once, and no job
+ * starts before the previous one has ended. */
+typedef struct {
+    atomic_int hits[8];
+    atomic_int running;
+    atomic_int overlap;
+    int slow;
+} slow_job;
+
+static void slow_fn(void *ctx, int index, int worker)
+{
+    (void)worker;
+    slow_job *j = ctx;
+    if (atomic_fetch_add(&j->running, 1) < 0) atomic_store(&j->overlap, 1);
+    atomic_fetch_add(&j->hits[index], 1);
+    if (j->slow && index == 7) {
+        struct timespec t = {0, 1000000}; /* 1 ms: five times the spin */
+        nanosleep(&t, NULL);
+    }
+    atomic_fetch_sub(&j->running, 1);
+}
+
+static void test_sleep_and_wake(void **state)
+{
+    (void)state;
+    lt_pool *p = lt_pool_create(3);
+    assert_non_null(p);
+    slow_job j;
+    memset(&j, 0, sizeof j);
+    for (int rep = 0; rep < 20; rep++) {
+        j.slow = rep & 1;
+        for (int i = 0; i < 8; i++) atomic_store(&j.hits[i], 0);
+        lt_pool_for(p, 8, slow_fn, &j);
+        assert_int_equal(atomic_load(&j.running), 0); /* every index ended before lt_pool_for returned */
+        for (int i = 0; i < 8; i++) assert_int_equal(atomic_load(&j.hits[i]), 1);
+        if (rep % 4 == 0) {
+            struct timespec t = {0, 2000000}; /* 2 ms: the workers stop spinning and sleep */
+            nanosleep(&t, NULL);
+        }
+    }
+    assert_int_equal(atomic_load(&j.overlap), 0);
+    lt_pool_destroy(p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_index_once),
         cmocka_unit_test(test_deterministic_any_thread_count),
         cmocka_unit_test(test_many_jobs_and_empty),
+        cmocka_unit_test(test_sleep_and_wake),
     };
     return cmocka_run_group_tests_name("threads", tests, NULL, NULL);
 }
