@@ -14,6 +14,7 @@
 #include "platform/clock.h"
 #include "io/exr_write.h"
 #include "io/fb_dump.h"
+#include "io/png.h"
 #include "io/lmap_file.h"
 #include "io/tonemap.h"
 #include "platform/simd_backend.h"
@@ -198,7 +199,22 @@ int lt_cmd_render(int argc, char **argv)
         goto done;
     }
     double prep_ms = lt_session_prep_ms(s);
+    /* the outputs are named (and out/ made) before the frame: the PNG decides the display buffer */
+    int defaults = !out && !png && !dump;
+    if (defaults) {
+        if (mkdir_one("out") != 0) goto done;
+        snprintf(out_exr, sizeof out_exr, "out/%s.exr", sc->name);
+        snprintf(out_png, sizeof out_png, "out/%s.png", sc->name);
+        out = out_exr;
+        png = out_png;
+    }
+
     lt_frame *fr = lt_session_frame(s);
+    /* a PNG takes the display buffer the tiles write (render/tonemap.h), not a pass afterwards */
+    if (png && lt_frame_set_display(fr, exposure, err, sizeof err) != 0) {
+        lt_cli_error(VERB, "%s", err);
+        goto done;
+    }
     progress pg = {!c.quiet && isatty(2) && !lt_render_path_is_si(path), 0, frames + (frames > 1), -1};
     if (pg.on) lt_frame_set_progress(fr, progress_cb, &pg);
     /* with --frames N > 1, one warm-up frame first (caches, page faults), not counted */
@@ -221,6 +237,7 @@ int lt_cmd_render(int argc, char **argv)
         acc.raster_ms += tm.raster[i];
         acc.background_ms += tm.background[i];
         acc.shade_ms += tm.shade[i];
+        acc.display_ms += tm.display[i];
     }
     if (pg.on) {
         pg.frame = pg.frames - 1;
@@ -241,14 +258,6 @@ int lt_cmd_render(int argc, char **argv)
     if (hash) print_hashes(fr, aovs);
 
     /* outputs */
-    int defaults = !out && !png && !dump;
-    if (defaults) {
-        if (mkdir_one("out") != 0) goto done;
-        snprintf(out_exr, sizeof out_exr, "out/%s.exr", sc->name);
-        snprintf(out_png, sizeof out_png, "out/%s.png", sc->name);
-        out = out_exr;
-        png = out_png;
-    }
     /* each output timed apart: they can cost more than the frame */
     double exr_ms = 0, png_ms = 0, dump_ms = 0;
     uint64_t to = lt_clock_ns();
@@ -258,7 +267,7 @@ int lt_cmd_render(int argc, char **argv)
     }
     exr_ms = lt_clock_ms_since(to);
     to = lt_clock_ns();
-    if (png && lt_tonemap_write_png(png, lt_frame_rgba(fr), sc->width, sc->height, 0, exposure, err, sizeof err) != 0) {
+    if (png && lt_io_write_png_rgba8(png, sc->width, sc->height, lt_frame_srgb8(fr), 0, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }
@@ -284,7 +293,7 @@ int lt_cmd_render(int argc, char **argv)
                "background px, %llu triangles\n",
                acc.vertex_ms * k, acc.bin_ms * k, acc.raster_ms * k, acc.background_ms * k, acc.shade_ms * k,
                (unsigned long long)st.shaded, (unsigned long long)st.background, (unsigned long long)st.triangles);
-        printf("output:");
+        printf("output: display buffer %.2f ms (in the tiles, not in the frame time above);", acc.display_ms * k);
         if (out) printf(" exr %.2f ms", exr_ms);
         if (png) printf(" png %.2f ms", png_ms);
         if (dump) printf(" dump %.2f ms", dump_ms);

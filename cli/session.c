@@ -294,7 +294,7 @@ int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size
 
 int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err, size_t errn)
 {
-    enum { NT = 6 }; /* total, vertex, bin, raster, background, shade */
+    enum { NT = 7 }; /* total, vertex, bin, raster, background, shade, display */
     if (!s->sel_path) return fail(err, errn, "%s", "no shading path selected");
     if (frames < 0) frames = 0;
     if (frames * NT > s->times_cap) {
@@ -310,7 +310,8 @@ int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err,
     for (int i = 0; i < frames; i++) {
         if (lt_frame_render(sl->frame, &s->rs, s->sel_path, sl->pool, err, errn) != 0) return -1;
         lt_frame_stats st = lt_frame_stats_get(sl->frame);
-        const double v[NT] = {st.total_ms, st.vertex_ms, st.bin_ms, st.raster_ms, st.background_ms, st.shade_ms};
+        const double v[NT] = {st.total_ms, st.vertex_ms, st.bin_ms, st.raster_ms, st.background_ms, st.shade_ms,
+                              st.display_ms};
         for (int k = 0; k < NT; k++) s->times[k * frames + i] = v[k];
     }
     if (frames > 0) s->mask_valid = 0, s->rendered = 1;
@@ -322,6 +323,7 @@ int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err,
         t->raster = s->times + 3 * frames;
         t->background = s->times + 4 * frames;
         t->shade = s->times + 5 * frames;
+        t->display = s->times + 6 * frames;
     }
     return 0;
 }

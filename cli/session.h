@@ -50,7 +50,8 @@ typedef struct lt_session_shade {
 /* Times of the frames of one lt_session_render call, in ms (arrays of `frames`). */
 typedef struct lt_session_times {
     int frames;
-    double *total, *vertex, *bin, *raster, *background, *shade; /* owned by the session; valid until the next render */
+    double *total, *vertex, *bin, *raster, *background, *shade, *display; /* owned by the session; valid until the
+                                                                             next render */
 } lt_session_times;
 
 typedef struct lt_session lt_session;

@@ -8,6 +8,7 @@
 
 #include "platform/clock.h"
 #include "platform/mem.h"
+#include "render/tonemap.h"
 
 #define PAD 16 /* SoA arrays hold a multiple of 16 entries: the widest SIMD chunk */
 
@@ -22,7 +23,7 @@ typedef struct worker {
     int32_t *start;   /* per draw slot start */
     uint32_t *distinct;
     size_t ncount;
-    uint64_t raster_ns, bg_ns, shade_ns, shaded, background;
+    uint64_t raster_ns, bg_ns, shade_ns, out_ns, shaded, background;
 } worker;
 
 struct lt_frame {
@@ -46,6 +47,8 @@ struct lt_frame {
     void (*progress)(void *ctx, double done);
     void *progress_ctx;
     lt_frame_stats st;
+    uint8_t *srgb8;      /* the display buffer (lt_frame_set_display), or NULL */
+    lt_tonemap_lut *lut; /* its tone map */
 };
 
 static void worker_free(worker *w)
@@ -73,6 +76,8 @@ void lt_frame_destroy(lt_frame *f)
     lt_free(f->rd);
     lt_free(f->wv);
     lt_free(f->voff);
+    lt_free(f->srgb8);
+    lt_free(f->lut);
     lt_free(f);
 }
 
@@ -114,6 +119,35 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
         return NULL;
     }
     return f;
+}
+
+int lt_frame_set_display(lt_frame *f, double exposure, char *err, unsigned long errn)
+{
+    if (!f->srgb8) f->srgb8 = lt_malloc((size_t)f->cfg.width * (size_t)f->cfg.height * 4);
+    if (!f->lut) f->lut = lt_malloc(sizeof *f->lut);
+    if (!f->srgb8 || !f->lut) {
+        if (err && errn) snprintf(err, errn, "out of memory for a %dx%d display buffer", f->cfg.width, f->cfg.height);
+        return -1;
+    }
+    lt_tonemap_lut_make(f->lut, exposure);
+    return 0;
+}
+
+const uint8_t *lt_frame_srgb8(const lt_frame *f) { return f->srgb8; }
+
+/* The tile's pixels into the display buffer while they are in cache (not inlined: its own entry
+ * in callgrind's counts, bench/stage-insn.sh). */
+__attribute__((noinline)) static void tile_display(lt_frame *f, int x0, int y0, int x1, int y1)
+{
+    const int W = f->cfg.width;
+    for (int y = y0; y < y1; y++) {
+        const float *src = f->rgba + ((size_t)y * W + (size_t)x0) * 4;
+        uint8_t *dst = f->srgb8 + ((size_t)y * W + (size_t)x0) * 4;
+        for (int x = 0; x < x1 - x0; x++) {
+            for (int k = 0; k < 3; k++) dst[4 * x + k] = lt_tonemap_lut_apply(f->lut, src[4 * x + k]);
+            dst[4 * x + 3] = 255;
+        }
+    }
 }
 
 void lt_frame_set_progress(lt_frame *f, void (*fn)(void *ctx, double done), void *ctx)
@@ -329,6 +363,8 @@ static void tile_task(void *ctx, int tile, int wi)
         base += run.n;
     }
     uint64_t t2 = lt_clock_ns();
+    if (f->srgb8) tile_display(f, x0, y0, x1, y1);
+    w->out_ns += lt_clock_ns() - t2;
     w->raster_ns += t1 - t0;
     w->bg_ns += tb - t1;
     w->shade_ns += t2 - tb;
@@ -413,7 +449,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
         if (path->ops->begin_frame(path->made.state, &pf, err, errn) != 0) return -1;
     }
     for (int i = 0; i < f->nw; i++)
-        f->w[i].raster_ns = f->w[i].bg_ns = f->w[i].shade_ns = f->w[i].shaded = f->w[i].background = 0;
+        f->w[i].raster_ns = f->w[i].bg_ns = f->w[i].shade_ns = f->w[i].out_ns = f->w[i].shaded = f->w[i].background = 0;
     atomic_store(&f->tiles_done, 0);
 
     lt_raster_draw *rd = f->rd;
@@ -430,9 +466,10 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
     lt_raster_stats rs = lt_raster_stats_get(f->r);
     memset(&f->st, 0, sizeof f->st);
     int used = pool ? lt_pool_threads(pool) : 1;
-    uint64_t rn = 0, bn = 0, sn = 0;
+    uint64_t rn = 0, bn = 0, sn = 0, on = 0;
     for (int i = 0; i < f->nw; i++) {
         rn += f->w[i].raster_ns;
+        on += f->w[i].out_ns;
         bn += f->w[i].bg_ns;
         sn += f->w[i].shade_ns;
         f->st.shaded += f->w[i].shaded;
@@ -443,6 +480,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
     f->st.raster_ms = (double)rn / 1e6 / used;
     f->st.background_ms = (double)bn / 1e6 / used;
     f->st.shade_ms = (double)sn / 1e6 / used;
+    f->st.display_ms = (double)on / 1e6 / used;
     f->st.triangles = rs.tris_in;
     f->st.fragments = rs.fragments;
     f->st.total_ms = lt_clock_ms_since(t0);

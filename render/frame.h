@@ -62,6 +62,7 @@ typedef struct lt_frame_stats {
     double vertex_ms, bin_ms;             /* wall (lt_raster_setup) */
     double raster_ms, background_ms, shade_ms; /* summed over workers, divided by the worker count;
                                                   shade: the covered pixels (runs, attributes, AOVs) */
+    double display_ms;                    /* the tiles' display conversion (lt_frame_set_display), likewise */
     uint64_t shaded, background;          /* pixels */
     uint64_t triangles;                   /* submitted */
     uint64_t fragments;                   /* passing coverage */
@@ -76,6 +77,11 @@ void lt_frame_destroy(lt_frame *f);
 int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path, lt_pool *pool, char *err,
                     unsigned long errn);
 void lt_frame_set_progress(lt_frame *f, void (*fn)(void *ctx, double done), void *ctx);
+/* From the next frame on, each tile also writes its pixels as 8-bit sRGB RGBA (alpha 255) through
+ * the tone map at `exposure` stops (render/tonemap.h, exact), while they are in cache: what a PNG
+ * or a display takes, without a pass over the float framebuffer afterwards. Returns 0 or -1. */
+int lt_frame_set_display(lt_frame *f, double exposure, char *err, unsigned long errn);
+const uint8_t *lt_frame_srgb8(const lt_frame *f); /* width * height * 4 bytes, or NULL */
 
 const float *lt_frame_rgba(const lt_frame *f);     /* width * height * 4 floats, row 0 at the top */
 const float *lt_frame_depth(const lt_frame *f);    /* window depth in [0, 1]; 1 on background */
