@@ -98,13 +98,3 @@ void lt_tonemap_lut_make(lt_tonemap_lut *t, double exposure)
         t->bucket[i] = (uint8_t)c;
     }
 }
-
-uint8_t lt_tonemap_lut_apply(const lt_tonemap_lut *t, float x)
-{
-    if (!(x > 0)) return 0; /* NaN, zero, negative */
-    uint32_t b;
-    memcpy(&b, &x, sizeof b);
-    unsigned c = t->bucket[b >> 16];
-    while (x >= t->thr[c + 1]) c++; /* thr[256] is NaN: stops at 255 */
-    return (uint8_t)c;
-}

@@ -15,6 +15,7 @@
 #define LT_RENDER_TONEMAP_H
 
 #include <stdint.h>
+#include <string.h>
 
 typedef struct lt_tonemap {
     double exposure; /* stops: the input is multiplied by 2^exposure */
@@ -39,6 +40,15 @@ typedef struct lt_tonemap_lut {
     uint8_t bucket[32768];       /* the result at the first positive float of each 2^16 bit patterns */
 } lt_tonemap_lut;
 void lt_tonemap_lut_make(lt_tonemap_lut *t, double exposure);
-uint8_t lt_tonemap_lut_apply(const lt_tonemap_lut *t, float x);
+/* Inline: the display buffer applies it to every channel of every pixel. */
+static inline uint8_t lt_tonemap_lut_apply(const lt_tonemap_lut *t, float x)
+{
+    if (!(x > 0)) return 0; /* NaN, zero, negative */
+    uint32_t b;
+    memcpy(&b, &x, sizeof b);
+    unsigned c = t->bucket[b >> 16];
+    while (x >= t->thr[c + 1]) c++; /* thr[256] is NaN: stops at 255 */
+    return (uint8_t)c;
+}
 
 #endif
