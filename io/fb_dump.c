@@ -2,6 +2,7 @@
  * Half conversion is tables/env_half.h (round to nearest even, saturating at 65504); atomic
  * writes are io/atomic.h. */
 #include "io/fb_dump.h"
+#include "io/file.h"
 
 #include <errno.h>
 #include <math.h>
@@ -417,9 +418,13 @@ int lt_fb_dump_read(const char *path, lt_fb_info *info, uint8_t **data, char *er
     lt_free(js);
     if (rc != 0) return -1;
     size_t n;
-    uint8_t *raw = lt_mesh_read_file(path, &n, err, errn);
-    if (!raw) return -1;
     size_t want = info->stride * (size_t)info->height;
+    char what[160];
+    snprintf(what, sizeof what, "framebuffer dump (the sidecar says stride %zu x height %d = %zu bytes)", info->stride,
+             info->height, want);
+    /* capped at the size the sidecar gives, so a wrong sidecar cannot make us read a huge file */
+    uint8_t *raw = lt_io_read_file(path, want, what, &n, err, errn);
+    if (!raw) return -1;
     if (n != want) {
         lt_free(raw);
         snprintf(err, errn, "%s: %zu bytes, but the sidecar says stride %zu x height %d = %zu", path, n, info->stride,

@@ -17,7 +17,9 @@
 #include <stb/stb_image.h>
 #include "io/stb_end.h"
 
+#include "io/file.h"
 #include "io/image.h"
+#include "io/file.h"
 
 /* stb_image 2.x loops forever on an RLE count byte of 0 (truncated or corrupt files give one), so
  * the file is read into memory and its structure walked first, exactly as stbi__hdr_load will read
@@ -102,33 +104,9 @@ static int validate(const unsigned char *b, size_t n, int *pw, int *ph, char *wh
 int lt_io_load_hdr(const char *path, lt_image *img, lt_io_image_info *info, char *err, size_t errn)
 {
     memset(img, 0, sizeof *img);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errn, "%s: cannot open: %s", path, strerror(errno));
-        return -1;
-    }
-    unsigned char *buf = NULL;
-    size_t n = 0, cap = 0;
-    for (;;) {
-        if (n == cap) {
-            size_t nc = cap ? cap * 2 : 1 << 16;
-            if (nc > ((size_t)1 << 33)) { fclose(f); lt_free(buf); snprintf(err, errn, "%s: file too large", path); return -1; }
-            unsigned char *nb = lt_realloc(buf, nc);
-            if (!nb) { fclose(f); lt_free(buf); snprintf(err, errn, "%s: out of memory", path); return -1; }
-            buf = nb;
-            cap = nc;
-        }
-        size_t r = fread(buf + n, 1, cap - n, f);
-        n += r;
-        if (r == 0) break;
-    }
-    int rerr = ferror(f);
-    fclose(f);
-    if (rerr) {
-        lt_free(buf);
-        snprintf(err, errn, "%s: read error", path);
-        return -1;
-    }
+    size_t n;
+    unsigned char *buf = lt_io_read_file(path, LT_IO_MAX_HDR_FILE, "Radiance .hdr file", &n, err, errn);
+    if (!buf) return -1;
     char why[256];
     int w = 0, h = 0, n3 = 0;
     if (validate(buf, n, &w, &h, why, sizeof why) != 0) {

@@ -1,5 +1,6 @@
 /* io/image.c: format dispatch by magic bytes. */
 #include "io/image.h"
+#include "io/file.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -8,6 +9,8 @@
 int lt_io_load_image(const char *path, lt_image *img, lt_io_image_info *info, char *err, size_t errn)
 {
     memset(img, 0, sizeof *img);
+    /* a directory opens fine on Linux and reads as empty: say what it is */
+    if (lt_io_check_input(path, err, errn) != 0) return -1;
     FILE *f = fopen(path, "rb");
     if (!f) {
         snprintf(err, errn, "%s: cannot open: %s", path, strerror(errno));

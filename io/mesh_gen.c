@@ -1,5 +1,6 @@
 /* io/mesh_gen.c: the UV sphere, normals, bounds and the shared mesh plumbing. */
 #include "io/mesh.h"
+#include "io/file.h"
 
 #include <errno.h>
 #include <math.h>
@@ -116,40 +117,7 @@ void lt_mesh_bounds(const lt_mesh *m, float lo[3], float hi[3])
 
 unsigned char *lt_mesh_read_file(const char *path, size_t *n, char *err, size_t errn)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errn, "%s: cannot open: %s", path, strerror(errno));
-        return NULL;
-    }
-    unsigned char *buf = NULL;
-    size_t len = 0, cap = 0;
-    for (;;) {
-        if (len + 65536 + 1 > cap) {
-            size_t nc = cap ? cap * 2 : 1 << 20;
-            unsigned char *nb = lt_realloc(buf, nc);
-            if (!nb) {
-                lt_free(buf);
-                fclose(f);
-                snprintf(err, errn, "%s: out of memory reading the file", path);
-                return NULL;
-            }
-            buf = nb;
-            cap = nc;
-        }
-        size_t got = fread(buf + len, 1, cap - len - 1, f);
-        len += got;
-        if (got == 0) break;
-    }
-    int bad = ferror(f);
-    fclose(f);
-    if (bad) {
-        lt_free(buf);
-        snprintf(err, errn, "%s: read error", path);
-        return NULL;
-    }
-    buf[len] = 0;
-    *n = len;
-    return buf;
+    return lt_io_read_file(path, LT_IO_MAX_MESH_FILE, "mesh file", n, err, errn);
 }
 
 static int ends_with(const char *s, const char *suf)

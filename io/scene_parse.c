@@ -12,11 +12,11 @@
 
 #include "io/scene.h"
 #include "io/scene_internal.h"
+#include "io/file.h"
 #include "platform/mem.h"
 
 #define MAX_LINE 8192
 #define MAX_TOKENS 128
-#define MAX_FILE (16u << 20)
 #define COORD_MAX 1e6 /* |eye|, |target|, |translate|, |scale| */
 
 typedef struct tok {
@@ -587,13 +587,9 @@ int lt_scene_load_file(const char *path, const lt_scene_opts *o, lt_scene *sc, c
 {
     memset(sc, 0, sizeof *sc);
     size_t n;
-    unsigned char *buf = lt_mesh_read_file(path, &n, err, errn);
+    /* capped while reading: /dev/zero or a fifo must not grow a buffer before the size check */
+    unsigned char *buf = lt_io_read_file(path, LT_IO_MAX_SCENE_FILE, "scene file", &n, err, errn);
     if (!buf) return -1;
-    if (n > MAX_FILE) {
-        lt_free(buf);
-        snprintf(err, errn, "%s: scene file is larger than %u MiB", path, MAX_FILE >> 20);
-        return -1;
-    }
     int rc = lt_scene_parse(path, (const char *)buf, n, o, sc, err, errn);
     lt_free(buf);
     return rc;

@@ -1,0 +1,166 @@
+/* Robustness regressions (issue 17): each test is one defect the fuzzing campaign or the review
+ * found, checked against what a correct loader must do (a clean error naming the problem, no
+ * crash, no hang, no allocation the file cannot justify), plus the io/file.h helpers. Memory is
+ * measured through platform/mem.h's peak counter, which every loader's buffers go through. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "io/exr_write.h"
+#include "io/file.h"
+#include "io/image.h"
+#include "io/lmap_file.h"
+#include "io/mesh.h"
+#include "io/scene.h"
+#include "platform/mem.h"
+#include "tables/lut_file.h"
+
+static char tmpdir[256];
+
+static const char *tpath(const char *name)
+{
+    static char buf[8][512];
+    static int k;
+    k = (k + 1) % 8;
+    snprintf(buf[k], sizeof buf[k], "%s/%s", tmpdir, name);
+    return buf[k];
+}
+
+static int setup(void **st)
+{
+    (void)st;
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/lt_robust_%ld", (long)getpid());
+    mkdir(tmpdir, 0700);
+    return 0;
+}
+
+static int teardown(void **st)
+{
+    (void)st;
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    return system(cmd) == 0 ? 0 : 0;
+}
+
+static void write_bytes(const char *path, const void *p, size_t n)
+{
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(p, 1, n, f), n);
+    assert_int_equal(fclose(f), 0);
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+#define EXPECT_ERR(err, text)                                                                      \
+    do {                                                                                           \
+        if (!strstr((err), (text))) fail_msg("message '%s' does not contain '%s'", (err), (text)); \
+    } while (0)
+
+/* ---- capped reads ---- */
+
+static void test_read_caps(void **st)
+{
+    (void)st;
+    char err[512];
+    size_t n;
+    lt_mem_reset_peak();
+    size_t before = lt_mem_get_stats().current;
+    /* /dev/zero has no size: the cap is what stops it (the scene loader grew past 2 GB) */
+    double t0 = now_s();
+    assert_null(lt_io_read_file("/dev/zero", (size_t)1 << 20, "scene file", &n, err, sizeof err));
+    assert_true(now_s() - t0 < 2.0);
+    EXPECT_ERR(err, "/dev/zero: scene file is larger than 1 MiB");
+    assert_true(lt_mem_get_stats().peak - before <= ((size_t)2 << 20) + 4); /* realloc holds old + new */
+    lt_scene sc;
+    assert_int_equal(lt_scene_load_file("/dev/zero", NULL, &sc, err, sizeof err), -1);
+    EXPECT_ERR(err, "/dev/zero: scene file is larger than 16 MiB");
+    assert_true(lt_mem_get_stats().peak - before <= 2 * LT_IO_MAX_SCENE_FILE + 4);
+    /* a directory names itself */
+    assert_null(lt_io_read_file(tmpdir, 100, "mesh file", &n, err, sizeof err));
+    EXPECT_ERR(err, "is a directory, expected a mesh file");
+    lt_image im;
+    assert_int_equal(lt_io_load_image(tmpdir, &im, NULL, err, sizeof err), -1);
+    EXPECT_ERR(err, "is a directory");
+    assert_true(strstr(err, "shorter than 4 bytes") == NULL);
+    /* exact cap: max bytes pass, max + 1 fail */
+    unsigned char b[100];
+    memset(b, 'x', sizeof b);
+    write_bytes(tpath("100"), b, 100);
+    unsigned char *p = lt_io_read_file(tpath("100"), 100, "file", &n, err, sizeof err);
+    assert_non_null(p);
+    assert_int_equal(n, 100);
+    assert_int_equal(p[100], 0);
+    lt_free(p);
+    assert_null(lt_io_read_file(tpath("100"), 99, "file", &n, err, sizeof err));
+    EXPECT_ERR(err, "file is larger than 99 bytes");
+    write_bytes(tpath("empty"), b, 0);
+    p = lt_io_read_file(tpath("empty"), 99, "file", &n, err, sizeof err);
+    assert_non_null(p);
+    assert_int_equal(n, 0);
+    lt_free(p);
+    assert_int_equal(lt_mem_get_stats().current, before);
+}
+
+/* ---- outputs checked before a run ---- */
+
+static void test_check_outputs(void **st)
+{
+    (void)st;
+    char err[512];
+    const char *ok[] = {tpath("a.exr"), NULL, tpath("b.png")};
+    assert_int_equal(lt_io_check_outputs(ok, 3, err, sizeof err), 0);
+    struct stat sb;
+    assert_int_equal(stat(tpath("a.exr"), &sb), -1); /* creates nothing */
+    const char *nodir[] = {tpath("a.exr"), tpath("nodir/b.png")};
+    assert_int_equal(lt_io_check_outputs(nodir, 2, err, sizeof err), -1);
+    EXPECT_ERR(err, "nodir/b.png: cannot write: folder '");
+    EXPECT_ERR(err, "nodir' does not exist");
+    const char *isdir[] = {tmpdir};
+    assert_int_equal(lt_io_check_outputs(isdir, 1, err, sizeof err), -1);
+    EXPECT_ERR(err, "cannot write: it is a directory");
+    write_bytes(tpath("file"), "x", 1);
+    const char *notdir[] = {tpath("file/b.png")};
+    assert_int_equal(lt_io_check_outputs(notdir, 1, err, sizeof err), -1);
+    EXPECT_ERR(err, "is not a folder");
+    const char *twice[] = {tpath("x.png"), tpath("x.png")};
+    assert_int_equal(lt_io_check_outputs(twice, 2, err, sizeof err), -1);
+    EXPECT_ERR(err, "named as two different outputs");
+    const char *empty[] = {""};
+    assert_int_equal(lt_io_check_outputs(empty, 1, err, sizeof err), -1);
+    EXPECT_ERR(err, "output path is empty");
+    const char *slash[] = {"out/"};
+    assert_int_equal(lt_io_check_outputs(slash, 1, err, sizeof err), -1);
+    EXPECT_ERR(err, "names a directory");
+    const char *bare[] = {"relative-name.png"}; /* folder '.', the test's working directory */
+    assert_int_equal(lt_io_check_outputs(bare, 1, err, sizeof err), access(".", W_OK) == 0 ? 0 : -1);
+    if (geteuid() != 0) { /* root writes anywhere */
+        mkdir(tpath("ro"), 0500);
+        const char *ro[] = {tpath("ro/a.exr")};
+        assert_int_equal(lt_io_check_outputs(ro, 1, err, sizeof err), -1);
+        EXPECT_ERR(err, "is not writable");
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_read_caps),
+        cmocka_unit_test(test_check_outputs),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
