@@ -11,6 +11,13 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* Caps checked before anything is allocated (docs/errors.md): vertices and triangles of one
+ * mesh, and the item count of any one PLY element. A file is also capped at LT_IO_MAX_MESH_FILE
+ * bytes (io/file.h). */
+#define LT_MESH_MAX_VERTICES (1u << 26)
+#define LT_MESH_MAX_TRIANGLES (1u << 26)
+#define LT_MESH_MAX_ELEMENTS (1u << 30)
+
 typedef struct lt_mesh {
     float *positions;  /* 3 * nv */
     float *normals;    /* 3 * nv, unit length */

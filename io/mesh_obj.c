@@ -152,7 +152,7 @@ static int corner_vertex(obj_ctx *c, int64_t v, int64_t t, int64_t n, uint32_t *
         j = (j + 1) & (c->map.cap - 1);
     }
     size_t id = c->pos.n / 3;
-    if (id >= 0xfffffff0u) return fail(c, "too many vertices%s", "");
+    if (id >= LT_MESH_MAX_VERTICES) return fail(c, "more than %s vertices", "2^26 (LT_MESH_MAX_VERTICES)");
     int bad = 0;
     for (int k = 0; k < 3; k++) bad |= fpush(&c->pos, c->v.p[3 * v + k]);
     for (int k = 0; k < 3; k++) bad |= fpush(&c->nrm, n >= 0 ? c->vn.p[3 * n + k] : 0.0f);
@@ -196,6 +196,7 @@ static int parse_face(obj_ctx *c, const char *s, const char *end)
         if (corner_vertex(c, v, t, n, &id) != 0) return -1;
         if (count == 0) first = id;
         else if (count >= 2) {
+            if (c->idx.n / 3 >= LT_MESH_MAX_TRIANGLES) return fail(c, "more than %s triangles", "2^26 (LT_MESH_MAX_TRIANGLES)");
             if (upush(&c->idx, first) || upush(&c->idx, prev) || upush(&c->idx, id)) return fail(c, "out of memory%s", "");
         }
         prev = id;

@@ -3,6 +3,7 @@
  * element "face" (list vertex_indices or vertex_index; polygons become fans); other elements
  * and properties are skipped. Counts are checked against the bytes left before anything is
  * allocated, so an absurd header fails with a message instead of a huge allocation. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -158,8 +159,16 @@ int lt_mesh_parse_ply(const char *name, const unsigned char *data, size_t n, lt_
         } else if (strcmp(w0, "element") == 0) {
             if (nel == MAX_ELEMS) return perr(&c, "too many elements");
             char *e;
+            errno = 0;
             unsigned long long cnt = strtoull(w2, &e, 10);
-            if (nw < 3 || *e || w2[0] == '-') return perr(&c, "expected 'element NAME COUNT'");
+            /* strtoull saturates at ULLONG_MAX with ERANGE: a count past 2^64 is an error, not 2^64 - 1 */
+            if (nw < 3 || *e || e == w2 || w2[0] == '-' || w2[0] == '+' || errno == ERANGE)
+                return perr(&c, "expected 'element NAME COUNT'");
+            if (cnt > LT_MESH_MAX_ELEMENTS) {
+                snprintf(msg, sizeof msg, "element '%.31s' count %.31s is more than lutra reads (%u)", w1, w2,
+                         (unsigned)LT_MESH_MAX_ELEMENTS);
+                return perr(&c, msg);
+            }
             elem *x = &el[nel++];
             memset(x, 0, sizeof *x);
             snprintf(x->name, sizeof x->name, "%s", w1);
@@ -216,20 +225,27 @@ int lt_mesh_parse_ply(const char *name, const unsigned char *data, size_t n, lt_
         for (int k = 0; k < el[i].nprops; k++)
             min += el[i].props[k].list_count_type ? type_size(el[i].props[k].list_count_type) : type_size(el[i].props[k].type);
         if (c.fmt == FMT_ASCII) min = 2 * (size_t)el[i].nprops;
+        /* an element without properties occupies no bytes, but its items would still be looped
+         * over one by one: with a huge count that is a hang, so it must be small */
+        if (!min && el[i].count > 0) {
+            snprintf(msg, sizeof msg, "element '%s' has %llu items but no properties", el[i].name,
+                     (unsigned long long)el[i].count);
+            return perr(&c, msg);
+        }
         if (min && el[i].count > left / min) {
             snprintf(msg, sizeof msg, "element '%s' count %llu does not fit in the %zu bytes after the header", el[i].name,
                      (unsigned long long)el[i].count, left);
             return perr(&c, msg);
         }
     }
-    if (el[ev].count > 0xfffffff0u) return perr(&c, "too many vertices");
+    if (el[ev].count > LT_MESH_MAX_VERTICES) return perr(&c, "too many vertices");
+    if (el[ef].count > LT_MESH_MAX_TRIANGLES) return perr(&c, "too many faces");
     uint32_t nv = (uint32_t)el[ev].count;
     m->nv = nv;
     m->positions = lt_malloc(sizeof(float) * 3 * (nv ? nv : 1));
     m->normals = lt_calloc((size_t)3 * (nv ? nv : 1), sizeof(float));
     if (has_uv) m->uvs = lt_malloc(sizeof(float) * 2 * (nv ? nv : 1));
     size_t icap = 3 * (size_t)el[ef].count + 3, nidx = 0;
-    if (el[ef].count > ((size_t)1 << 31)) icap = (size_t)1 << 20;
     m->indices = lt_malloc(sizeof(uint32_t) * icap);
     if (!m->positions || !m->normals || (has_uv && !m->uvs) || !m->indices) {
         lt_mesh_free(m);
@@ -259,8 +275,9 @@ int lt_mesh_parse_ply(const char *name, const unsigned char *data, size_t n, lt_
                         if (k == pnx) m->normals[3 * it] = f;
                         if (k == pny) m->normals[3 * it + 1] = f;
                         if (k == pnz) m->normals[3 * it + 2] = f;
-                        if (k == pu) m->uvs[2 * it] = f;
-                        if (k == pv) m->uvs[2 * it + 1] = f;
+                        /* uvs exist only when both u and v do (has_uv) */
+                        if (has_uv && k == pu) m->uvs[2 * it] = f;
+                        if (has_uv && k == pv) m->uvs[2 * it + 1] = f;
                     }
                     continue;
                 }
@@ -287,6 +304,11 @@ int lt_mesh_parse_ply(const char *name, const unsigned char *data, size_t n, lt_
                     uint32_t id = (uint32_t)val;
                     if (j == 0) first = id;
                     if (j >= 2) {
+                        if (nidx + 3 > 3 * (size_t)LT_MESH_MAX_TRIANGLES) {
+                            snprintf(msg, sizeof msg, "more than %u triangles", (unsigned)LT_MESH_MAX_TRIANGLES);
+                            rc = perr(&c, msg);
+                            break;
+                        }
                         if (nidx + 3 > icap) {
                             size_t nc = icap * 2;
                             uint32_t *q = lt_realloc(m->indices, nc * sizeof *q);

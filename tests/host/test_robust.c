@@ -156,11 +156,99 @@ static void test_check_outputs(void **st)
     }
 }
 
+/* ---- PLY ---- */
+
+/* A vertex with u but no v (or v but no u): the loader allocated no uv array (it needs both)
+ * but still stored the one it found, through a null pointer. */
+static void test_ply_half_uv(void **st)
+{
+    (void)st;
+    static const char *const props[] = {"u", "v", "s", "t", "texture_u", "texture_v"};
+    for (size_t i = 0; i < sizeof props / sizeof props[0]; i++) {
+        char text[512];
+        snprintf(text, sizeof text,
+                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                 "property float %s\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                 "0 0 0 0.5\n1 0 0 0.25\n0 1 0 1\n3 0 1 2\n",
+                 props[i]);
+        lt_mesh m;
+        char err[256];
+        if (lt_mesh_parse_ply("half.ply", (const unsigned char *)text, strlen(text), &m, err, sizeof err) != 0)
+            fail_msg("%s: %s", props[i], err);
+        assert_null(m.uvs); /* one coordinate is not a uv */
+        assert_int_equal(m.nv, 3);
+        assert_int_equal(m.nt, 1);
+        assert_true(m.positions[3] == 1.0f && m.positions[7] == 1.0f);
+        lt_mesh_free(&m);
+    }
+    /* binary, both orders */
+    for (int order = 0; order < 2; order++) {
+        unsigned char buf[512];
+        int k = snprintf((char *)buf, sizeof buf,
+                         "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float %s\nproperty float x\n"
+                         "property float y\nproperty float z\nelement face 1\nproperty list uchar uint vertex_indices\n"
+                         "end_header\n",
+                         order ? "v" : "texture_u");
+        float vtx[12] = {0.5f, 0, 0, 0, 0.5f, 1, 0, 0, 0.5f, 0, 1, 0};
+        memcpy(buf + k, vtx, sizeof vtx);
+        k += (int)sizeof vtx;
+        buf[k++] = 3;
+        uint32_t idx[3] = {0, 1, 2};
+        memcpy(buf + k, idx, sizeof idx);
+        k += (int)sizeof idx;
+        lt_mesh m;
+        char err[256];
+        if (lt_mesh_parse_ply("halfb.ply", buf, (size_t)k, &m, err, sizeof err) != 0) fail_msg("%s", err);
+        assert_null(m.uvs);
+        assert_int_equal(m.nt, 1);
+        lt_mesh_free(&m);
+    }
+}
+
+/* An element with no properties and a huge count was looped over item by item (a hang); counts
+ * past 2^64 saturated to 2^64 - 1 instead of failing. */
+static void test_ply_counts(void **st)
+{
+    (void)st;
+    static const struct { const char *count; const char *want; } cases[] = {
+        {"18446744073709551615", "more than lutra reads"},
+        {"18446744073709551616", "expected 'element NAME COUNT'"},  /* 2^64: ERANGE */
+        {"99999999999999999999999", "expected 'element NAME COUNT'"},
+        {"4000000000", "more than lutra reads"},
+        {"1000000", "has 1000000 items but no properties"},
+        {"+5", "expected 'element NAME COUNT'"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char text[512];
+        snprintf(text, sizeof text,
+                 "ply\nformat binary_little_endian 1.0\nelement empty %s\nelement vertex 3\nproperty float x\n"
+                 "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n",
+                 cases[i].count);
+        lt_mesh m;
+        char err[256] = "";
+        double t0 = now_s();
+        assert_int_equal(lt_mesh_parse_ply("c.ply", (const unsigned char *)text, strlen(text), &m, err, sizeof err), -1);
+        assert_true(now_s() - t0 < 1.0);
+        EXPECT_ERR(err, cases[i].want);
+    }
+    /* an empty element with count 0 is legal and harmless */
+    const char ok[] = "ply\nformat ascii 1.0\nelement empty 0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    lt_mesh m;
+    char err[256];
+    if (lt_mesh_parse_ply("ok.ply", (const unsigned char *)ok, sizeof ok - 1, &m, err, sizeof err) != 0) fail_msg("%s", err);
+    assert_int_equal(m.nt, 1);
+    lt_mesh_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_read_caps),
         cmocka_unit_test(test_check_outputs),
+        cmocka_unit_test(test_ply_half_uv),
+        cmocka_unit_test(test_ply_counts),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
