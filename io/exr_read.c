@@ -57,6 +57,75 @@ static const char *storage_name(exr_storage_t s)
     }
 }
 
+/* The most one chunk's packed bytes can expand to under each compression (a little above the
+ * codec's true limit: deflate's is 1032:1, RLE's 64:1, B44's 32:3). A header can name a data window
+ * of 2^28 pixels in a few bytes; the chunks the file really holds bound what it can decode to. */
+static uint64_t max_ratio(exr_compression_t c)
+{
+    switch (c) {
+    case EXR_COMPRESSION_NONE: return 1;
+    case EXR_COMPRESSION_RLE: return 130;
+    case EXR_COMPRESSION_ZIPS:
+    case EXR_COMPRESSION_ZIP: return 1100;
+    case EXR_COMPRESSION_PXR24: return 1500;
+    case EXR_COMPRESSION_B44:
+    case EXR_COMPRESSION_B44A: return 16;
+    case EXR_COMPRESSION_PIZ: return 4096;
+    default: return (uint64_t)1 << 17; /* DWAA/DWAB: zlib over 8x8 DCT blocks */
+    }
+}
+
+/* Before allocating the image: every level-0 chunk the data window needs must be in the file's
+ * offset table and point inside the file, and their packed bytes must be able to hold the
+ * window's pixels. Returns 0, or -1 with the reason in err. */
+static int check_chunks(exr_const_context_t ctxt, int part, exr_storage_t st, exr_compression_t comp,
+                        const exr_attr_box2i_t *dw, const char *path, const exr_errbuf *eb, char *err, size_t errn)
+{
+    uint64_t packed = 0, unpacked = 0;
+    exr_result_t rc = EXR_ERR_SUCCESS;
+    char where[96] = "";
+    if (st == EXR_STORAGE_SCANLINE) {
+        int32_t spc = 1;
+        exr_get_scanlines_per_chunk(ctxt, part, &spc);
+        if (spc < 1) spc = 1;
+        for (int64_t y = dw->min.y; y <= dw->max.y && rc == EXR_ERR_SUCCESS; y += spc) {
+            exr_chunk_info_t ci;
+            rc = exr_read_scanline_chunk_info(ctxt, part, (int)y, &ci);
+            if (rc != EXR_ERR_SUCCESS) snprintf(where, sizeof where, "scanline chunk at y=%lld", (long long)y);
+            else packed += ci.packed_size, unpacked += ci.unpacked_size;
+        }
+    } else {
+        int32_t tw = 0, th = 0, lw = 0, lh = 0;
+        if (exr_get_tile_sizes(ctxt, part, 0, 0, &tw, &th) != EXR_ERR_SUCCESS ||
+            exr_get_level_sizes(ctxt, part, 0, 0, &lw, &lh) != EXR_ERR_SUCCESS || tw <= 0 || th <= 0 || lw <= 0 || lh <= 0) {
+            snprintf(err, errn, "%s: bad tile description (tile %dx%d, level 0 %dx%d)", path, tw, th, lw, lh);
+            return -1;
+        }
+        int ntx = (int)(((int64_t)lw + tw - 1) / tw), nty = (int)(((int64_t)lh + th - 1) / th);
+        for (int ty = 0; ty < nty && rc == EXR_ERR_SUCCESS; ty++)
+            for (int tx = 0; tx < ntx && rc == EXR_ERR_SUCCESS; tx++) {
+                exr_chunk_info_t ci;
+                rc = exr_read_tile_chunk_info(ctxt, part, tx, ty, 0, 0, &ci);
+                if (rc != EXR_ERR_SUCCESS) snprintf(where, sizeof where, "tile (%d, %d) of %dx%d at level 0", tx, ty, ntx, nty);
+                else packed += ci.packed_size, unpacked += ci.unpacked_size;
+            }
+    }
+    if (rc != EXR_ERR_SUCCESS) {
+        snprintf(err, errn, "%s: truncated or corrupt EXR: %s is missing or outside the file: %s", path, where,
+                 eb->msg[0] ? eb->msg : exr_get_default_error_message(rc));
+        return -1;
+    }
+    uint64_t r = max_ratio(comp);
+    if (unpacked > packed * r + 65536) {
+        snprintf(err, errn,
+                 "%s: truncated or corrupt EXR: the data window needs %llu bytes but its chunks hold %llu bytes, more than "
+                 "%s compression can expand (%llu:1)",
+                 path, (unsigned long long)unpacked, (unsigned long long)packed, comp_name(comp), (unsigned long long)r);
+        return -1;
+    }
+    return 0;
+}
+
 /* Which channel slot a name fills: 0,1,2 = R,G,B; 3 = Y; -1 none. */
 static int slot_of(const char *name)
 {
@@ -228,6 +297,10 @@ int lt_io_load_exr(const char *path, lt_image *img, lt_io_image_info *info, char
     }
     info->w = (int)w64;
     info->h = (int)h64;
+    if (check_chunks(ctxt, part, st, comp, &dw, path, &eb, err, errn) != 0) {
+        exr_finish(&ctxt);
+        return -1;
+    }
     if (comp == EXR_COMPRESSION_DWAA || comp == EXR_COMPRESSION_DWAB) {
         /* Core 3.1 has no DWA codec: go straight to the C++ library. */
         exr_finish(&ctxt);

@@ -2,8 +2,10 @@
 #include "io/lmap_file.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "io/atomic.h"
 #include "platform/mem.h"
@@ -88,6 +90,38 @@ int lt_io_read_lmap(const char *path, lt_lmap *m, int *kind, float *r, char *err
         }
         sizes[i] = (int)s;
     }
+    /* Everything the header claims is checked against the file before allocating it: a 178-byte
+     * file naming 16 levels of 8192^2 would otherwise cost about 900 MB of zeroed memory. */
+    uint64_t texels = 0;
+    for (uint32_t i = 0; i < levels; i++) texels += (uint64_t)(sizes[i] + 2) * (uint64_t)(sizes[i] + 2);
+    uint64_t want = texels * lt_lfmt_bytes((lt_lfmt)fmt);
+    if (get64(h + 152) != texels || get64(h + 160) != want) {
+        snprintf(err, errn, "%s: header texel count does not match the level sizes", path);
+        fclose(f);
+        return -1;
+    }
+    struct stat fs;
+    if (fstat(fileno(f), &fs) == 0 && S_ISREG(fs.st_mode) && (uint64_t)fs.st_size != HDR + want) {
+        snprintf(err, errn, "%s: %s data (%llu of %llu bytes after the header)", path,
+                 (uint64_t)fs.st_size < HDR + want ? "truncated" : "trailing bytes after the", (unsigned long long)fs.st_size - HDR,
+                 (unsigned long long)want);
+        fclose(f);
+        return -1;
+    }
+    float rr = getf(h + 20);
+    if (!(rr >= 0.0f && rr <= 1.0f)) {
+        snprintf(err, errn, "%s: bad header: reflectivity %g is not in [0, 1]", path, (double)rr);
+        fclose(f);
+        return -1;
+    }
+    for (uint32_t i = 0; i < levels; i++) {
+        float sk = getf(h + 88 + 4 * i);
+        if (!(sk >= 0.0f && sk <= 1.0f)) {
+            snprintf(err, errn, "%s: bad header: roughness %g of level %u is not in [0, 1]", path, (double)sk, i);
+            fclose(f);
+            return -1;
+        }
+    }
     if (lt_lmap_alloc(m, (lt_lfmt)fmt, (int)levels, sizes) != 0) {
         snprintf(err, errn, "%s: out of memory", path);
         fclose(f);
@@ -112,6 +146,18 @@ int lt_io_read_lmap(const char *path, lt_lmap *m, int *kind, float *r, char *err
         snprintf(err, errn, "%s: checksum mismatch: the data is corrupt", path);
         lt_lmap_free(m);
         return -1;
+    }
+    /* a valid checksum only says the bytes are as written: NaN or negative radiance is refused */
+    size_t tb = lt_lfmt_bytes(m->fmt);
+    for (size_t i = 0; i < m->texels; i++) {
+        float rgb[3];
+        lt_lfmt_decode(m->fmt, (const unsigned char *)m->data + i * tb, rgb);
+        if (!(rgb[0] >= 0.0f && rgb[1] >= 0.0f && rgb[2] >= 0.0f) || !isfinite(rgb[0] + rgb[1] + rgb[2])) {
+            snprintf(err, errn, "%s: texel %zu is not a finite non-negative radiance (%g %g %g)", path, i, (double)rgb[0],
+                     (double)rgb[1], (double)rgb[2]);
+            lt_lmap_free(m);
+            return -1;
+        }
     }
     if (kind) *kind = (int)k;
     if (r) *r = getf(h + 20);

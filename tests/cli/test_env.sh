@@ -9,7 +9,7 @@ if [ -d "$E" ]; then
   expect_out "env info kerner: tiled mipmap" '^levels: +11 \(mipmap; level 0 read\)$' "$LUTRA" env info "$E/KernerEnvLatLong.exr"
   expect_out "env info kerner: mean" '^mean RGB: +0\.1170 0\.1550 0\.2236$' "$LUTRA" env info "$E/KernerEnvLatLong.exr"
   head -c 5000 "$E/venice_sunset_1k_zip_half.exr" > "$T/cut.exr"
-  expect_fail "env info truncated exr" 'cut\.exr: EXR decode failed \(scanline chunk at y=[0-9]+' "$LUTRA" env info "$T/cut.exr"
+  expect_fail "env info truncated exr" 'cut\.exr: truncated or corrupt EXR: scanline chunk at y=[0-9]+ is missing or outside the file' "$LUTRA" env info "$T/cut.exr"
   head -c 70000 "$E/venice_sunset_1k.hdr" > "$T/cut.hdr"
   expect_fail "env info truncated hdr" 'cut\.hdr: not a valid Radiance \.hdr: truncated in scanline' "$LUTRA" env info "$T/cut.hdr"
 else

@@ -242,6 +242,114 @@ static void test_ply_counts(void **st)
     lt_mesh_free(&m);
 }
 
+/* ---- EXR ---- */
+
+/* Sets the dataWindow box of a small EXR to 0,0..w-1,h-1 in place. */
+static void patch_data_window(const char *path, int w, int h)
+{
+    FILE *f = fopen(path, "r+b");
+    assert_non_null(f);
+    unsigned char buf[4096];
+    size_t n = fread(buf, 1, sizeof buf, f);
+    const char key[] = "dataWindow\0box2i";
+    unsigned char *p = NULL;
+    for (size_t i = 0; i + sizeof key + 20 < n && !p; i++)
+        if (memcmp(buf + i, key, sizeof key) == 0) p = buf + i + sizeof key + 4; /* skip the size field */
+    assert_non_null(p);
+    int32_t box[4] = {0, 0, w - 1, h - 1};
+    memcpy(p, box, sizeof box); /* EXR is little-endian, so is every host lutra's host tests run on */
+    assert_int_equal(fseek(f, (long)(p - buf), SEEK_SET), 0);
+    assert_int_equal(fwrite(box, 1, sizeof box, f), sizeof box);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* The header's data window was allocated (and zeroed) before checking that the file holds it:
+ * a few hundred bytes cost 3 GB and seconds. Now the chunks are checked first. */
+static void test_exr_window_before_alloc(void **st)
+{
+    (void)st;
+    static const char *const comps[] = {"none", "zip", "piz", "rle", "b44"};
+    for (size_t c = 0; c < sizeof comps / sizeof comps[0]; c++)
+        for (int tiled = 0; tiled < 2; tiled++) {
+            lt_image im;
+            assert_int_equal(lt_image_alloc(&im, 8, 8), 0);
+            for (int i = 0; i < 8 * 8 * 3; i++) im.rgb[i] = 0.25f;
+            char err[1024];
+            lt_exr_write_opts o = {comps[c], tiled ? 8 : 0};
+            const char *path = tpath("win.exr");
+            if (lt_io_write_exr_image(path, &im, LT_EXR_HALF, 0, &o, err, sizeof err) != 0) fail_msg("%s", err);
+            lt_image_free(&im);
+            patch_data_window(path, 16384, 16384); /* 2^28 pixels: the largest window lutra accepts */
+            struct stat sb;
+            assert_int_equal(stat(path, &sb), 0);
+            assert_true(sb.st_size < 4000);
+            lt_mem_reset_peak();
+            size_t before = lt_mem_get_stats().current;
+            double t0 = now_s();
+            lt_io_image_info info;
+            assert_int_equal(lt_io_load_image(path, &im, &info, err, sizeof err), -1);
+            double dt = now_s() - t0;
+            if (!strstr(err, "truncated or corrupt EXR") && !strstr(err, "bad tile description"))
+                fail_msg("%s %s: %s", comps[c], tiled ? "tiled" : "scanline", err);
+            assert_true(lt_mem_get_stats().peak - before < ((size_t)16 << 20));
+            assert_true(dt < 2.0);
+            assert_int_equal(lt_mem_get_stats().current, before);
+        }
+}
+
+/* ---- .ltlm ---- */
+
+static void put32(unsigned char *b, uint32_t v) { for (int i = 0; i < 4; i++) b[i] = (unsigned char)(v >> (8 * i)); }
+static void put64(unsigned char *b, uint64_t v) { for (int i = 0; i < 8; i++) b[i] = (unsigned char)(v >> (8 * i)); }
+
+/* A 178-byte file naming 16 levels of 8192^2 cost about 900 MB before "truncated". */
+static void test_ltlm_before_alloc(void **st)
+{
+    (void)st;
+    unsigned char h[178];
+    memset(h, 0, sizeof h);
+    memcpy(h, "LTLMAP\0\1", 8);
+    put32(h + 8, LT_LFMT_RGBE8);
+    put32(h + 12, 16);
+    uint64_t texels = 0;
+    for (int k = 0; k < 16; k++) {
+        put32(h + 24 + 4 * k, 8192);
+        texels += 8194ull * 8194ull;
+    }
+    put64(h + 152, texels);
+    put64(h + 160, texels * 4);
+    write_bytes(tpath("big.ltlm"), h, sizeof h);
+    lt_lmap m;
+    char err[512];
+    lt_mem_reset_peak();
+    size_t before = lt_mem_get_stats().current;
+    assert_int_equal(lt_io_read_lmap(tpath("big.ltlm"), &m, NULL, NULL, err, sizeof err), -1);
+    EXPECT_ERR(err, "truncated data");
+    assert_true(lt_mem_get_stats().peak - before < ((size_t)1 << 20));
+
+    /* a well-formed map whose texel is NaN (valid checksum) is refused */
+    lt_lmap ok;
+    int sizes[1] = {2};
+    assert_int_equal(lt_lmap_alloc(&ok, LT_LFMT_F32, 1, sizes), 0);
+    float *px = ok.data;
+    px[7] = NAN;
+    assert_int_equal(lt_io_write_lmap(tpath("nan.ltlm"), &ok, LT_LMAP_KIND_SPEC, 0.0f, err, sizeof err), 0);
+    assert_int_equal(lt_io_read_lmap(tpath("nan.ltlm"), &m, NULL, NULL, err, sizeof err), -1);
+    EXPECT_ERR(err, "texel 2 is not a finite non-negative radiance");
+    px[7] = 0.5f;
+    assert_int_equal(lt_io_write_lmap(tpath("ok.ltlm"), &ok, LT_LMAP_KIND_SPEC, 0.0f, err, sizeof err), 0);
+    if (lt_io_read_lmap(tpath("ok.ltlm"), &m, NULL, NULL, err, sizeof err) != 0) fail_msg("%s", err);
+    assert_memory_equal(m.data, ok.data, lt_lmap_bytes(&ok));
+    lt_lmap_free(&m);
+    /* trailing bytes */
+    FILE *f = fopen(tpath("ok.ltlm"), "ab");
+    fputc(0, f);
+    fclose(f);
+    assert_int_equal(lt_io_read_lmap(tpath("ok.ltlm"), &m, NULL, NULL, err, sizeof err), -1);
+    EXPECT_ERR(err, "trailing bytes");
+    lt_lmap_free(&ok);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -249,6 +357,8 @@ int main(void)
         cmocka_unit_test(test_check_outputs),
         cmocka_unit_test(test_ply_half_uv),
         cmocka_unit_test(test_ply_counts),
+        cmocka_unit_test(test_exr_window_before_alloc),
+        cmocka_unit_test(test_ltlm_before_alloc),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
