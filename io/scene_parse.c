@@ -3,6 +3,7 @@
  * and '#' starts a comment outside quotes. Every error is "FILE:LINE:COL: expected X, got Y" (or
  * what is wrong with the value there), and nothing is left allocated. */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -153,12 +154,22 @@ static int number(ctx *c, const char *what, double *v, int *col)
     return 0;
 }
 
+/* Values are stored as floats, so the range is checked on the float that is stored, not on the
+ * double that was parsed: otherwise `fov 1e-50` passes (0, 180) and is stored as 0. */
 static int number_in(ctx *c, const char *what, double lo, double hi, int lo_open, int hi_open, double *v)
 {
     int col;
-    if (number(c, what, v, &col) != 0) return -1;
-    if (*v < lo || *v > hi || (lo_open && *v <= lo) || (hi_open && *v >= hi))
-        return fail(c, col, "%s %.9g is outside %s%g, %g%s", what, *v, lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
+    double d;
+    if (number(c, what, &d, &col) != 0) return -1;
+    float f = fabs(d) <= FLT_MAX ? (float)d : (d < 0 ? -INFINITY : INFINITY), flo = (float)lo, fhi = (float)hi;
+    if (f < flo || f > fhi || (lo_open && f <= flo) || (hi_open && f >= fhi)) {
+        int double_ok = !(d < lo || d > hi || (lo_open && d <= lo) || (hi_open && d >= hi));
+        if (double_ok)
+            return fail(c, col, "%s %.9g (stored as the float %.9g) is outside %s%g, %g%s", what, d, (double)f,
+                        lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
+        return fail(c, col, "%s %.9g is outside %s%g, %g%s", what, d, lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
+    }
+    *v = (double)f;
     return 0;
 }
 
@@ -498,9 +509,11 @@ static int kw_instance(ctx *c, lt_scene *sc)
                 double v;
                 int col;
                 if (number(c, "scale", &v, &col) != 0) return -1;
-                if (v == 0 || fabs(v) > COORD_MAX || fabs(v) < 1e-6)
+                /* checked as the stored float, so the %.9g that `dump scene` writes parses again */
+                float f = fabs(v) <= FLT_MAX ? (float)v : INFINITY;
+                if (f == 0 || fabsf(f) > (float)COORD_MAX || fabsf(f) < 1e-6f)
                     return fail(c, col, "scale %.9g is outside 1e-6..1e6 in magnitude", v);
-                s[k] = (float)v;
+                s[k] = f;
                 if (k == 0 && !is_number(c)) {
                     s[1] = s[2] = s[0];
                     break;

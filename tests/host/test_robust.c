@@ -350,6 +350,45 @@ static void test_ltlm_before_alloc(void **st)
     lt_lmap_free(&ok);
 }
 
+/* ---- scene values are checked as the float that is stored ---- */
+
+static void test_scene_float_ranges(void **st)
+{
+    (void)st;
+    char err[512];
+    lt_scene sc;
+    /* 1e-50 passed (0, 180) as a double and was stored as 0: a background-only image */
+    const char fov[] = "camera eye 0 0 5 target 0 0 0 fov 1e-50\nmaterial m\nmesh s sphere 8\ninstance s m\n";
+    assert_int_equal(lt_scene_parse("f.scene", fov, sizeof fov - 1, NULL, &sc, err, sizeof err), -1);
+    EXPECT_ERR(err, "f.scene:1:35: fov 1e-50 (stored as the float 0) is outside (0, 180)");
+    const char fov2[] = "camera eye 0 0 5 target 0 0 0 fov 179.999999999\nmaterial m\nmesh s sphere 8\ninstance s m\n";
+    assert_int_equal(lt_scene_parse("f.scene", fov2, sizeof fov2 - 1, NULL, &sc, err, sizeof err), -1);
+    EXPECT_ERR(err, "stored as the float 180");
+    const char near[] = "camera eye 0 0 5 target 0 0 0 near 1e-46 far 10\nmaterial m\nmesh s sphere 8\ninstance s m\n";
+    assert_int_equal(lt_scene_parse("f.scene", near, sizeof near - 1, NULL, &sc, err, sizeof err), -1);
+    EXPECT_ERR(err, "near 1e-46 (stored as the float 0)");
+    /* scale 1e-6 is stored as 9.99999997e-07, which `dump scene` writes: it must parse again */
+    const char scale[] = "material m\nmesh s sphere 8\ninstance s m scale 1e-6\n";
+    if (lt_scene_parse("s.scene", scale, sizeof scale - 1, NULL, &sc, err, sizeof err) != 0) fail_msg("%s", err);
+    char *text = NULL;
+    size_t tn = 0;
+    FILE *mf = open_memstream(&text, &tn);
+    assert_non_null(mf);
+    assert_int_equal(lt_scene_write(mf, &sc), 0);
+    fclose(mf);
+    assert_non_null(strstr(text, "scale 9.99999997e-07"));
+    lt_scene again;
+    if (lt_scene_parse("again.scene", text, tn, NULL, &again, err, sizeof err) != 0) fail_msg("%s\n%s", err, text);
+    assert_true(again.instances[0].scale[0] == sc.instances[0].scale[0]);
+    assert_true(again.instances[0].scale[0] == 1e-6f);
+    lt_scene_free(&again);
+    lt_scene_free(&sc);
+    free(text);
+    const char tiny[] = "material m\nmesh s sphere 8\ninstance s m scale 9.9e-7\n";
+    assert_int_equal(lt_scene_parse("s.scene", tiny, sizeof tiny - 1, NULL, &sc, err, sizeof err), -1);
+    EXPECT_ERR(err, "scale 9.9e-07 is outside 1e-6..1e6");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -359,6 +398,7 @@ int main(void)
         cmocka_unit_test(test_ply_counts),
         cmocka_unit_test(test_exr_window_before_alloc),
         cmocka_unit_test(test_ltlm_before_alloc),
+        cmocka_unit_test(test_scene_float_ranges),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
