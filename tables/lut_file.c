@@ -2,6 +2,7 @@
 #include "tables/lut_file.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -76,6 +77,35 @@ static void data_from_le(lt_tab *t, const unsigned char *in)
             memcpy(e, &v, 2);
         } else e[0] = in[i];
     }
+}
+
+/* The domain of each parameter (an axis range or a fixed value), and of every decoded value:
+ * the tabulated quantities are albedos and energies, within [0, 1] up to quantisation and
+ * quadrature error; LT_TAB_VALUE_MIN..MAX leaves room for that and refuses the absurd. */
+static int check_values(const lt_tab *t, char *err, size_t errlen)
+{
+    static const float phi[LT_P_COUNT] = {1.0f, 1.0f, 1.0f, 1.0f};
+    for (int d = 0; d < t->ndims; d++) {
+        const lt_tab_axis *a = &t->axis[d];
+        if (!(a->lo >= 0.0f && a->hi <= phi[a->param]))
+            return snprintf(err, errlen, "axis %d (%s) range %g..%g is outside 0..%g", d, lt_tab_param_name(a->param),
+                            (double)a->lo, (double)a->hi, (double)phi[a->param]), -1;
+    }
+    for (int i = 0; i < LT_P_COUNT; i++)
+        if (!(t->fixed[i] >= 0.0f && t->fixed[i] <= phi[i]))
+            return snprintf(err, errlen, "fixed %s = %g is outside 0..%g", lt_tab_param_name(i), (double)t->fixed[i],
+                            (double)phi[i]), -1;
+    if (!isfinite(t->scale) || !isfinite(t->offset) || !(t->scale > 0.0f) || fabsf(t->offset) > LT_TAB_VALUE_MAX ||
+        t->scale > 2.0f * LT_TAB_VALUE_MAX)
+        return snprintf(err, errlen, "decode scale %g / offset %g is not finite or out of range", (double)t->scale,
+                        (double)t->offset), -1;
+    for (size_t i = 0; i < t->count; i++) {
+        float v = lt_tab_get(t, i);
+        if (!(v >= LT_TAB_VALUE_MIN && v <= LT_TAB_VALUE_MAX))
+            return snprintf(err, errlen, "element %zu decodes to %g, outside %g..%g (NaN, Inf or not a %s value)", i, (double)v,
+                            (double)LT_TAB_VALUE_MIN, (double)LT_TAB_VALUE_MAX, lt_tab_quantity_name(t->quantity)), -1;
+    }
+    return 0;
 }
 
 int lt_tab_encode(const lt_tab *t, void **buf, size_t *len, char *err, size_t errlen)
@@ -169,6 +199,12 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
     for (int i = 0; i < LT_P_COUNT; i++) t->fixed[i] = getf(p + 112 + 4 * i);
     t->scale = getf(p + 128), t->offset = getf(p + 132);
     data_from_le(t, p + LT_TAB_HEADER_SIZE);
+    /* Checksums prove the bytes are as written, not that they make sense: a file made by another
+     * tool (or edited and re-summed) must still hold a table the renderer can use. */
+    if (check_values(t, err, errlen) != 0) {
+        lt_tab_free(t);
+        return -1;
+    }
     return 0;
 }
 
@@ -199,31 +235,30 @@ int lt_tab_write(const char *path, const lt_tab *t, char *err, size_t errlen)
     return 0;
 }
 
+/* Reads at most header + the data bytes the header claims (capped at LT_TAB_MAX_BYTES) + 1, so
+ * /dev/zero or a huge file cannot grow the buffer: the decoder then names what is wrong. */
 int lt_tab_read(const char *path, lt_tab *t, char *err, size_t errlen)
 {
     memset(t, 0, sizeof *t);
     FILE *f = fopen(path, "rb");
     if (!f) return snprintf(err, errlen, "%s: %s", path, strerror(errno)), -1;
-    size_t cap = 1 << 16, len = 0;
+    unsigned char head[LT_TAB_HEADER_SIZE];
+    size_t len = fread(head, 1, sizeof head, f);
+    uint64_t claimed = len == sizeof head ? get64(head + 144) : 0;
+    if (claimed > LT_TAB_MAX_BYTES) claimed = 0; /* the decoder reports the size mismatch */
+    size_t cap = LT_TAB_HEADER_SIZE + (size_t)claimed + 1;
     unsigned char *buf = lt_malloc(cap);
-    for (;;) {
-        if (!buf) {
-            fclose(f);
-            return snprintf(err, errlen, "%s: out of memory", path), -1;
-        }
-        len += fread(buf + len, 1, cap - len, f);
-        if (len < cap) break;
-        if (cap > SIZE_MAX / 4) break;
-        unsigned char *nb = lt_realloc(buf, cap * 2);
-        if (!nb) lt_free(buf);
-        buf = nb;
-        cap *= 2;
+    if (!buf) {
+        fclose(f);
+        return snprintf(err, errlen, "%s: out of memory (%zu bytes)", path, cap), -1;
     }
-    int rd_err = ferror(f);
+    memcpy(buf, head, len);
+    if (len == sizeof head) len += fread(buf + len, 1, cap - len, f);
+    int rd_err = ferror(f), e = errno;
     fclose(f);
     if (rd_err) {
         lt_free(buf);
-        return snprintf(err, errlen, "%s: read error", path), -1;
+        return snprintf(err, errlen, "%s: read error: %s", path, e == EISDIR ? "is a directory, expected a table file" : strerror(e)), -1;
     }
     char why[400];
     int rc = lt_tab_decode(buf, len, t, why, sizeof why);

@@ -32,6 +32,11 @@
 #define LT_TAB_FILE_VERSION 1
 #define LT_TAB_MODEL_VERSION 1
 #define LT_TAB_HEADER_SIZE 168
+/* Largest data section read (the same cap as lt_tab_alloc), and the range every decoded value
+ * must fall in: the quantities are albedos in [0, 1], these leave margin for quantisation. */
+#define LT_TAB_MAX_BYTES ((uint64_t)1 << 31)
+#define LT_TAB_VALUE_MIN (-0.0625f)
+#define LT_TAB_VALUE_MAX 2.0f
 
 uint32_t lt_tab_crc32(const void *data, size_t n);
 

@@ -389,6 +389,107 @@ static void test_scene_float_ranges(void **st)
     EXPECT_ERR(err, "scale 9.9e-07 is outside 1e-6..1e6");
 }
 
+/* ---- .lut ---- */
+
+static void make_table(lt_tab *t, lt_tab_format f)
+{
+    lt_tab_axis ax[2] = {{LT_P_MU, LT_MAP_LINEAR, 4, 0.0f, 1.0f}, {LT_P_S, LT_MAP_SQUARE, 3, 0.0f, 1.0f}};
+    assert_int_equal(lt_tab_alloc(t, LT_TQ_E, f, 2, ax), 0);
+    double v[12];
+    for (int i = 0; i < 12; i++) v[i] = 0.05 + 0.08 * i;
+    lt_tab_store(t, v, 0);
+}
+
+/* Re-sums both checksums after an edit, as another tool writing the format would. */
+static void resum(unsigned char *p, size_t n)
+{
+    uint32_t d = lt_tab_crc32(p + LT_TAB_HEADER_SIZE, n - LT_TAB_HEADER_SIZE);
+    put32(p + 160, d);
+    put32(p + 164, lt_tab_crc32(p, 164));
+}
+
+static void test_lut_values(void **st)
+{
+    (void)st;
+    char err[512];
+    for (int f = 0; f < LT_TAB_FORMATS; f++) {
+        lt_tab t, back;
+        make_table(&t, (lt_tab_format)f);
+        void *buf;
+        size_t len;
+        assert_int_equal(lt_tab_encode(&t, &buf, &len, err, sizeof err), 0);
+        /* round trip: same header fields and bytes */
+        if (lt_tab_decode(buf, len, &back, err, sizeof err) != 0) fail_msg("%s", err);
+        assert_int_equal(back.count, t.count);
+        assert_memory_equal(back.data, t.data, t.bytes);
+        assert_true(back.scale == t.scale && back.offset == t.offset);
+        lt_tab_free(&back);
+        unsigned char *p = buf;
+        /* NaN decode scale with valid checksums */
+        float nanf_ = NAN;
+        memcpy(p + 128, &nanf_, 4);
+        resum(p, len);
+        assert_int_equal(lt_tab_decode(buf, len, &back, err, sizeof err), -1);
+        EXPECT_ERR(err, "decode scale");
+        float one = 1.0f;
+        memcpy(p + 128, &one, 4);
+        /* absurd offset: every value decodes to 1e30 */
+        float big = 1e30f;
+        memcpy(p + 132, &big, 4);
+        resum(p, len);
+        assert_int_equal(lt_tab_decode(buf, len, &back, err, sizeof err), -1);
+        float zero = 0.0f;
+        memcpy(p + 132, &zero, 4);
+        /* axis range outside the parameter's domain */
+        float lo = -5.0f;
+        memcpy(p + 32 + 12, &lo, 4);
+        resum(p, len);
+        assert_int_equal(lt_tab_decode(buf, len, &back, err, sizeof err), -1);
+        EXPECT_ERR(err, "axis 0 (mu) range -5..1 is outside 0..1");
+        memcpy(p + 32 + 12, &zero, 4);
+        resum(p, len);
+        if (lt_tab_decode(buf, len, &back, err, sizeof err) != 0) fail_msg("restored: %s", err);
+        lt_tab_free(&back);
+        /* a NaN element (f32 and f16 only can hold one) */
+        if (f == LT_TAB_F32 || f == LT_TAB_F16) {
+            unsigned char *d = p + LT_TAB_HEADER_SIZE + 5 * lt_tab_format_size((lt_tab_format)f);
+            if (f == LT_TAB_F32) memcpy(d, &nanf_, 4);
+            else d[0] = 0x00, d[1] = 0x7e;
+            resum(p, len);
+            assert_int_equal(lt_tab_decode(buf, len, &back, err, sizeof err), -1);
+            EXPECT_ERR(err, "element 5 decodes to nan");
+        }
+        /* fixed value NaN */
+        memcpy(p + 112 + 8, &nanf_, 4);
+        resum(p, len);
+        assert_int_equal(lt_tab_decode(buf, len, &back, err, sizeof err), -1);
+        lt_free(buf);
+        lt_tab_free(&t);
+    }
+    /* /dev/zero and a directory: no unbounded read */
+    lt_tab t;
+    lt_mem_reset_peak();
+    size_t before = lt_mem_get_stats().current;
+    assert_int_equal(lt_tab_read("/dev/zero", &t, err, sizeof err), -1);
+    EXPECT_ERR(err, "bad magic");
+    assert_true(lt_mem_get_stats().peak - before < 4096);
+    assert_int_equal(lt_tab_read(tmpdir, &t, err, sizeof err), -1);
+    EXPECT_ERR(err, "is a directory");
+    /* file round trip */
+    lt_tab a, b;
+    make_table(&a, LT_TAB_U16);
+    assert_int_equal(lt_tab_write(tpath("a.lut"), &a, err, sizeof err), 0);
+    if (lt_tab_read(tpath("a.lut"), &b, err, sizeof err) != 0) fail_msg("%s", err);
+    assert_memory_equal(a.data, b.data, a.bytes);
+    lt_tab_free(&b);
+    FILE *f = fopen(tpath("a.lut"), "ab");
+    fputc(0, f);
+    fclose(f);
+    assert_int_equal(lt_tab_read(tpath("a.lut"), &b, err, sizeof err), -1);
+    EXPECT_ERR(err, "1 trailing bytes");
+    lt_tab_free(&a);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -399,6 +500,7 @@ int main(void)
         cmocka_unit_test(test_exr_window_before_alloc),
         cmocka_unit_test(test_ltlm_before_alloc),
         cmocka_unit_test(test_scene_float_ranges),
+        cmocka_unit_test(test_lut_values),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
