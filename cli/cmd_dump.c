@@ -8,6 +8,7 @@
 #include "cli/common.h"
 #include "io/atomic.h"
 #include "io/fb_dump.h"
+#include "io/file.h"
 #include "io/scene.h"
 #include "platform/mem.h"
 
@@ -22,6 +23,18 @@ static int one_input(const char *verb, const lt_positional *pos, const char *wha
         return -1;
     }
     return 0;
+}
+
+static int ends_with_ci(const char *s, const char *suf)
+{
+    size_t a = strlen(s), b = strlen(suf);
+    if (a < b) return 0;
+    for (size_t k = 0; k < b; k++) {
+        char c = s[a - b + k];
+        if (c >= 'A' && c <= 'Z') c = (char)(c - 'A' + 'a');
+        if (c != suf[k]) return 0;
+    }
+    return 1;
 }
 
 static int cmd_convert(int argc, char **argv)
@@ -49,6 +62,15 @@ static int cmd_convert(int argc, char **argv)
         return 2;
     }
     char err[1024];
+    if (!ends_with_ci(out, ".png") && !ends_with_ci(out, ".exr")) { /* a usage error: before reading anything */
+        lt_cli_error(argv[0], "%s: unknown output type (expected a .png or .exr file)", out);
+        return 2;
+    }
+    const char *outs[1] = {out};
+    if (lt_io_check_outputs(outs, 1, err, sizeof err) != 0) {
+        lt_cli_error(argv[0], "%s", err);
+        return 1;
+    }
     if (lt_fb_convert(pos.args[0], out, exposure, err, sizeof err) != 0) {
         lt_cli_error(argv[0], "%s", err);
         return 1;
@@ -98,7 +120,7 @@ static int cmd_pattern(int argc, char **argv)
                             .shortname = 'o'},
                            {"format", LT_OPT_CHOICE, &format, "F", "rgb565|rgba8888|rgba16f (default rgb565)",
                             .choices = "rgb565|rgba8888|rgba16f"},
-                           {"size", LT_OPT_SIZE, &w, "WxH", "size (default 320x240)", .dst2 = &h},
+                           {"size", LT_OPT_SIZE, &w, "WxH", "size (default 320x240)", .dst2 = &h, .max = LT_FB_MAX_DIM},
                            {"stride", LT_OPT_INT, &stride, "BYTES", "row stride (default: tight)", .min = 0,
                             .max = 1 << 20},
                            {"exposure", LT_OPT_DOUBLE, &exposure, "E", "stops before the tone curve", .min = -64,
@@ -146,7 +168,7 @@ static int cmd_scene(int argc, char **argv)
         "look for it in $LUTRA_DATA, <exe>/../../shared/data, then ../shared/data.",
         "lutra dump scene chart -o my.scene"};
     const lt_opt opts[] = {{"segments", LT_OPT_INT, &segments, "N", "sphere segments of chart/extremes (default 32)",
-                            .min = 4, .max = 4096},
+                            .min = 4, .max = 4096, .multiple = 2},
                            {"load", LT_OPT_FLAG, &load, NULL, "load the meshes and frame an automatic camera", .min = 0},
                            {"output", LT_OPT_STRING, &out, "FILE", "write here instead of stdout", .shortname = 'o'},
                            {0}};

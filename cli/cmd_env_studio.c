@@ -1,10 +1,12 @@
 /* cli/cmd_env_studio.c: `lutra env studio [--size WxH] -o studio.exr`. */
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cli/cmd_env.h"
 #include "cli/common.h"
 #include "io/exr_write.h"
+#include "io/file.h"
 #include "tables/env_studio.h"
 
 int lt_cmd_env_studio(int argc, char **argv)
@@ -17,7 +19,8 @@ int lt_cmd_env_studio(int argc, char **argv)
                                    "equirectangular EXR (float by default, ZIP). It is the default environment of every\n"
                                    "verb; the sun's energy is the same at every size.",
                                    "lutra env studio --size 2048x1024 -o studio.exr"};
-    const lt_opt opts[] = {{"size", LT_OPT_SIZE, &w, "WxH", "equirect size (default 1024x512)", .dst2 = &h},
+    const lt_opt opts[] = {{"size", LT_OPT_SIZE, &w, "WxH", "equirect size (default 1024x512)", .dst2 = &h,
+                            .max = LT_IMAGE_MAX_DIM},
                            {"half", LT_OPT_FLAG, &half, NULL, "store half floats (the sun still fits: < 65504)", .min = 0},
                            {"compression", LT_OPT_CHOICE, &comp, "C", "EXR compression (default zip)",
                             .choices = "none|rle|zips|zip|piz|pxr24|b44|b44a"},
@@ -29,12 +32,21 @@ int lt_cmd_env_studio(int argc, char **argv)
         lt_cli_error(argv[0], "missing -o FILE.exr");
         return 2;
     }
+    if ((uint64_t)w * (uint64_t)h > LT_IMAGE_MAX_PIXELS) {
+        lt_cli_error(argv[0], "bad value '%dx%d' for --size: at most %u pixels (2^28)", w, h, LT_IMAGE_MAX_PIXELS);
+        return 2;
+    }
+    char err[1024];
+    const char *outs[1] = {out};
+    if (lt_io_check_outputs(outs, 1, err, sizeof err) != 0) {
+        lt_cli_error(argv[0], "%s", err);
+        return 1;
+    }
     lt_image img;
     if (lt_env_studio_make(&img, w, h) != 0) {
         lt_cli_error(argv[0], "cannot make a %dx%d studio: out of memory", w, h);
         return 1;
     }
-    char err[1024];
     lt_exr_write_opts o = {comp, 0};
     rc = lt_io_write_exr_image(out, &img, half ? LT_EXR_HALF : LT_EXR_FLOAT, 0, &o, err, sizeof err);
     lt_image_free(&img);

@@ -2,10 +2,13 @@
 #include "cli/opts.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "raster/raster.h"
 
 int lt_opts_distance(const char *a, const char *b)
 {
@@ -72,8 +75,22 @@ static int set_value(const lt_verb_info *v, const lt_opt *o, const char *val)
         errno = 0;
         long x = strtol(val, &end, 10);
         if (errno || end == val || *end) return bad_value(v, o, val, "expected a whole number");
+        /* limits print as integers: %g would show 1 << 20 as 1.04858e+06 */
         if (o->min < o->max && (x < o->min || x > o->max)) {
-            snprintf(why, sizeof why, "must be in %g..%g", o->min, o->max);
+            snprintf(why, sizeof why, "must be in %.0f..%.0f", o->min, o->max);
+            return bad_value(v, o, val, why);
+        }
+        if (x < INT_MIN || x > INT_MAX) return bad_value(v, o, val, "out of range");
+        if (o->choices) {
+            char canon[32];
+            snprintf(canon, sizeof canon, "%ld", x);
+            if (!in_choices(o->choices, canon)) {
+                snprintf(why, sizeof why, "expected one of %s", o->choices);
+                return bad_value(v, o, val, why);
+            }
+        }
+        if (o->multiple > 1 && x % o->multiple != 0) {
+            snprintf(why, sizeof why, "must be a multiple of %d", o->multiple);
             return bad_value(v, o, val, why);
         }
         *(int *)o->dst = (int)x;
@@ -84,7 +101,7 @@ static int set_value(const lt_verb_info *v, const lt_opt *o, const char *val)
         double x = strtod(val, &end);
         if (errno || end == val || *end || !isfinite(x)) return bad_value(v, o, val, "expected a finite number");
         if (o->min < o->max && (x < o->min || x > o->max)) {
-            snprintf(why, sizeof why, "must be in %g..%g", o->min, o->max);
+            snprintf(why, sizeof why, "must be in %.10g..%.10g", o->min, o->max);
             return bad_value(v, o, val, why);
         }
         *(double *)o->dst = x;
@@ -108,7 +125,12 @@ static int set_value(const lt_verb_info *v, const lt_opt *o, const char *val)
         const char *hs = end + 1;
         long h = strtol(hs, &end, 10);
         if (errno || end == hs || *end) return bad_value(v, o, val, "expected WxH, e.g. 1280x720");
-        if (w < 1 || h < 1 || w > 65536 || h > 65536) return bad_value(v, o, val, "each side must be in 1..65536");
+        /* the real limit of what the value is used for: the rasterizer's unless the verb says */
+        long lim = o->max > 0 ? (long)o->max : LT_RASTER_MAX_SIZE;
+        if (w < 1 || h < 1 || w > lim || h > lim) {
+            snprintf(why, sizeof why, "each side must be in 1..%ld", lim);
+            return bad_value(v, o, val, why);
+        }
         *(int *)o->dst = (int)w;
         *(int *)o->dst2 = (int)h;
         return 0;

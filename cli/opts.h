@@ -13,10 +13,12 @@
 
 typedef enum lt_opt_kind {
     LT_OPT_FLAG = 1, /* int *, set to 1 */
-    LT_OPT_INT,      /* int *, range-checked when min < max */
+    LT_OPT_INT,      /* int *, range-checked when min < max; one of .choices ("32|64") when set;
+                        a multiple of .multiple when > 1 */
     LT_OPT_DOUBLE,   /* double *, finite, range-checked when min < max */
     LT_OPT_STRING,   /* const char **, points into argv */
-    LT_OPT_SIZE,     /* int *w (dst) and int *h (dst2), "WxH", each in 1..65536 */
+    LT_OPT_SIZE,     /* int *w (dst) and int *h (dst2), "WxH", each in 1..max (default
+                        LT_RASTER_MAX_SIZE, 16384) */
     LT_OPT_CHOICE,   /* const char **, must be one of the '|'-separated words in .choices */
 } lt_opt_kind;
 
@@ -30,6 +32,7 @@ typedef struct lt_opt {
     double min, max;
     const char *choices;
     char shortname; /* e.g. 'o' for -o */
+    int multiple;   /* LT_OPT_INT: the value must be a multiple of this (2: even sphere segments) */
 } lt_opt;
 
 typedef struct lt_verb_info {

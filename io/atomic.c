@@ -1,5 +1,6 @@
 /* io/atomic.c: temporary-then-rename file writing. */
 #include "io/atomic.h"
+#include "io/file.h"
 
 #include <errno.h>
 #include <stdatomic.h>
@@ -35,6 +36,13 @@ int lt_io_atomic_open(lt_io_atomic *a, const char *path, char *err, size_t errn)
     strcpy(a->path, path);
     if (lt_io_atomic_tmpname(path, a->tmp, sizeof a->tmp) != 0) {
         snprintf(err, errn, "%s: output path too long", path);
+        return -1;
+    }
+    /* name the real cause (missing or read-only folder) rather than the temporary; and a
+     * directory at the target would only fail at the rename, after all the work */
+    const char *target[1] = {path};
+    if (lt_io_check_outputs(target, 1, err, errn) != 0) {
+        a->tmp[0] = 0;
         return -1;
     }
     a->f = fopen(a->tmp, "wb");

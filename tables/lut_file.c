@@ -241,7 +241,7 @@ int lt_tab_read(const char *path, lt_tab *t, char *err, size_t errlen)
 {
     memset(t, 0, sizeof *t);
     FILE *f = fopen(path, "rb");
-    if (!f) return snprintf(err, errlen, "%s: %s", path, strerror(errno)), -1;
+    if (!f) return snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)), -1;
     unsigned char head[LT_TAB_HEADER_SIZE];
     size_t len = fread(head, 1, sizeof head, f);
     uint64_t claimed = len == sizeof head ? get64(head + 144) : 0;
