@@ -147,6 +147,9 @@ void lt_fb_decode_srgb8(const lt_fb_info *in, const uint8_t *data, double exposu
 int lt_fb_sidecar_format(const lt_fb_info *in, char *buf, size_t n)
 {
     if (!valid(in->format)) return -1;
+    /* the version is written unescaped, so only what the parser accepts back may be written */
+    for (const char *q = in->version; *q; q++)
+        if ((unsigned char)*q < 32 || (unsigned char)*q > 126 || *q == '"' || *q == '\\') return -1;
     int k = snprintf(buf, n,
                      "{\n  \"format\": \"%s\",\n  \"width\": %d,\n  \"height\": %d,\n  \"stride\": %zu,\n"
                      "  \"bytes_per_pixel\": %d,\n  \"byte_order\": \"little-endian\",\n"
@@ -323,6 +326,10 @@ int lt_fb_sidecar_parse(const char *name, const char *json, size_t n, lt_fb_info
     if (have[K_TONE] && strcmp(sv[K_TONE], tone) != 0)
         return jfail(&j, "tone_map '%s' disagrees with format %s (expected %s)", sv[K_TONE], fmts[f].name, tone);
     if (!sv[K_VERSION][0]) return jfail(&j, "lutra_version is empty");
+    /* a version is printable ASCII: what the writer emits must parse again (fuzz_sidecar) */
+    for (const char *q = sv[K_VERSION]; *q; q++)
+        if ((unsigned char)*q < 32 || (unsigned char)*q > 126 || *q == '"' || *q == '\\')
+            return jfail(&j, "lutra_version has a character that is not printable ASCII (0x%02x)", (unsigned char)*q);
     info->format = f;
     info->width = (int)nv[K_WIDTH];
     info->height = (int)nv[K_HEIGHT];

@@ -167,6 +167,9 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
         if (get32(a) >= LT_P_COUNT || get32(a + 4) > LT_MAP_SQUARE_HI || get32(a + 8) < 2 || get32(a + 8) > 65535 || !(ax[d].hi > ax[d].lo))
             return snprintf(err, errlen, "axis %u is invalid (param %u, map %u, res %u)", d, get32(a), get32(a + 4), get32(a + 8)), -1;
     }
+    /* the format says unused axis slots are zero: junk there means a writer we do not know */
+    for (uint32_t k = 32 + 20 * nd; k < 112; k++)
+        if (p[k]) return snprintf(err, errlen, "unused axis %u is not zero (byte %u)", (k - 32) / 20, k), -1;
     uint64_t count = get64(p + 136), bytes = get64(p + 144), want = 1;
     for (uint32_t d = 0; d < nd; d++) want *= (uint64_t)ax[d].res; /* <= 65535^4 < 2^64 */
     if (count != want || bytes != want * lt_tab_format_size((lt_tab_format)f))

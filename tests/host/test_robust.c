@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "io/exr_write.h"
+#include "io/fb_dump.h"
 #include "io/file.h"
 #include "io/image.h"
 #include "io/lmap_file.h"
@@ -114,6 +115,46 @@ static void test_read_caps(void **st)
     assert_int_equal(n, 0);
     lt_free(p);
     assert_int_equal(lt_mem_get_stats().current, before);
+}
+
+/* ---- framebuffer-dump sidecar ---- */
+
+/* fuzz_sidecar finding: a lutra_version with an escaped tab (or quote, backslash, byte >= 127)
+ * parsed, but lt_fb_sidecar_format wrote it back raw, which does not parse. */
+static void test_sidecar_version(void **st)
+{
+    (void)st;
+    static const char *const bad[] = {"a\\tb", "a\\\"b", "a\\\\b", "a\xff" "b"};
+    char err[512], js[1024], out[2048];
+    lt_fb_info in;
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        int k = snprintf(js, sizeof js,
+                         "{\"format\": \"rgba8888\", \"width\": 3, \"height\": 2, \"stride\": 12, "
+                         "\"byte_order\": \"little-endian\", \"colour_space\": \"srgb\", \"lutra_version\": \"%s\"}",
+                         bad[i]);
+        assert_int_equal(lt_fb_sidecar_parse("s.json", js, (size_t)k, &in, err, sizeof err), -1);
+        EXPECT_ERR(err, "lutra_version has a character that is not printable ASCII");
+    }
+    /* the writer refuses what the parser would refuse */
+    memset(&in, 0, sizeof in);
+    in.format = LT_FB_RGBA8888, in.width = 3, in.height = 2, in.stride = 12;
+    snprintf(in.version, sizeof in.version, "0.1\t0");
+    assert_int_equal(lt_fb_sidecar_format(&in, out, sizeof out), -1);
+    /* round trip: format -> parse -> the same fields -> the same text */
+    snprintf(in.version, sizeof in.version, "0.1.0 (test)");
+    in.exposure = -1.25;
+    int n1 = lt_fb_sidecar_format(&in, out, sizeof out);
+    assert_true(n1 > 0);
+    lt_fb_info back;
+    if (lt_fb_sidecar_parse("rt.json", out, (size_t)n1, &back, err, sizeof err) != 0) fail_msg("%s", err);
+    assert_int_equal(back.format, in.format);
+    assert_int_equal(back.width, 3);
+    assert_int_equal(back.stride, 12);
+    assert_true(back.exposure == -1.25);
+    assert_string_equal(back.version, in.version);
+    char again[2048];
+    assert_int_equal(lt_fb_sidecar_format(&back, again, sizeof again), n1);
+    assert_memory_equal(again, out, (size_t)n1);
 }
 
 /* ---- outputs checked before a run ---- */
@@ -459,6 +500,13 @@ static void test_lut_values(void **st)
             assert_int_equal(lt_tab_decode(buf, len, &back, err, sizeof err), -1);
             EXPECT_ERR(err, "element 5 decodes to nan");
         }
+        /* fuzz_lut finding: junk in an unused axis slot (ndims is 2 here), re-summed, was accepted
+         * and re-encoded as zeros */
+        p[32 + 20 * 3 + 15] = 0x24;
+        resum(p, len);
+        assert_int_equal(lt_tab_decode(buf, len, &back, err, sizeof err), -1);
+        EXPECT_ERR(err, "unused axis 3 is not zero (byte 107)");
+        p[32 + 20 * 3 + 15] = 0;
         /* fixed value NaN */
         memcpy(p + 112 + 8, &nanf_, 4);
         resum(p, len);
@@ -495,6 +543,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_read_caps),
         cmocka_unit_test(test_check_outputs),
+        cmocka_unit_test(test_sidecar_version),
         cmocka_unit_test(test_ply_half_uv),
         cmocka_unit_test(test_ply_counts),
         cmocka_unit_test(test_exr_window_before_alloc),
