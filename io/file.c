@@ -24,7 +24,8 @@ unsigned char *lt_io_read_file(const char *path, size_t max, const char *what, s
         return NULL;
     }
     struct stat st;
-    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+    int have_st = fstat(fileno(f), &st) == 0;
+    if (have_st && S_ISDIR(st.st_mode)) {
         fclose(f);
         snprintf(err, errn, "%s: is a directory, expected a %s", path, what);
         return NULL;
@@ -32,7 +33,7 @@ unsigned char *lt_io_read_file(const char *path, size_t max, const char *what, s
     char lim[32];
     size_text(max, lim, sizeof lim);
     /* a regular file's size is known: refuse before reading anything */
-    if (S_ISREG(st.st_mode) && (unsigned long long)st.st_size > (unsigned long long)max) {
+    if (have_st && S_ISREG(st.st_mode) && (unsigned long long)st.st_size > (unsigned long long)max) {
         fclose(f);
         snprintf(err, errn, "%s: %s is larger than %s (%lld bytes)", path, what, lim, (long long)st.st_size);
         return NULL;

@@ -7,7 +7,7 @@
 
 #include <stddef.h>
 
-/* Documented caps (docs/errors.md, docs/limits.md). */
+/* Documented caps (docs/errors.md, "What it covers"). */
 #define LT_IO_MAX_SCENE_FILE ((size_t)16 << 20)  /* scene files: 16 MiB */
 #define LT_IO_MAX_MESH_FILE ((size_t)1 << 30)    /* .obj / .ply: 1 GiB */
 #define LT_IO_MAX_HDR_FILE ((size_t)1 << 30)     /* Radiance .hdr: 1 GiB (2^28 pixels x 4 bytes + header) */

@@ -101,7 +101,13 @@ int lt_io_read_lmap(const char *path, lt_lmap *m, int *kind, float *r, char *err
         return -1;
     }
     struct stat fs;
-    if (fstat(fileno(f), &fs) == 0 && S_ISREG(fs.st_mode) && (uint64_t)fs.st_size != HDR + want) {
+    /* only a regular file's size bounds the allocation: a pipe or device could claim 12 GB */
+    if (fstat(fileno(f), &fs) != 0 || !S_ISREG(fs.st_mode)) {
+        snprintf(err, errn, "%s: not a regular file (an L map is read only from one)", path);
+        fclose(f);
+        return -1;
+    }
+    if ((uint64_t)fs.st_size != HDR + want) {
         snprintf(err, errn, "%s: %s data (%llu of %llu bytes after the header)", path,
                  (uint64_t)fs.st_size < HDR + want ? "truncated" : "trailing bytes after the", (unsigned long long)fs.st_size - HDR,
                  (unsigned long long)want);
