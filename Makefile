@@ -105,7 +105,7 @@ TEST_SUPPORT_OBJS := $(TEST_SUPPORT:%.c=$(BUILD)/obj/%.o)
 SHARED_DATA ?= $(abspath $(CURDIR)/../shared/data)
 TEST_CPPFLAGS := -DLT_TEST_DATA=\"$(SHARED_DATA)\" -DLT_SOURCE_DIR=\"$(CURDIR)\"
 
-.PHONY: all lib deps test core-test host-test demo bench bench-insn bench-qemu-insn cross-test sanitize clean layers \
+.PHONY: all lib deps test core-test host-test demo bench bench-insn bench-qemu-insn cross-test sanitize fuzz clean layers \
         check-layers
 
 all: $(LIBCORE) $(LUTRA)
@@ -198,6 +198,12 @@ bench-qemu-insn:
 cross-test:
 	@sh scripts/deps.sh cross
 	@sh scripts/cross-test.sh
+
+# ---- fuzzing (tests/fuzz/README.md): every libFuzzer target for FUZZ_SECONDS each ----
+FUZZ_SECONDS ?= 25
+fuzz:
+	@sh scripts/deps.sh fuzz
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) sh tests/fuzz/run.sh
 
 # ---- sanitizers ----
 sanitize: deps

@@ -148,11 +148,13 @@ int lt_io_read_lmap(const char *path, lt_lmap *m, int *kind, float *r, char *err
         lt_lmap_free(m);
         return -1;
     }
+#ifndef LT_FUZZING /* fuzzing builds skip the checksum so mutations reach the checks after it */
     if (lt_fnv1a64(m->data, bytes) != get64(h + 168)) {
         snprintf(err, errn, "%s: checksum mismatch: the data is corrupt", path);
         lt_lmap_free(m);
         return -1;
     }
+#endif
     /* a valid checksum only says the bytes are as written: NaN or negative radiance is refused */
     size_t tb = lt_lfmt_bytes(m->fmt);
     for (size_t i = 0; i < m->texels; i++) {

@@ -1,18 +1,21 @@
 #!/bin/sh
 # Installs the Debian packages lutra needs, when they are missing.
 # As root it runs apt-get; otherwise it prints the exact apt-get line and fails.
-# Usage: scripts/deps.sh [host|cross|peer|all]   (default: host)
+# Usage: scripts/deps.sh [host|cross|peer|fuzz|all]   (default: host)
 set -u
 what=${1:-host}
 host_pkgs="pkg-config libopenexr-dev openexr libstb-dev libcmocka-dev"
 cross_pkgs="qemu-user gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf gcc-i686-linux-gnu libcmocka-dev:arm64 libcmocka-dev:armhf libcmocka-dev:i386"
 peer_pkgs="libosmesa6-dev"
+# clang and its compiler-rt (libFuzzer, ASan, UBSan runtimes) for make fuzz
+fuzz_pkgs="clang libclang-rt-dev"
 case "$what" in
   host) pkgs=$host_pkgs ;;
   cross) pkgs=$cross_pkgs ;;
   peer) pkgs=$peer_pkgs ;;
-  all) pkgs="$host_pkgs $cross_pkgs $peer_pkgs" ;;
-  *) echo "deps.sh: unknown set '$what' (expected host, cross, peer or all)" >&2; exit 2 ;;
+  fuzz) pkgs="$host_pkgs $fuzz_pkgs" ;;
+  all) pkgs="$host_pkgs $cross_pkgs $peer_pkgs $fuzz_pkgs" ;;
+  *) echo "deps.sh: unknown set '$what' (expected host, cross, peer, fuzz or all)" >&2; exit 2 ;;
 esac
 missing=""
 for p in $pkgs; do

@@ -9,6 +9,15 @@
 #include "platform/mem.h"
 #include "shading/fresnel.h"
 
+/* Fuzzing builds (tests/fuzz/run.sh defines LT_FUZZING) skip the two checksum comparisons: a
+ * mutated input almost never has matching CRCs, so nothing behind them would be explored.
+ * Everything else, the value checks included, runs as in production. */
+#ifdef LT_FUZZING
+#define CRC_MISMATCH(stored, computed) ((void)(stored), (void)(computed), 0)
+#else
+#define CRC_MISMATCH(stored, computed) ((stored) != (computed))
+#endif
+
 static const char magic[8] = {'L', 'U', 'T', 'R', 'A', 'T', 'A', 'B'};
 
 uint32_t lt_tab_crc32(const void *data, size_t n)
@@ -150,7 +159,7 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
                         p[15]), -1;
     if (len < LT_TAB_HEADER_SIZE) return snprintf(err, errlen, "truncated header (%zu of %d bytes)", len, LT_TAB_HEADER_SIZE), -1;
     if (get32(p + 16) != LT_TAB_HEADER_SIZE) return snprintf(err, errlen, "header size %u, expected %d", get32(p + 16), LT_TAB_HEADER_SIZE), -1;
-    if (get32(p + 164) != lt_tab_crc32(p, 164)) return snprintf(err, errlen, "header checksum mismatch (corrupt header)"), -1;
+    if (CRC_MISMATCH(get32(p + 164), lt_tab_crc32(p, 164))) return snprintf(err, errlen, "header checksum mismatch (corrupt header)"), -1;
     if (get32(p + 152) != LT_TAB_MODEL_VERSION || getf(p + 156) != (float)LT_R_MAX)
         return snprintf(err, errlen, "model mismatch: baked by model version %u with r clamp %g; this build is version %d with r clamp %g",
                         get32(p + 152), (double)getf(p + 156), LT_TAB_MODEL_VERSION, (double)(float)LT_R_MAX), -1;
@@ -195,7 +204,7 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
         lt_tab_free(t);
         return snprintf(err, errlen, "%zu trailing bytes after the data (expected %zu bytes)", len - need, need), -1;
     }
-    if (get32(p + 160) != lt_tab_crc32(p + LT_TAB_HEADER_SIZE, t->bytes)) {
+    if (CRC_MISMATCH(get32(p + 160), lt_tab_crc32(p + LT_TAB_HEADER_SIZE, t->bytes))) {
         lt_tab_free(t);
         return snprintf(err, errlen, "data checksum mismatch (corrupt data)"), -1;
     }
