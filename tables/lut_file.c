@@ -259,13 +259,30 @@ int lt_tab_read(const char *path, lt_tab *t, char *err, size_t errlen)
     uint64_t claimed = len == sizeof head ? get64(head + 144) : 0;
     if (claimed > LT_TAB_MAX_BYTES) claimed = 0; /* the decoder reports the size mismatch */
     size_t cap = LT_TAB_HEADER_SIZE + (size_t)claimed + 1;
-    unsigned char *buf = lt_malloc(cap);
+    /* grow towards cap as bytes arrive: a 168-byte header claiming 2 GiB costs no more than it holds */
+    size_t have = cap < ((size_t)1 << 16) ? cap : (size_t)1 << 16;
+    unsigned char *buf = lt_malloc(have);
     if (!buf) {
         fclose(f);
-        return snprintf(err, errlen, "%s: out of memory (%zu bytes)", path, cap), -1;
+        return snprintf(err, errlen, "%s: out of memory (%zu bytes)", path, have), -1;
     }
     memcpy(buf, head, len);
-    if (len == sizeof head) len += fread(buf + len, 1, cap - len, f);
+    if (len == sizeof head) {
+        for (;;) {
+            size_t got = fread(buf + len, 1, have - len, f);
+            len += got;
+            if (len < have || have == cap) break;
+            size_t nh = have * 2 < cap ? have * 2 : cap;
+            unsigned char *nb = lt_realloc(buf, nh);
+            if (!nb) {
+                lt_free(buf);
+                fclose(f);
+                return snprintf(err, errlen, "%s: out of memory (%zu bytes)", path, nh), -1;
+            }
+            buf = nb;
+            have = nh;
+        }
+    }
     int rd_err = ferror(f), e = errno;
     fclose(f);
     if (rd_err) {

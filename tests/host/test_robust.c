@@ -338,6 +338,40 @@ static void test_exr_window_before_alloc(void **st)
         }
 }
 
+/* The chunk check must not refuse valid files: a constant image compresses best, so each
+ * compression's constant 1024x1024 (and a zero one) still loads, exactly. */
+static void test_exr_compressible_still_loads(void **st)
+{
+    (void)st;
+    static const char *const comps[] = {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a"};
+    lt_image im;
+    assert_int_equal(lt_image_alloc(&im, 1024, 1024), 0);
+    for (int v = 0; v < 2; v++) {
+        for (size_t i = 0; i < (size_t)1024 * 1024 * 3; i++) im.rgb[i] = v ? 0.5f : 0.0f;
+        for (size_t c = 0; c < sizeof comps / sizeof comps[0]; c++) {
+            char err[1024];
+            lt_exr_write_opts o = {comps[c], 0};
+            if (lt_io_write_exr_image(tpath("const.exr"), &im, LT_EXR_HALF, 0, &o, err, sizeof err) != 0) fail_msg("%s", err);
+            lt_image back;
+            if (lt_io_load_image(tpath("const.exr"), &back, NULL, err, sizeof err) != 0) fail_msg("%s: %s", comps[c], err);
+            assert_int_equal(back.w, 1024);
+            assert_true(back.rgb[12345] == (v ? 0.5f : 0.0f));
+            lt_image_free(&back);
+        }
+        for (int d = 0; d < 2; d++) { /* DWAA / DWAB through ImfCRgbaFile */
+            char err[1024];
+            const char *name = d ? "dwab" : "dwaa";
+            if (lt_io_write_exr_rgba_half(tpath("const.exr"), &im, lt_io_exr_compression_parse(name), err, sizeof err) != 0)
+                fail_msg("%s", err);
+            lt_image back;
+            if (lt_io_load_image(tpath("const.exr"), &back, NULL, err, sizeof err) != 0) fail_msg("%s: %s", name, err);
+            assert_int_equal(back.h, 1024);
+            lt_image_free(&back);
+        }
+    }
+    lt_image_free(&im);
+}
+
 /* ---- .ltlm ---- */
 
 static void put32(unsigned char *b, uint32_t v) { for (int i = 0; i < 4; i++) b[i] = (unsigned char)(v >> (8 * i)); }
@@ -523,6 +557,15 @@ static void test_lut_values(void **st)
     assert_true(lt_mem_get_stats().peak - before < 4096);
     assert_int_equal(lt_tab_read(tmpdir, &t, err, sizeof err), -1);
     EXPECT_ERR(err, "is a directory");
+    /* a 168-byte header claiming 2 GiB of data: the reader allocated the claim before reading */
+    unsigned char h[LT_TAB_HEADER_SIZE];
+    memset(h, 0, sizeof h);
+    memcpy(h, "LUTRATAB", 8);
+    put64(h + 144, (uint64_t)1 << 31);
+    write_bytes(tpath("claim.lut"), h, sizeof h);
+    lt_mem_reset_peak();
+    assert_int_equal(lt_tab_read(tpath("claim.lut"), &t, err, sizeof err), -1);
+    assert_true(lt_mem_get_stats().peak - before < ((size_t)1 << 17));
     /* file round trip */
     lt_tab a, b;
     make_table(&a, LT_TAB_U16);
@@ -547,6 +590,7 @@ int main(void)
         cmocka_unit_test(test_ply_half_uv),
         cmocka_unit_test(test_ply_counts),
         cmocka_unit_test(test_exr_window_before_alloc),
+        cmocka_unit_test(test_exr_compressible_still_loads),
         cmocka_unit_test(test_ltlm_before_alloc),
         cmocka_unit_test(test_scene_float_ranges),
         cmocka_unit_test(test_lut_values),
