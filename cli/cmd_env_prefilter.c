@@ -10,6 +10,7 @@
 #include "io/atomic.h"
 #include "io/env.h"
 #include "io/exr_write.h"
+#include "io/file.h"
 #include "io/lmap_file.h"
 #include "platform/clock.h"
 #include "platform/mem.h"
@@ -100,8 +101,18 @@ int lt_cmd_env_prefilter(int argc, char **argv)
         lt_cli_error(argv[0], "cannot create %s: %s", out, strerror(errno));
         return 1;
     }
-    int tty = isatty(2) && !cc.quiet;
     char err[1024];
+    {
+        /* EEXIST also means a file of that name: find out now, not after the whole bake */
+        char probe[4200];
+        snprintf(probe, sizeof probe, "%s/manifest.txt", out);
+        const char *outs[1] = {probe};
+        if (lt_io_check_outputs(outs, 1, err, sizeof err) != 0) {
+            lt_cli_error(argv[0], "%s", err);
+            return 1;
+        }
+    }
+    int tty = isatty(2) && !cc.quiet;
     lt_image env;
     lt_io_image_info info;
     uint64_t t0 = lt_clock_ns();
