@@ -4,6 +4,7 @@
  * and properties are skipped. Counts are checked against the bytes left before anything is
  * allocated, so an absurd header fails with a message instead of a huge allocation. */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -263,9 +264,15 @@ int lt_mesh_parse_ply(const char *name, const unsigned char *data, size_t n, lt_
                     snprintf(what, sizeof what, "%.31s property '%.31s'", el[i].name, p->name);
                     if ((rc = read_val(&c, p->type, &val, what, data)) != 0) break;
                     if (i == ev) {
-                        float f = (float)val;
-                        if ((k == px || k == py || k == pz) && !isfinite(f)) {
-                            snprintf(msg, sizeof msg, "vertex %llu: coordinate is not a finite float", (unsigned long long)it);
+                        /* out-of-range double to float is undefined in C: saturate to infinity first */
+                        float f = fabs(val) <= FLT_MAX ? (float)val : val < 0 ? -INFINITY : INFINITY;
+                        /* checked as the stored float: 1e39 is a finite double but an infinite float;
+                         * a NaN normal or uv would shade as NaN, so they are refused like positions */
+                        int used = k == px || k == py || k == pz || (has_n && (k == pnx || k == pny || k == pnz)) ||
+                                   (has_uv && (k == pu || k == pv));
+                        if (used && !isfinite(f)) {
+                            snprintf(msg, sizeof msg, "vertex %llu: %s is not a finite float", (unsigned long long)it,
+                                     k == px || k == py || k == pz ? "coordinate" : k == pu || k == pv ? "texture coordinate" : "normal");
                             rc = perr(&c, msg);
                             break;
                         }

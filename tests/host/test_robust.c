@@ -283,6 +283,37 @@ static void test_ply_counts(void **st)
     lt_mesh_free(&m);
 }
 
+/* Normals and uvs are stored as floats and shaded: NaN or beyond float range is refused, as
+ * positions always were (a NaN normal rendered NaN pixels). */
+static void test_ply_finite_attributes(void **st)
+{
+    (void)st;
+    static const struct { const char *props, *row, *want; } cases[] = {
+        {"property float nx\nproperty float ny\nproperty float nz\n", "0 nan 1", "vertex 1: normal is not a finite float"},
+        {"property double nx\nproperty double ny\nproperty double nz\n", "0 0 1e39", "vertex 1: normal is not a finite float"},
+        {"property float u\nproperty float v\n", "inf 0", "vertex 1: texture coordinate is not a finite float"},
+        {"property double x2\n", "1e39", NULL}, /* an unused property may hold anything */
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char text[1024];
+        snprintf(text, sizeof text,
+                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n%s"
+                 "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                 "0 0 0 %s\n1 0 0 %s\n0 1 0 %s\n3 0 1 2\n",
+                 cases[i].props, i == 2 ? "0 0" : i == 3 ? "0" : "0 0 1", cases[i].row, i == 2 ? "0 0" : i == 3 ? "0" : "0 0 1");
+        lt_mesh m;
+        char err[256] = "";
+        int rc = lt_mesh_parse_ply("f.ply", (const unsigned char *)text, strlen(text), &m, err, sizeof err);
+        if (!cases[i].want) {
+            if (rc != 0) fail_msg("case %zu: %s", i, err);
+            lt_mesh_free(&m);
+            continue;
+        }
+        assert_int_equal(rc, -1);
+        EXPECT_ERR(err, cases[i].want);
+    }
+}
+
 /* ---- EXR ---- */
 
 /* Sets the dataWindow box of a small EXR to 0,0..w-1,h-1 in place. */
@@ -589,6 +620,7 @@ int main(void)
         cmocka_unit_test(test_sidecar_version),
         cmocka_unit_test(test_ply_half_uv),
         cmocka_unit_test(test_ply_counts),
+        cmocka_unit_test(test_ply_finite_attributes),
         cmocka_unit_test(test_exr_window_before_alloc),
         cmocka_unit_test(test_exr_compressible_still_loads),
         cmocka_unit_test(test_ltlm_before_alloc),
