@@ -2,11 +2,21 @@
 #include "tables/lut_file.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "platform/mem.h"
 #include "shading/fresnel.h"
+
+/* Fuzzing builds (tests/fuzz/run.sh defines LT_FUZZING) skip the two checksum comparisons: a
+ * mutated input almost never has matching CRCs, so nothing behind them would be explored.
+ * Everything else, the value checks included, runs as in production. */
+#ifdef LT_FUZZING
+#define CRC_MISMATCH(stored, computed) ((void)(stored), (void)(computed), 0)
+#else
+#define CRC_MISMATCH(stored, computed) ((stored) != (computed))
+#endif
 
 static const char magic[8] = {'L', 'U', 'T', 'R', 'A', 'T', 'A', 'B'};
 
@@ -78,6 +88,35 @@ static void data_from_le(lt_tab *t, const unsigned char *in)
     }
 }
 
+/* The domain of each parameter (an axis range or a fixed value), and of every decoded value:
+ * the tabulated quantities are albedos and energies, within [0, 1] up to quantisation and
+ * quadrature error; LT_TAB_VALUE_MIN..MAX leaves room for that and refuses the absurd. */
+static int check_values(const lt_tab *t, char *err, size_t errlen)
+{
+    static const float phi[LT_P_COUNT] = {1.0f, 1.0f, 1.0f, 1.0f};
+    for (int d = 0; d < t->ndims; d++) {
+        const lt_tab_axis *a = &t->axis[d];
+        if (!(a->lo >= 0.0f && a->hi <= phi[a->param]))
+            return snprintf(err, errlen, "axis %d (%s) range %g..%g is outside 0..%g", d, lt_tab_param_name(a->param),
+                            (double)a->lo, (double)a->hi, (double)phi[a->param]), -1;
+    }
+    for (int i = 0; i < LT_P_COUNT; i++)
+        if (!(t->fixed[i] >= 0.0f && t->fixed[i] <= phi[i]))
+            return snprintf(err, errlen, "fixed %s = %g is outside 0..%g", lt_tab_param_name(i), (double)t->fixed[i],
+                            (double)phi[i]), -1;
+    if (!isfinite(t->scale) || !isfinite(t->offset) || !(t->scale > 0.0f) || fabsf(t->offset) > LT_TAB_VALUE_MAX ||
+        t->scale > 2.0f * LT_TAB_VALUE_MAX)
+        return snprintf(err, errlen, "decode scale %g / offset %g is not finite or out of range", (double)t->scale,
+                        (double)t->offset), -1;
+    for (size_t i = 0; i < t->count; i++) {
+        float v = lt_tab_get(t, i);
+        if (!(v >= LT_TAB_VALUE_MIN && v <= LT_TAB_VALUE_MAX))
+            return snprintf(err, errlen, "element %zu decodes to %g, outside %g..%g (NaN, Inf or not a %s value)", i, (double)v,
+                            (double)LT_TAB_VALUE_MIN, (double)LT_TAB_VALUE_MAX, lt_tab_quantity_name(t->quantity)), -1;
+    }
+    return 0;
+}
+
 int lt_tab_encode(const lt_tab *t, void **buf, size_t *len, char *err, size_t errlen)
 {
     if (!t->data || t->ndims < 1 || t->ndims > LT_TAB_MAX_DIMS) return snprintf(err, errlen, "table is empty"), -1;
@@ -120,7 +159,7 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
                         p[15]), -1;
     if (len < LT_TAB_HEADER_SIZE) return snprintf(err, errlen, "truncated header (%zu of %d bytes)", len, LT_TAB_HEADER_SIZE), -1;
     if (get32(p + 16) != LT_TAB_HEADER_SIZE) return snprintf(err, errlen, "header size %u, expected %d", get32(p + 16), LT_TAB_HEADER_SIZE), -1;
-    if (get32(p + 164) != lt_tab_crc32(p, 164)) return snprintf(err, errlen, "header checksum mismatch (corrupt header)"), -1;
+    if (CRC_MISMATCH(get32(p + 164), lt_tab_crc32(p, 164))) return snprintf(err, errlen, "header checksum mismatch (corrupt header)"), -1;
     if (get32(p + 152) != LT_TAB_MODEL_VERSION || getf(p + 156) != (float)LT_R_MAX)
         return snprintf(err, errlen, "model mismatch: baked by model version %u with r clamp %g; this build is version %d with r clamp %g",
                         get32(p + 152), (double)getf(p + 156), LT_TAB_MODEL_VERSION, (double)(float)LT_R_MAX), -1;
@@ -137,6 +176,9 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
         if (get32(a) >= LT_P_COUNT || get32(a + 4) > LT_MAP_SQUARE_HI || get32(a + 8) < 2 || get32(a + 8) > 65535 || !(ax[d].hi > ax[d].lo))
             return snprintf(err, errlen, "axis %u is invalid (param %u, map %u, res %u)", d, get32(a), get32(a + 4), get32(a + 8)), -1;
     }
+    /* the format says unused axis slots are zero: junk there means a writer we do not know */
+    for (uint32_t k = 32 + 20 * nd; k < 112; k++)
+        if (p[k]) return snprintf(err, errlen, "unused axis %u is not zero (byte %u)", (k - 32) / 20, k), -1;
     uint64_t count = get64(p + 136), bytes = get64(p + 144), want = 1;
     for (uint32_t d = 0; d < nd; d++) want *= (uint64_t)ax[d].res; /* <= 65535^4 < 2^64 */
     if (count != want || bytes != want * lt_tab_format_size((lt_tab_format)f))
@@ -162,13 +204,19 @@ int lt_tab_decode(const void *buf, size_t len, lt_tab *t, char *err, size_t errl
         lt_tab_free(t);
         return snprintf(err, errlen, "%zu trailing bytes after the data (expected %zu bytes)", len - need, need), -1;
     }
-    if (get32(p + 160) != lt_tab_crc32(p + LT_TAB_HEADER_SIZE, t->bytes)) {
+    if (CRC_MISMATCH(get32(p + 160), lt_tab_crc32(p + LT_TAB_HEADER_SIZE, t->bytes))) {
         lt_tab_free(t);
         return snprintf(err, errlen, "data checksum mismatch (corrupt data)"), -1;
     }
     for (int i = 0; i < LT_P_COUNT; i++) t->fixed[i] = getf(p + 112 + 4 * i);
     t->scale = getf(p + 128), t->offset = getf(p + 132);
     data_from_le(t, p + LT_TAB_HEADER_SIZE);
+    /* Checksums prove the bytes are as written, not that they make sense: a file made by another
+     * tool (or edited and re-summed) must still hold a table the renderer can use. */
+    if (check_values(t, err, errlen) != 0) {
+        lt_tab_free(t);
+        return -1;
+    }
     return 0;
 }
 
@@ -199,31 +247,47 @@ int lt_tab_write(const char *path, const lt_tab *t, char *err, size_t errlen)
     return 0;
 }
 
+/* Reads at most header + the data bytes the header claims (capped at LT_TAB_MAX_BYTES) + 1, so
+ * /dev/zero or a huge file cannot grow the buffer: the decoder then names what is wrong. */
 int lt_tab_read(const char *path, lt_tab *t, char *err, size_t errlen)
 {
     memset(t, 0, sizeof *t);
     FILE *f = fopen(path, "rb");
-    if (!f) return snprintf(err, errlen, "%s: %s", path, strerror(errno)), -1;
-    size_t cap = 1 << 16, len = 0;
-    unsigned char *buf = lt_malloc(cap);
-    for (;;) {
-        if (!buf) {
-            fclose(f);
-            return snprintf(err, errlen, "%s: out of memory", path), -1;
-        }
-        len += fread(buf + len, 1, cap - len, f);
-        if (len < cap) break;
-        if (cap > SIZE_MAX / 4) break;
-        unsigned char *nb = lt_realloc(buf, cap * 2);
-        if (!nb) lt_free(buf);
-        buf = nb;
-        cap *= 2;
+    if (!f) return snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno)), -1;
+    unsigned char head[LT_TAB_HEADER_SIZE];
+    size_t len = fread(head, 1, sizeof head, f);
+    uint64_t claimed = len == sizeof head ? get64(head + 144) : 0;
+    if (claimed > LT_TAB_MAX_BYTES) claimed = 0; /* the decoder reports the size mismatch */
+    size_t cap = LT_TAB_HEADER_SIZE + (size_t)claimed + 1;
+    /* grow towards cap as bytes arrive: a 168-byte header claiming 2 GiB costs no more than it holds */
+    size_t have = cap < ((size_t)1 << 16) ? cap : (size_t)1 << 16;
+    unsigned char *buf = lt_malloc(have);
+    if (!buf) {
+        fclose(f);
+        return snprintf(err, errlen, "%s: out of memory (%zu bytes)", path, have), -1;
     }
-    int rd_err = ferror(f);
+    memcpy(buf, head, len);
+    if (len == sizeof head) {
+        for (;;) {
+            size_t got = fread(buf + len, 1, have - len, f);
+            len += got;
+            if (len < have || have == cap) break;
+            size_t nh = have * 2 < cap ? have * 2 : cap;
+            unsigned char *nb = lt_realloc(buf, nh);
+            if (!nb) {
+                lt_free(buf);
+                fclose(f);
+                return snprintf(err, errlen, "%s: out of memory (%zu bytes)", path, nh), -1;
+            }
+            buf = nb;
+            have = nh;
+        }
+    }
+    int rd_err = ferror(f), e = errno;
     fclose(f);
     if (rd_err) {
         lt_free(buf);
-        return snprintf(err, errlen, "%s: read error", path), -1;
+        return snprintf(err, errlen, "%s: read error: %s", path, e == EISDIR ? "is a directory, expected a table file" : strerror(e)), -1;
     }
     char why[400];
     int rc = lt_tab_decode(buf, len, t, why, sizeof why);
