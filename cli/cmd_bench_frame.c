@@ -184,6 +184,11 @@ int lt_bench_frame_main(int argc, char **argv)
     }
     if ((nt = lt_opts_ints(VERB, "threads", threads_s, thr, MAXL, 1, 256)) < 0) return 2;
     if ((nseg = lt_opts_ints(VERB, "segments", seg_s ? seg_s : peer ? "32,128" : "32", segs, MAXL, 4, 4096)) < 0) return 2;
+    for (int i = 0; i < nseg; i++)
+        if (segs[i] & 1) {
+            lt_cli_error(VERB, "--segments %d: sphere segments must be even", segs[i]);
+            return 2;
+        }
     if (strcmp(simd_s, "all") == 0) {
         for (int b = 0; b < LT_SIMD_COUNT; b++)
             if (lt_simd_available((lt_simd_backend)b)) simd[nsimd++] = (lt_simd_backend)b;

@@ -14,6 +14,7 @@
 #include "platform/clock.h"
 #include "io/exr_write.h"
 #include "io/fb_dump.h"
+#include "io/file.h"
 #include "io/png.h"
 #include "io/lmap_file.h"
 #include "io/tonemap.h"
@@ -147,11 +148,12 @@ int lt_cmd_render(int argc, char **argv)
         {"dump-format", LT_OPT_CHOICE, &dump_fmt, "F", "rgb565|rgba8888 (default)|rgba16f",
          .choices = "rgb565|rgba8888|rgba16f"},
         {"frames", LT_OPT_INT, &frames, "N", "render N frames and report the median ms (default 1)", .min = 1, .max = 10000},
-        {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096},
+        {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096,
+         .multiple = 2},
         LT_CLI_REFLECT_OPT(&reflect_s),
         {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format f32|f16|rgb9e5 (default: the path's, docs/render.md)",
          .choices = "f32|f16|rgb9e5"},
-        {"tile", LT_OPT_INT, &tile, "N", "tile size 32 or 64 (default 32)", .min = 32, .max = 64},
+        {"tile", LT_OPT_INT, &tile, "N", "tile size 32 or 64 (default 32)", .choices = "32|64"},
         {"lspec-size", LT_OPT_INT, &lspec, "N", "L_spec level-0 size (default 256)", .min = 8, .max = 4096},
         LT_MODEL_COMMON_OPTS(&c),
         {0}};
@@ -175,10 +177,6 @@ int lt_cmd_render(int argc, char **argv)
         lt_cli_error(VERB, "--size %dx%d: each side must be at most %d", w, h, LT_RASTER_MAX_SIZE);
         return 2;
     }
-    if (tile != 0 && tile != 32 && tile != 64) {
-        lt_cli_error(VERB, "--tile %d: expected 32 or 64", tile);
-        return 2;
-    }
 
     char err[2048];
     int ret = 1;
@@ -192,14 +190,9 @@ int lt_cmd_render(int argc, char **argv)
         return 1;
     }
     const lt_scene *sc = lt_session_scene(s);
-    lt_session_shade sel = {.path = path, .spp = spp, .seed = (uint32_t)seed, .model = model,
-                            .lfmt = lfmt_s ? 1 + lt_lfmt_parse(lfmt_s) : 0};
-    if (lt_session_select(s, &sel, err, sizeof err) != 0) {
-        lt_cli_error(VERB, "%s", err);
-        goto done;
-    }
-    double prep_ms = lt_session_prep_ms(s);
-    /* the outputs are named (and out/ made) before the frame: the PNG decides the display buffer */
+    /* the outputs are named (out/ made) and checked before any table is built or frame rendered: a
+     * run that cannot write one of them fails at once and leaves nothing behind; the PNG also
+     * decides the display buffer */
     int defaults = !out && !png && !dump;
     if (defaults) {
         if (mkdir_one("out") != 0) goto done;
@@ -208,6 +201,20 @@ int lt_cmd_render(int argc, char **argv)
         out = out_exr;
         png = out_png;
     }
+    char dump_side[1300] = "";
+    if (dump) snprintf(dump_side, sizeof dump_side, "%s.json", dump);
+    const char *outs[4] = {out, png, dump, dump ? dump_side : NULL};
+    if (lt_io_check_outputs(outs, 4, err, sizeof err) != 0) {
+        lt_cli_error(VERB, "%s", err);
+        goto done;
+    }
+    lt_session_shade sel = {.path = path, .spp = spp, .seed = (uint32_t)seed, .model = model,
+                            .lfmt = lfmt_s ? 1 + lt_lfmt_parse(lfmt_s) : 0};
+    if (lt_session_select(s, &sel, err, sizeof err) != 0) {
+        lt_cli_error(VERB, "%s", err);
+        goto done;
+    }
+    double prep_ms = lt_session_prep_ms(s);
 
     lt_frame *fr = lt_session_frame(s);
     /* a PNG takes the display buffer the tiles write (render/tonemap.h), not a pass afterwards */
