@@ -1,6 +1,7 @@
 /* render/tile.simd.c: the frame's per-tile helpers shared by every path, written once against
  * platform/simd.h and compiled per backend: the collection of a tile's covered pixels and the
  * perspective-correct interpolation of a run's world attributes (render/tile.h). */
+#include <stddef.h>
 #include <stdint.h>
 
 #include "platform/simd.h"
