@@ -73,6 +73,7 @@ struct lt_raster {
     rs_worker *ws;
     lt_rs_kernel_fn kernel; /* chosen in lt_raster_setup, on the caller's thread */
     lt_rs_resolve_fn resolve;
+    lt_rs_setup_batch_fn setup_batch;
     lt_raster_vis vis;
     lt_raster_stats st;
     /* the frame being set up */
@@ -84,6 +85,7 @@ struct lt_raster {
 
 static lt_rs_kernel_fn kernel_for(lt_simd_backend b);
 static lt_rs_resolve_fn resolve_for(lt_simd_backend b);
+static lt_rs_setup_batch_fn setup_batch_for(lt_simd_backend b);
 
 /* ---- small helpers ---- */
 
@@ -138,22 +140,6 @@ static float plane_dist(int p, const float c[4], float gx, float gy)
     }
 }
 
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
-
-/* Round half to even, as nearbyint() in the default mode but without its floating-point
- * environment save/restore: adding and subtracting 1.5 * 2^52 leaves the nearest integer in
- * IEEE double arithmetic (SSE2 on x86 including i386, VFP/NEON scalar on ARM). Larger values are
- * clamped plane values, already integral or garbage anyway; truncation keeps them deterministic. */
-static int64_t round_even(double v)
-{
-    const double magic = 6755399441055744.0;
-    if (v > -2251799813685248.0 && v < 2251799813685248.0) {
-        double t = v + magic; /* C without -ffast-math never reassociates this away */
-        return (int64_t)(t - magic);
-    }
-    return (int64_t)v;
-}
-
 /* Window position in subpixels, window depth and 1/w, all in double so that every
  * architecture gets the same bits. */
 static void snap(const lt_raster *r, const float c[4], int32_t *X, int32_t *Y, double *z, double *iw)
@@ -161,11 +147,11 @@ static void snap(const lt_raster *r, const float c[4], int32_t *X, int32_t *Y, d
     double w = (double)c[3];
     double xn = (double)c[0] / w, yn = (double)c[1] / w, zn = (double)c[2] / w;
     const double lim = (double)(LT_RS_COORD_MAX - 1);
-    double xs = clampd((xn * 0.5 + 0.5) * r->sw, -lim, lim);
-    double ys = clampd((0.5 - yn * 0.5) * r->sh, -lim, lim);
-    *X = (int32_t)round_even(xs);
-    *Y = (int32_t)round_even(ys);
-    *z = clampd(zn * 0.5 + 0.5, 0.0, 1.0);
+    double xs = lt_rs_clampd((xn * 0.5 + 0.5) * r->sw, -lim, lim);
+    double ys = lt_rs_clampd((0.5 - yn * 0.5) * r->sh, -lim, lim);
+    *X = (int32_t)lt_rs_round_even(xs);
+    *Y = (int32_t)lt_rs_round_even(ys);
+    *z = lt_rs_clampd(zn * 0.5 + 0.5, 0.0, 1.0);
     *iw = 1.0 / w;
 }
 
@@ -396,6 +382,65 @@ static inline double edge_wide(lt_rs_tri *t, int k, const snapv *a, const snapv 
     return (double)e;
 }
 
+/* The depth plane and the barycentric planes of t, whose integer fields are set: in double, so
+ * every architecture gets the same bits. v: the canonical vertices, a2 > 0 their doubled area,
+ * eo the edges at the anchor centre; pos and s map input and canonical positions both ways. One
+ * function for setup_tri and the batch, so both run the same operations in the same order. */
+static void planes(lt_rs_tri *t, const snapv *const v[3], int64_t a2, const double eo[3], const int pos[3],
+                   const int s[3], const double *bc)
+{
+    /* depth plane in units of 2^-30, through the canonical vertices, anchored at (ox, oy) */
+    const double zs = (double)LT_RASTER_DEPTH_ONE;
+    /* scaling by powers of two is exact, so multiplying by 1/16 and 1/256 gives the bits of the
+     * divisions it replaces, at a fraction of their latency */
+    double u0 = ((double)v[0]->X - LT_RS_HALF) * 0.0625, w0 = ((double)v[0]->Y - LT_RS_HALF) * 0.0625;
+    double du1 = ((double)v[1]->X - v[0]->X) * 0.0625, dv1 = ((double)v[1]->Y - v[0]->Y) * 0.0625;
+    double du2 = ((double)v[2]->X - v[0]->X) * 0.0625, dv2 = ((double)v[2]->Y - v[0]->Y) * 0.0625;
+    double z0 = v[0]->z * zs, dz1 = v[1]->z * zs - z0, dz2 = v[2]->z * zs - z0;
+    double D = (double)a2 * 0.00390625;
+    double za = (dz1 * dv2 - dz2 * dv1) / D, zb = (du1 * dz2 - du2 * dz1) / D;
+    const double slim = 1099511627776.0; /* 2^40 */
+    za = lt_rs_clampd(za, -slim, slim);
+    zb = lt_rs_clampd(zb, -slim, slim);
+    double zo = lt_rs_clampd(z0 + za * ((double)t->ox - u0) + zb * ((double)t->oy - w0), -4.0e18, 4.0e18);
+    t->za = lt_rs_round_even(zo);
+    t->zx = lt_rs_round_even(za);
+    t->zy = lt_rs_round_even(zb);
+    /* barycentric planes: n = sum_k q_k * E_k / area, with q = (b1, b2, 1) / w of vertex k; the
+     * terms are written out (no loops over k and j) but summed in the same order, so the bits are
+     * those of the loops they replace */
+    const double inv = 1.0 / (double)a2;
+    const double pl[3][3] = {{eo[0], -16.0 * (double)t->dy[0], 16.0 * (double)t->dx[0]},
+                             {eo[1], -16.0 * (double)t->dy[1], 16.0 * (double)t->dx[1]},
+                             {eo[2], -16.0 * (double)t->dy[2], 16.0 * (double)t->dx[2]}};
+    const double iw0 = v[0]->iw, iw1 = v[1]->iw, iw2 = v[2]->iw;
+    if (!bc) {
+        /* unclipped: b1 and b2 are input vertices 1 and 2, so n1 and n2 have one term each (the
+         * general sum below adds only exact zeros to it, so both give the same bits) */
+        const double a[3][3] = {{iw0 * pl[0][0], iw0 * pl[0][1], iw0 * pl[0][2]},
+                                {iw1 * pl[1][0], iw1 * pl[1][1], iw1 * pl[1][2]},
+                                {iw2 * pl[2][0], iw2 * pl[2][1], iw2 * pl[2][2]}};
+        const double *a1 = a[pos[1]], *a2r = a[pos[2]];
+        for (int j = 0; j < 3; j++) {
+            t->n1[j] = (float)(a1[j] * inv);
+            t->n2[j] = (float)(a2r[j] * inv);
+            t->nw[j] = (float)((((0.0 + a[0][j]) + a[1][j]) + a[2][j]) * inv);
+        }
+    } else {
+        double n[3][3] = {{0}};
+        for (int k = 0; k < 3; k++) {
+            double q[3] = {bc[2 * s[k]] * v[k]->iw, bc[2 * s[k] + 1] * v[k]->iw, v[k]->iw};
+            for (int m = 0; m < 3; m++)
+                for (int j = 0; j < 3; j++) n[m][j] += q[m] * pl[k][j];
+        }
+        for (int j = 0; j < 3; j++) {
+            t->n1[j] = (float)(n[0][j] * inv);
+            t->n2[j] = (float)(n[1][j] * inv);
+            t->nw[j] = (float)(n[2][j] * inv);
+        }
+    }
+}
+
 /* Sets up one triangle of non-zero integer area (the caller has computed it, and culled). p: its
  * snapped vertices in input order; bc: their barycentrics in the draw's original triangle (b1, b2
  * of vertex k at bc[2k], bc[2k+1]), or NULL when it is that triangle (vertex k has b_k = 1).
@@ -480,59 +525,76 @@ static int setup_tri(const lt_raster *r, rs_chunk *ch, const snapv *const p[3], 
         eo[1] = edge_wide(t, 1, v[2], v[0], cx, cy);
         eo[2] = edge_wide(t, 2, v[0], v[1], cx, cy);
     }
-    /* depth plane in units of 2^-30, through the canonical vertices, anchored at (ox, oy) */
-    const double zs = (double)LT_RASTER_DEPTH_ONE;
-    /* scaling by powers of two is exact, so multiplying by 1/16 and 1/256 gives the bits of the
-     * divisions it replaces, at a fraction of their latency */
-    double u0 = ((double)v[0]->X - LT_RS_HALF) * 0.0625, w0 = ((double)v[0]->Y - LT_RS_HALF) * 0.0625;
-    double du1 = ((double)v[1]->X - v[0]->X) * 0.0625, dv1 = ((double)v[1]->Y - v[0]->Y) * 0.0625;
-    double du2 = ((double)v[2]->X - v[0]->X) * 0.0625, dv2 = ((double)v[2]->Y - v[0]->Y) * 0.0625;
-    double z0 = v[0]->z * zs, dz1 = v[1]->z * zs - z0, dz2 = v[2]->z * zs - z0;
-    double D = (double)a2 * 0.00390625;
-    double za = (dz1 * dv2 - dz2 * dv1) / D, zb = (du1 * dz2 - du2 * dz1) / D;
-    const double slim = 1099511627776.0; /* 2^40 */
-    za = clampd(za, -slim, slim);
-    zb = clampd(zb, -slim, slim);
-    double zo = clampd(z0 + za * ((double)t->ox - u0) + zb * ((double)t->oy - w0), -4.0e18, 4.0e18);
-    t->za = round_even(zo);
-    t->zx = round_even(za);
-    t->zy = round_even(zb);
-    /* barycentric planes: n = sum_k q_k * E_k / area, with q = (b1, b2, 1) / w of vertex k; the
-     * terms are written out (no loops over k and j) but summed in the same order, so the bits are
-     * those of the loops they replace */
-    const double inv = 1.0 / (double)a2;
-    const double pl[3][3] = {{eo[0], -16.0 * (double)t->dy[0], 16.0 * (double)t->dx[0]},
-                             {eo[1], -16.0 * (double)t->dy[1], 16.0 * (double)t->dx[1]},
-                             {eo[2], -16.0 * (double)t->dy[2], 16.0 * (double)t->dx[2]}};
-    const double iw0 = v[0]->iw, iw1 = v[1]->iw, iw2 = v[2]->iw;
-    if (!bc) {
-        /* unclipped: b1 and b2 are input vertices 1 and 2, so n1 and n2 have one term each (the
-         * general sum below adds only exact zeros to it, so both give the same bits) */
-        const double a[3][3] = {{iw0 * pl[0][0], iw0 * pl[0][1], iw0 * pl[0][2]},
-                                {iw1 * pl[1][0], iw1 * pl[1][1], iw1 * pl[1][2]},
-                                {iw2 * pl[2][0], iw2 * pl[2][1], iw2 * pl[2][2]}};
-        const double *a1 = a[pos[1]], *a2r = a[pos[2]];
-        for (int j = 0; j < 3; j++) {
-            t->n1[j] = (float)(a1[j] * inv);
-            t->n2[j] = (float)(a2r[j] * inv);
-            t->nw[j] = (float)((((0.0 + a[0][j]) + a[1][j]) + a[2][j]) * inv);
-        }
-    } else {
-        double n[3][3] = {{0}};
-        for (int k = 0; k < 3; k++) {
-            double q[3] = {bc[2 * s[k]] * v[k]->iw, bc[2 * s[k] + 1] * v[k]->iw, v[k]->iw};
-            for (int m = 0; m < 3; m++)
-                for (int j = 0; j < 3; j++) n[m][j] += q[m] * pl[k][j];
-        }
-        for (int j = 0; j < 3; j++) {
-            t->n1[j] = (float)(n[0][j] * inv);
-            t->n2[j] = (float)(n[1][j] * inv);
-            t->nw[j] = (float)(n[2][j] * inv);
-        }
-    }
+    planes(t, v, a2, eo, pos, s, bc);
     ch->ntris++;
     ch->st.setup_tris++;
     bin_count(r, ch, t);
+    return 0;
+}
+
+/* A batch of unclipped triangles waiting for setup: their integer inputs in lanes, and what the
+ * per-triangle part needs (vertex pointers, ids). */
+typedef struct rs_pend {
+    lt_rs_batch b;
+    const snapv *p[LT_RS_BATCH][3];
+    uint32_t draw[LT_RS_BATCH], tri[LT_RS_BATCH];
+    int n;
+} rs_pend;
+
+/* Sets up the batch's triangles in submission order: the integer part and the planes for all of
+ * them at once (setup.simd.c), then per triangle its record and bins. A lane whose
+ * vertex box needs int64 edges goes through setup_tri whole. Returns 0, or -1 when the chunk's
+ * array may not hold the batch (the caller then grows it and runs the chunk again). */
+static int flush(const lt_raster *r, rs_chunk *ch, rs_pend *q)
+{
+    const int n = q->n;
+    if (n == 0) return 0;
+    q->n = 0;
+    if (ch->ntris + (size_t)n > ch->cap) {
+        ch->overflow = 1;
+        return -1;
+    }
+    lt_rs_batch *b = &q->b;
+    for (int i = n; i < LT_RS_BATCH; i++) /* padding: a copy of lane 0, whose results are unused */
+        for (int k = 0; k < 3; k++) {
+            b->X[k][i] = b->X[k][0];
+            b->Y[k][i] = b->Y[k][0];
+            b->z[k][i] = b->z[k][0];
+            b->iw[k][i] = b->iw[k][0];
+        }
+    r->setup_batch(b);
+    for (int i = 0; i < n; i++) {
+        if (!b->narrow[i]) {
+            if (setup_tri(r, ch, q->p[i], NULL, q->draw[i], q->tri[i]) != 0) return -1;
+            continue;
+        }
+        if (!b->live[i]) {
+            ch->st.no_pixel++;
+            continue;
+        }
+        lt_rs_tri *t = &ch->tris[ch->ntris];
+        t->ox = t->minx = b->minx[i];
+        t->oy = t->miny = b->miny[i];
+        t->maxx = b->maxx[i];
+        t->maxy = b->maxy[i];
+        t->draw = q->draw[i];
+        t->tri = q->tri[i];
+        t->flags = (uint32_t)b->flags[i];
+        for (int k = 0; k < 3; k++) {
+            t->c[k] = b->c[k][i];
+            t->dx[k] = b->dx[k][i];
+            t->dy[k] = b->dy[k][i];
+            t->n1[k] = b->n1[k][i];
+            t->n2[k] = b->n2[k][i];
+            t->nw[k] = b->nw[k][i];
+        }
+        t->za = b->za[i];
+        t->zx = b->zx[i];
+        t->zy = b->zy[i];
+        ch->ntris++;
+        ch->st.setup_tris++;
+        bin_count(r, ch, t);
+    }
     return 0;
 }
 
@@ -617,6 +679,11 @@ static void setup_task(void *ctx, int ci, int worker)
     ch->overflow = 0;
     if (ch->t0 >= ch->t1) return;
     int d = 0;
+    rs_pend q;
+    q.n = 0;
+    q.b.width = r->cfg.width;
+    q.b.height = r->cfg.height;
+    q.b.tshift = r->tshift;
     /* one draw's run of triangles at a time, with its vertex base, index pointer, cull flag and
      * the drop counters in locals: the stores of setup then cannot force reloads of them */
     for (uint64_t g = ch->t0; g < ch->t1;) {
@@ -650,7 +717,9 @@ static void setup_task(void *ctx, int ci, int worker)
             const uint32_t clip = (o0 | o1 | o2) & OC_CLIP;
             if (clip) {
                 ch->st.clipped++;
-                rc = clip_tri(r, ch, vv, clip, cull, (uint32_t)d, t);
+                /* the batch first: triangles are stored in submission order */
+                rc = flush(r, ch, &q);
+                if (rc == 0) rc = clip_tri(r, ch, vv, clip, cull, (uint32_t)d, t);
             } else {
                 /* cull before touching anything else: about half of a closed mesh goes here */
                 const snapv *p[3] = {&vv[0]->s, &vv[1]->s, &vv[2]->s};
@@ -663,7 +732,17 @@ static void setup_task(void *ctx, int ci, int worker)
                     culled++;
                     continue;
                 }
-                rc = setup_tri(r, ch, p, NULL, (uint32_t)d, t);
+                const int i = q.n++;
+                for (int k = 0; k < 3; k++) {
+                    q.p[i][k] = p[k];
+                    q.b.X[k][i] = p[k]->X;
+                    q.b.Y[k][i] = p[k]->Y;
+                    q.b.z[k][i] = p[k]->z;
+                    q.b.iw[k][i] = p[k]->iw;
+                }
+                q.draw[i] = (uint32_t)d;
+                q.tri[i] = t;
+                if (q.n == LT_RS_BATCH) rc = flush(r, ch, &q);
             }
             if (rc != 0) break; /* array full: the caller grows it and runs the chunk again */
         }
@@ -674,6 +753,7 @@ static void setup_task(void *ctx, int ci, int worker)
         ch->st.culled += culled;
         if (rc != 0) return;
     }
+    (void)flush(r, ch, &q); /* on overflow it has set ch->overflow */
 }
 
 static void bin_task(void *ctx, int ci, int worker)
@@ -717,6 +797,7 @@ int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_d
     memset(&r->st, 0, sizeof r->st);
     r->kernel = kernel_for(lt_simd_active());
     r->resolve = resolve_for(lt_simd_active());
+    r->setup_batch = setup_batch_for(lt_simd_active());
     for (int i = 0; i < r->cfg.workers; i++) r->ws[i].fragments = 0;
     r->draws = draws;
     r->ndraws = ndraws < 0 ? 0 : ndraws;
@@ -833,6 +914,8 @@ fail:
 static lt_rs_kernel_fn kernel_for(lt_simd_backend b) { return LT_SIMD_PICK(b, lt_rs_kernel); }
 
 static lt_rs_resolve_fn resolve_for(lt_simd_backend b) { return LT_SIMD_PICK(b, lt_rs_resolve); }
+
+static lt_rs_setup_batch_fn setup_batch_for(lt_simd_backend b) { return LT_SIMD_PICK(b, lt_rs_setup_batch); }
 
 void lt_raster_tile(lt_raster *r, int tile, int worker)
 {
