@@ -16,6 +16,7 @@
 #include "platform/simd_backend.h"
 #include "platform/threads.h"
 #include "raster/raster.h"
+#include "render/chart.h"
 
 #define MAX_LIST 8
 
@@ -55,32 +56,35 @@ static double median(double *v, int n)
 
 /* ---- scenes ---- */
 
+/* The chart of DESIGN.md section 6 as render/chart.h defines it (one source of truth for every
+ * user): the camera, and the cells' centres. */
 static void chart_camera(bench_scene *s, int w, int h)
 {
-    float eye[3] = {0, 0, 25.5f}, at[3] = {0, 0, 0}, up[3] = {0, 1, 0};
+    float eye[3] = {0, 0, LT_CHART_EYE_Z}, at[3] = {0, 0, 0}, up[3] = {0, 1, 0};
     lt_raster_mat_look_at(s->cam.view, eye, at, up);
-    lt_raster_mat_perspective(s->cam.proj, 40.0, (double)w / h, 0.1, 100.0);
+    lt_raster_mat_perspective(s->cam.proj, LT_CHART_FOV_DEG, (double)w / h, LT_CHART_ZNEAR, LT_CHART_ZFAR);
 }
 
 static int scene_chart(bench_scene *s, int segments, int w, int h, char *err, size_t errn)
 {
     snprintf(s->name, sizeof s->name, "chart%d", segments);
     if (lt_mesh_uv_sphere(segments, &s->mesh, err, errn) != 0) return -1;
-    s->ndraws = 49;
-    s->draws = lt_calloc(49, sizeof *s->draws);
+    s->ndraws = LT_CHART_ROWS * LT_CHART_COLS;
+    s->draws = lt_calloc((size_t)s->ndraws, sizeof *s->draws);
     if (!s->draws) return -1;
-    for (int r = 0; r < 7; r++)
-        for (int c = 0; c < 7; c++) {
-            lt_raster_draw *d = &s->draws[r * 7 + c];
+    for (int r = 0; r < LT_CHART_ROWS; r++)
+        for (int c = 0; c < LT_CHART_COLS; c++) {
+            lt_raster_draw *d = &s->draws[r * LT_CHART_COLS + c];
             d->positions = s->mesh.positions;
             d->indices = s->mesh.indices;
             d->nv = s->mesh.nv;
             d->nt = s->mesh.nt;
             d->cull_back = 1;
-            /* DESIGN.md section 6: centres 2.5 apart in z = 0, row 0 at the top */
-            lt_raster_mat_translate_scale(d->model, (float)(c - 3) * 2.5f, (float)(3 - r) * 2.5f, 0.0f, 1.0f);
+            float ctr[3];
+            lt_chart_centre(r, c, ctr);
+            lt_raster_mat_translate_scale(d->model, ctr[0], ctr[1], ctr[2], 1.0f);
         }
-    s->tris = 49ull * s->mesh.nt;
+    s->tris = (uint64_t)s->ndraws * s->mesh.nt;
     chart_camera(s, w, h);
     return 0;
 }
