@@ -342,7 +342,7 @@ static int64_t area2(const snapv *a, const snapv *b, const snapv *c)
 
 /* Bounding boxes are clamped to the viewport, so they are never negative: the tile index is a
  * shift, not a division. */
-static void bin_count(const lt_raster *r, rs_chunk *ch, const lt_rs_tri *t)
+static inline void bin_count(const lt_raster *r, rs_chunk *ch, const lt_rs_tri *t)
 {
     const int sh = r->tshift;
     int tx0 = t->minx >> sh, tx1 = t->maxx >> sh, ty0 = t->miny >> sh, ty1 = t->maxy >> sh;
@@ -386,7 +386,7 @@ static inline double edge_wide(lt_rs_tri *t, int k, const snapv *a, const snapv 
  * every architecture gets the same bits. v: the canonical vertices, a2 > 0 their doubled area,
  * eo the edges at the anchor centre; pos and s map input and canonical positions both ways. One
  * function for setup_tri and the batch, so both run the same operations in the same order. */
-static void planes(lt_rs_tri *t, const snapv *const v[3], int64_t a2, const double eo[3], const int pos[3],
+static inline void planes(lt_rs_tri *t, const snapv *const v[3], int64_t a2, const double eo[3], const int pos[3],
                    const int s[3], const double *bc)
 {
     /* depth plane in units of 2^-30, through the canonical vertices, anchored at (ox, oy) */
@@ -679,6 +679,7 @@ static void setup_task(void *ctx, int ci, int worker)
     ch->overflow = 0;
     if (ch->t0 >= ch->t1) return;
     int d = 0;
+    const int batched = r->setup_batch != NULL;
     rs_pend q;
     q.n = 0;
     q.b.width = r->cfg.width;
@@ -732,17 +733,21 @@ static void setup_task(void *ctx, int ci, int worker)
                     culled++;
                     continue;
                 }
-                const int i = q.n++;
-                for (int k = 0; k < 3; k++) {
-                    q.p[i][k] = p[k];
-                    q.b.X[k][i] = p[k]->X;
-                    q.b.Y[k][i] = p[k]->Y;
-                    q.b.z[k][i] = p[k]->z;
-                    q.b.iw[k][i] = p[k]->iw;
+                if (!batched) {
+                    rc = setup_tri(r, ch, p, NULL, (uint32_t)d, t);
+                } else {
+                    const int i = q.n++;
+                    for (int k = 0; k < 3; k++) {
+                        q.p[i][k] = p[k];
+                        q.b.X[k][i] = p[k]->X;
+                        q.b.Y[k][i] = p[k]->Y;
+                        q.b.z[k][i] = p[k]->z;
+                        q.b.iw[k][i] = p[k]->iw;
+                    }
+                    q.draw[i] = (uint32_t)d;
+                    q.tri[i] = t;
+                    if (q.n == LT_RS_BATCH) rc = flush(r, ch, &q);
                 }
-                q.draw[i] = (uint32_t)d;
-                q.tri[i] = t;
-                if (q.n == LT_RS_BATCH) rc = flush(r, ch, &q);
             }
             if (rc != 0) break; /* array full: the caller grows it and runs the chunk again */
         }
@@ -915,7 +920,20 @@ static lt_rs_kernel_fn kernel_for(lt_simd_backend b) { return LT_SIMD_PICK(b, lt
 
 static lt_rs_resolve_fn resolve_for(lt_simd_backend b) { return LT_SIMD_PICK(b, lt_rs_resolve); }
 
-static lt_rs_setup_batch_fn setup_batch_for(lt_simd_backend b) { return LT_SIMD_PICK(b, lt_rs_setup_batch); }
+/* The batched setup where it was measured to pay (callgrind, chart128, one frame, setup_task:
+ * avx2 238.7 M instructions per triangle at a time -> 170.2 M batched). Elsewhere each triangle
+ * goes through setup_tri as before: batched, the scalar backend (whose lanes are loops) took
+ * 922 M, and sse2 (no 32-bit multiply, blend or 64-bit compare) 248 M; neon is not measured yet
+ * (no callgrind for it here). Every backend's batch is built and tested bit for bit
+ * (test_raster_batch), and both ways give the same records. */
+static lt_rs_setup_batch_fn setup_batch_for(lt_simd_backend b)
+{
+#ifdef LT_HAVE_AVX2
+    if (b == LT_SIMD_AVX2) return lt_rs_setup_batch_avx2;
+#endif
+    (void)b;
+    return NULL;
+}
 
 void lt_raster_tile(lt_raster *r, int tile, int worker)
 {

@@ -9,6 +9,8 @@
  * caller in int64; their other outputs wrap and mean nothing. The depth and barycentric planes
  * stay per triangle in double in raster.c (simd.h has no double lanes, and float planes would
  * change the visibility buffer). */
+#include <string.h>
+
 #include "platform/simd.h"
 #include "raster/raster_internal.h"
 
@@ -53,6 +55,22 @@ static inline void edge(lt_rs_batch *b, int k, int i, lt_vi ax, lt_vi ay, lt_vi 
  * every backend and target. simd.h has no double lanes; these loops have no branches so that the
  * compiler may use its own. Wide and padding lanes compute garbage (a2 may be 0: IEEE gives
  * Inf or NaN, no trap) that is never rounded to an integer nor read. */
+/* One of three doubles by a lane's index k (0, 1 or 2), as bit masks rather than a branch or a
+ * blend: exact for every value (signed zeros and NaNs included), and SSE2 and NEON, which have
+ * no blend of doubles the vectorizer uses, can still keep the loop in vector lanes. */
+static inline double sel3(int k, double a, double b, double c)
+{
+    uint64_t ua, ub, uc;
+    memcpy(&ua, &a, sizeof ua);
+    memcpy(&ub, &b, sizeof ub);
+    memcpy(&uc, &c, sizeof uc);
+    const uint64_t ma = 0 - (uint64_t)(k == 0), mb = 0 - (uint64_t)(k == 1);
+    const uint64_t u = (ua & ma) | (ub & mb) | (uc & ~(ma | mb));
+    double d;
+    memcpy(&d, &u, sizeof d);
+    return d;
+}
+
 /* Column j of the barycentric planes of lane i: n = sum_k q_k * pl_k[j] / area with
  * q = (b1, b2, 1) / w_k, as planes() in raster.c: a_k = iw_k * pl_k[j]; n1 and n2 take the one
  * term of input vertices 1 and 2 (canonical p1 and p2), nw sums the three in canonical order. */
@@ -60,7 +78,7 @@ static inline void bary(lt_rs_batch *b, int j, int i, double c0, double c1, doub
                         double iw2, int p1, int p2, double inv)
 {
     const double a0 = iw0 * c0, a1 = iw1 * c1, a2 = iw2 * c2;
-    const double t1 = p1 == 0 ? a0 : p1 == 1 ? a1 : a2, t2 = p2 == 0 ? a0 : p2 == 1 ? a1 : a2;
+    const double t1 = sel3(p1, a0, a1, a2), t2 = sel3(p2, a0, a1, a2);
     b->n1[j][i] = (float)(t1 * inv);
     b->n2[j][i] = (float)(t2 * inv);
     b->nw[j][i] = (float)((((0.0 + a0) + a1) + a2) * inv);
@@ -73,12 +91,12 @@ static void planes(lt_rs_batch *b)
     for (int i = 0; i < LT_RS_BATCH; i++) {
         /* the canonical vertices' depth and 1 / w */
         const int s0 = b->s[0][i], s1 = b->s[1][i], s2 = b->s[2][i];
-        const double zc0 = s0 == 0 ? b->z[0][i] : s0 == 1 ? b->z[1][i] : b->z[2][i];
-        const double zc1 = s1 == 0 ? b->z[0][i] : s1 == 1 ? b->z[1][i] : b->z[2][i];
-        const double zc2 = s2 == 0 ? b->z[0][i] : s2 == 1 ? b->z[1][i] : b->z[2][i];
-        const double iw0 = s0 == 0 ? b->iw[0][i] : s0 == 1 ? b->iw[1][i] : b->iw[2][i];
-        const double iw1 = s1 == 0 ? b->iw[0][i] : s1 == 1 ? b->iw[1][i] : b->iw[2][i];
-        const double iw2 = s2 == 0 ? b->iw[0][i] : s2 == 1 ? b->iw[1][i] : b->iw[2][i];
+        const double zc0 = sel3(s0, b->z[0][i], b->z[1][i], b->z[2][i]);
+        const double zc1 = sel3(s1, b->z[0][i], b->z[1][i], b->z[2][i]);
+        const double zc2 = sel3(s2, b->z[0][i], b->z[1][i], b->z[2][i]);
+        const double iw0 = sel3(s0, b->iw[0][i], b->iw[1][i], b->iw[2][i]);
+        const double iw1 = sel3(s1, b->iw[0][i], b->iw[1][i], b->iw[2][i]);
+        const double iw2 = sel3(s2, b->iw[0][i], b->iw[1][i], b->iw[2][i]);
         const int32_t X0 = b->VX[0][i], X1 = b->VX[1][i], X2 = b->VX[2][i];
         const int32_t Y0 = b->VY[0][i], Y1 = b->VY[1][i], Y2 = b->VY[2][i];
         double u0 = ((double)X0 - LT_RS_HALF) * 0.0625, w0 = ((double)Y0 - LT_RS_HALF) * 0.0625;
