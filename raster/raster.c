@@ -384,8 +384,8 @@ static inline double edge_wide(lt_rs_tri *t, int k, const snapv *a, const snapv 
 
 /* The depth plane and the barycentric planes of t, whose integer fields are set: in double, so
  * every architecture gets the same bits. v: the canonical vertices, a2 > 0 their doubled area,
- * eo the edges at the anchor centre; pos and s map input and canonical positions both ways. One
- * function for setup_tri and the batch, so both run the same operations in the same order. */
+ * eo the edges at the anchor centre; pos and s map input and canonical positions both ways. The
+ * batch (setup.simd.c, planes) repeats the unclipped branch term for term, in the same order. */
 static inline void planes(lt_rs_tri *t, const snapv *const v[3], int64_t a2, const double eo[3], const int pos[3],
                    const int s[3], const double *bc)
 {
