@@ -74,7 +74,8 @@ int main(int argc, char **argv)
     lt_sifx_tables fx;
     lt_sifx_build(&fx, &si, err, sizeof err);
     size_t px = (size_t)w * h;
-    printf("RAM, chart %dx%d, si-fixed, 1 worker, tile 64 (platform/mem.h accounting, bytes)\n", w, h);
+    printf("RAM, chart %dx%d, si-fixed, 1 worker, tile %d (platform/mem.h accounting, bytes)\n", w, h,
+           LT_RASTER_DEFAULT_TILE);
     printf("  scene (chart mesh, 49 draws share one sphere)        %10zu\n", c_scene);
     printf("  source environment (studio 1024x512 float RGB)       %10zu  (build input only)\n", c_env);
     printf("  si-u16 build (D slices %zu, f16 L_spec %zu, SH %zu)  %10zu  (build peak %zu)\n", si.d_bytes, si.lspec.bytes,
