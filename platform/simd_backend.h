@@ -52,4 +52,23 @@ int lt_simd_init_from_env(char *err, unsigned long n);
 #define LT_SIMD_PICK_NEON_(b, fn)
 #endif
 
+/* LT_SIMD_EACH(X): X(scalar) X(sse2) ... for the backends of this build, e.g. the declarations a
+ * dispatcher needs of each twin:  #define DECL(b) void lt_x_k_##b(int n);  LT_SIMD_EACH(DECL) */
+#define LT_SIMD_EACH(X) X(scalar) LT_SIMD_EACH_SSE2_(X) LT_SIMD_EACH_AVX2_(X) LT_SIMD_EACH_NEON_(X)
+#ifdef LT_HAVE_SSE2
+#define LT_SIMD_EACH_SSE2_(X) X(sse2)
+#else
+#define LT_SIMD_EACH_SSE2_(X)
+#endif
+#ifdef LT_HAVE_AVX2
+#define LT_SIMD_EACH_AVX2_(X) X(avx2)
+#else
+#define LT_SIMD_EACH_AVX2_(X)
+#endif
+#ifdef LT_HAVE_NEON
+#define LT_SIMD_EACH_NEON_(X) X(neon)
+#else
+#define LT_SIMD_EACH_NEON_(X)
+#endif
+
 #endif

@@ -9,16 +9,7 @@
     int lt_tile_background_k_##b(const lt_si_lmap *map, const lt_tile_bg *r);                                 \
     void lt_si_shade_rgba_k_##b(const lt_si_tables *t, int m, int n, const float *const p[3],                  \
                                 const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba);
-DECL(scalar)
-#ifdef LT_HAVE_SSE2
-DECL(sse2)
-#endif
-#ifdef LT_HAVE_AVX2
-DECL(avx2)
-#endif
-#ifdef LT_HAVE_NEON
-DECL(neon)
-#endif
+LT_SIMD_EACH(DECL)
 
 void lt_si_shade(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
                  const float eye[3], float *const out[3])

@@ -7,16 +7,7 @@
                               const uint32_t *indices, const float *V, float *const out[6]);                   \
     int lt_tile_collect_k_##b(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order, \
                               uint32_t *one);
-DECL(scalar)
-#ifdef LT_HAVE_SSE2
-DECL(sse2)
-#endif
-#ifdef LT_HAVE_AVX2
-DECL(avx2)
-#endif
-#ifdef LT_HAVE_NEON
-DECL(neon)
-#endif
+LT_SIMD_EACH(DECL)
 
 void lt_tile_interp(int n, const int32_t *pix, const uint32_t *tri, const float *b1, const float *b2,
                     const uint32_t *indices, const float *V, float *const out[6])
