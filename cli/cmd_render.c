@@ -12,6 +12,7 @@
 #include "cli/common.h"
 #include "cli/session.h"
 #include "platform/clock.h"
+#include "platform/mem.h"
 #include "io/exr_write.h"
 #include "io/fb_dump.h"
 #include "io/file.h"
@@ -316,6 +317,11 @@ int lt_cmd_render(int argc, char **argv)
             printf("; built in %.0f ms\n", prep_ms);
         } else
             printf("%s: %d spp, %s model; prepared in %.0f ms\n", lt_render_path_name(path), spp, model_s, prep_ms);
+        lt_frame_config fcfg = {sc->width, sc->height, 0, threads, aovs};
+        printf("memory: frame %.1f MB (colour, visibility buffer, AOVs; display buffer %.1f MB), tables %.1f KB; "
+               "peak of all lutra's allocations %.1f MB\n",
+               (double)lt_frame_bytes(&fcfg) / 1048576.0, lt_frame_srgb8(fr) ? sc->width * (double)sc->height * 4 / 1048576.0 : 0.0,
+               lt_session_table_bytes(s) / 1024.0, (double)lt_mem_get_stats().peak / 1048576.0);
         if (out) printf("wrote %s\n", out);
         if (png) printf("wrote %s\n", png);
         if (dump) printf("wrote %s (+ %s.json)\n", dump, dump);

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdatomic.h>
 #include <stdio.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "platform/clock.h"
@@ -81,8 +82,26 @@ void lt_frame_destroy(lt_frame *f)
     lt_free(f);
 }
 
+size_t lt_frame_bytes(const lt_frame_config *cfg)
+{
+    if (cfg->width <= 0 || cfg->height <= 0) return 0;
+    uint64_t px = (uint64_t)cfg->width * (uint64_t)cfg->height;
+    /* colour RGBA float 16, visibility buffer 20 (draw, triangle, b1, b2, depth), AOVs */
+    uint64_t per = 16 + 20 + ((cfg->aovs & LT_AOV_DEPTH) ? 4 : 0) + ((cfg->aovs & LT_AOV_NORMAL) ? 12 : 0) +
+                   ((cfg->aovs & LT_AOV_OVERDRAW) ? 4 : 0);
+    uint64_t b = px * per;
+    return b > (uint64_t)SIZE_MAX ? SIZE_MAX : (size_t)b;
+}
+
 lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long errn)
 {
+    size_t need = lt_frame_bytes(cfg);
+    if (need > LT_FRAME_MAX_BYTES) {
+        if (err && errn)
+            snprintf(err, errn, "a %dx%d frame needs %.0f MB (colour, visibility buffer, AOVs), more than the %.0f MB cap",
+                     cfg->width, cfg->height, (double)need / 1048576.0, (double)LT_FRAME_MAX_BYTES / 1048576.0);
+        return NULL;
+    }
     lt_frame *f = lt_calloc(1, sizeof *f);
     if (!f) {
         if (err && errn) snprintf(err, errn, "out of memory");

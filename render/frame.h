@@ -70,6 +70,13 @@ typedef struct lt_frame_stats {
 
 typedef struct lt_frame lt_frame;
 
+/* The frame-sized memory of a frame of this config (colour, the raster's visibility buffer and
+ * the AOVs asked for; not the per-frame triangle storage, which grows with the scene), and the
+ * cap lt_frame_create checks it against before allocating anything: 4 GiB (1 GiB where size_t is
+ * 32 bits). Returns SIZE_MAX when it does not fit in a size_t. */
+#define LT_FRAME_MAX_BYTES (sizeof(size_t) > 4 ? (size_t)4 << 30 : (size_t)1 << 30)
+size_t lt_frame_bytes(const lt_frame_config *cfg);
+
 lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long errn);
 void lt_frame_destroy(lt_frame *f);
 /* Renders one frame. Returns 0, or -1 with why (bad input, out of memory for the raster). A

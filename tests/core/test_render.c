@@ -413,12 +413,32 @@ static void test_rebuild_d(void **state)
     fixture_free(&f);
 }
 
+/* The frame's memory is counted before anything is allocated, and a frame over the cap is refused
+ * with why (a 16384^2 frame with every AOV needs 20 GB). */
+static void test_frame_memory_cap(void **state)
+{
+    (void)state;
+    lt_frame_config a = {1280, 720, 0, 1, 0};
+    assert_true(lt_frame_bytes(&a) == (size_t)1280 * 720 * 36);
+    lt_frame_config b = {1280, 720, 0, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW};
+    assert_true(lt_frame_bytes(&b) == (size_t)1280 * 720 * 56);
+    char err[256] = "";
+    lt_frame_config big = {16384, 16384, 0, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW};
+    assert_true(lt_frame_bytes(&big) > LT_FRAME_MAX_BYTES);
+    assert_null(lt_frame_create(&big, err, sizeof err));
+    assert_non_null(strstr(err, "cap"));
+    lt_frame *f = lt_frame_create(&a, err, sizeof err);
+    assert_non_null(f);
+    lt_frame_destroy(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_furnace),         cmocka_unit_test(test_extremes_finite),
         cmocka_unit_test(test_lobes_and_bytes), cmocka_unit_test(test_determinism_threads),
         cmocka_unit_test(test_backends),        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_frame_memory_cap),
         cmocka_unit_test(test_rebuild_d),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
