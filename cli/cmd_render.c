@@ -301,7 +301,7 @@ int lt_cmd_render(int argc, char **argv)
                "background px, %llu triangles\n",
                acc.vertex_ms * k, acc.bin_ms * k, acc.raster_ms * k, acc.background_ms * k, acc.shade_ms * k,
                (unsigned long long)st.shaded, (unsigned long long)st.background, (unsigned long long)st.triangles);
-        printf("output: display buffer %.2f ms (in the tiles, not in the frame time above);", acc.display_ms * k);
+        printf("output: display buffer %.2f ms (written by the tiles: inside the frame time above, outside its stages);", acc.display_ms * k);
         if (out) printf(" exr %.2f ms", exr_ms);
         if (png) printf(" png %.2f ms", png_ms);
         if (dump) printf(" dump %.2f ms", dump_ms);
