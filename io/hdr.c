@@ -31,8 +31,11 @@ static int validate(const unsigned char *b, size_t n, int *pw, int *ph, char *wh
     int lineno = 0, fmt_ok = 0;
     for (;;) { /* header lines up to the empty one */
         size_t k = 0;
-        while (o < n && b[o] != '\n' && k < sizeof line - 1) line[k++] = (char)b[o++];
+        while (o < n && b[o] != '\n' && b[o] != 0 && k < sizeof line - 1) line[k++] = (char)b[o++];
         if (o >= n) { snprintf(why, whyn, "truncated in the header (line %d)", lineno + 1); return -1; }
+        /* stb ends the header at a line that starts with NUL, where this reading would go on: the
+         * two would disagree on where the pixels start (a fuzzed file then looped in stb) */
+        if (b[o] == 0) { snprintf(why, whyn, "NUL byte in header line %d (byte %zu)", lineno + 1, o); return -1; }
         if (b[o] != '\n') { snprintf(why, whyn, "header line %d longer than %zu bytes", lineno + 1, sizeof line - 1); return -1; }
         o++;
         line[k] = 0;
