@@ -187,7 +187,7 @@ int main(int argc, char **argv)
     }
     size_t m_si = lt_mem_get_stats().current - m0;
     printf("si-u16 tables build %.1f ms (L_spec %.1f ms)\n", si.build_ms, si.lspec_ms);
-    lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = w, .height = h, .workers = 1}, err, sizeof err);
+    lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = w, .height = h, .workers = 1, .aovs = LT_AOV_DRAW}, err, sizeof err);
     if (!fr) {
         fprintf(stderr, "cross_render: %s\n", err);
         return 1;

@@ -20,7 +20,7 @@
 
 int lt_bench_frame_main(int argc, char **argv);
 
-enum { NSTAGE = 5 }; /* vertex, bin, raster, background, shade */
+enum { NSTAGE = 6 }; /* vertex, bin, raster, background, shade, output */
 
 typedef struct cfgrow {
     int seg_i;           /* index into the segment list */
@@ -142,7 +142,7 @@ int lt_bench_frame_main(int argc, char **argv)
         "the lutra/llvmpipe speed ratio. Stage 'raster' is `lutra bench --stage raster --help`.",
         "lutra bench --paths si-u16,si-u8 --threads 1,2 --frames 10 --peer --json bench.json"};
     const char *stage = "frame", *scene = "chart", *paths_s = "si-f32,si-f16,si-u16,si-u8,si-fixed", *threads_s = "1,2";
-    const char *simd_s = "all", *json = NULL, *env = NULL, *seg_s = NULL, *peer_dir = "build/peer";
+    const char *simd_s = "all", *json = NULL, *env = NULL, *seg_s = NULL, *peer_dir = "build/peer", *color = "f32";
     int frames = 10, warmup = 2, rounds = 3, peer = 0, spp = 4, w = 0, h = 0, quiet = 0;
     const lt_opt opts[] = {
         {"stage", LT_OPT_CHOICE, &stage, "S", "frame (default) or raster", .choices = "frame|raster"},
@@ -157,6 +157,7 @@ int lt_bench_frame_main(int argc, char **argv)
         {"simd", LT_OPT_STRING, &simd_s, "LIST", "SIMD backends, or 'all' available (default)", .dst2 = NULL},
         {"segments", LT_OPT_STRING, &seg_s, "LIST", "chart sphere segments (default 32; with --peer 32,128)", .dst2 = NULL},
         {"size", LT_OPT_SIZE, &w, "WxH", "image size (default: the scene's, chart 1280x720)", .dst2 = &h},
+        {"color", LT_OPT_CHOICE, &color, "F", "the frames' colour buffer: f32 float RGBA (default) or none", .choices = "f32|none"},
         {"json", LT_OPT_STRING, &json, "FILE", "also write the results as JSON (a list of objects)", .dst2 = NULL},
         {"peer", LT_OPT_FLAG, &peer, NULL, "also run the llvmpipe peer (needs OSMesa) and print the ratio", .dst2 = NULL},
         {"peer-dir", LT_OPT_STRING, &peer_dir, "DIR", "where the peer is built (default build/peer)", .dst2 = NULL},
@@ -222,7 +223,9 @@ int lt_bench_frame_main(int argc, char **argv)
 
     lt_session *sess[MAXL] = {0};
     for (int i = 0; i < nseg; i++) {
-        lt_session_opts so = {scene, env, w, h, segs[i], thr[0], 0, 0, NULL, 0, 0};
+        /* the frames write their colour and nothing else: no coverage mask, no AOV */
+        lt_session_opts so = {scene, env, w, h, segs[i], thr[0], 0, 0, NULL, 0, 0,
+                              strcmp(color, "none") == 0 ? LT_COLOR_NONE : LT_COLOR_F32, 1};
         sess[i] = lt_session_open(&so, err, sizeof err);
         if (!sess[i]) {
             lt_cli_error(VERB, "%s", err);
@@ -305,6 +308,7 @@ int lt_bench_frame_main(int argc, char **argv)
                 c->st[2][c->n] = tm.raster[f];
                 c->st[3][c->n] = tm.background[f];
                 c->st[4][c->n] = tm.shade[f];
+                c->st[5][c->n] = tm.output[f];
                 c->n++;
             }
             c->shaded = lt_session_stats(s).shaded;
@@ -312,8 +316,8 @@ int lt_bench_frame_main(int argc, char **argv)
 
     /* report */
     if (!quiet)
-        printf("%-8s %-8s %-7s %3s %9s %9s %9s %8s %8s %8s %8s %8s %9s\n", "scene", "path", "simd", "thr", "median_ms",
-               "min_ms", "max_ms", "vertex", "bin", "raster", "bg", "shade", "Mpix/s");
+        printf("%-8s %-8s %-7s %3s %9s %9s %9s %8s %8s %8s %8s %8s %8s %9s\n", "scene", "path", "simd", "thr", "median_ms",
+               "min_ms", "max_ms", "vertex", "bin", "raster", "bg", "shade", "out", "Mpix/s");
     lt_text js = {0};
     lt_text_printf(&js, "[\n");
     double *med = lt_calloc((size_t)ncfg, sizeof *med);
@@ -322,7 +326,7 @@ int lt_bench_frame_main(int argc, char **argv)
         cfgrow *c = &cfg[i];
         if (c->failed || c->n == 0) continue;
         double mn = c->path < 0 ? c->pmin : vmin(c->ms, c->n), mx = c->path < 0 ? c->pmax : vmax(c->ms, c->n);
-        double st[NSTAGE] = {NAN, NAN, NAN, NAN, NAN};
+        double st[NSTAGE] = {NAN, NAN, NAN, NAN, NAN, NAN};
         if (c->path >= 0)
             for (int j = 0; j < NSTAGE; j++) st[j] = lt_session_median(c->st[j], c->n);
         double m = lt_session_median(c->ms, c->n);
@@ -332,8 +336,8 @@ int lt_bench_frame_main(int argc, char **argv)
         snprintf(sname, sizeof sname, "%s%d", lt_session_scene(sess[c->seg_i])->name, segs[c->seg_i]);
         const char *pname = c->path < 0 ? "llvmpipe" : lt_render_path_name((lt_render_path)c->path);
         const char *bname = c->path < 0 ? "llvm" : lt_simd_name(c->simd);
-        printf("%-8s %-8s %-7s %3d %9.2f %9.2f %9.2f %8.2f %8.2f %8.2f %8.2f %8.2f %9.2f\n", sname, pname, bname, c->threads,
-               m, mn, mx, st[0], st[1], st[2], st[3], st[4], mpix);
+        printf("%-8s %-8s %-7s %3d %9.2f %9.2f %9.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %9.2f\n", sname, pname, bname,
+               c->threads, m, mn, mx, st[0], st[1], st[2], st[3], st[4], st[5], mpix);
         lt_text_printf(&js,
                        "%s  {\"scene\": \"%s\", \"segments\": %d, \"path\": \"%s\", \"threads\": %d, \"simd\": \"%s\", "
                        "\"width\": %d, \"height\": %d, \"frames\": %d, \"median_ms\": %.4f, \"min_ms\": %.4f, "
@@ -342,20 +346,20 @@ int lt_bench_frame_main(int argc, char **argv)
                        bname, W, H, c->path < 0 ? c->n * per : c->n, m, mn, mx, mpix, (unsigned long long)c->shaded);
         if (c->path < 0)
             lt_text_printf(&js, "\"stages\": {\"vertex\": null, \"bin\": null, \"raster\": null, \"background\": null, "
-                                "\"shade\": null}}");
+                                "\"shade\": null, \"output\": null}}");
         else
             lt_text_printf(&js,
                            "\"spp\": %d, \"stages\": {\"vertex\": %.4f, \"bin\": %.4f, \"raster\": %.4f, \"background\": %.4f, "
-                           "\"shade\": %.4f}}",
-                           lt_render_path_is_si((lt_render_path)c->path) ? 0 : spp, st[0], st[1], st[2], st[3], st[4]);
+                           "\"shade\": %.4f, \"output\": %.4f}}",
+                           lt_render_path_is_si((lt_render_path)c->path) ? 0 : spp, st[0], st[1], st[2], st[3], st[4], st[5]);
         first = 0;
     }
     lt_text_printf(&js, "\n]\n");
     if (!quiet)
-        printf("stage columns: medians in ms (raster, bg = background and shade = covered pixels: summed over workers / "
-               "worker count); Mpix/s: shaded "
+        printf("stage columns: medians in ms (raster, bg = background, shade = covered pixels and out = the tiles into "
+               "the frame's %s colour: summed over workers / worker count); Mpix/s: shaded "
                "(covered) pixels / median frame time; llvmpipe: median of its %d round medians\n",
-               rounds);
+               color, rounds);
     if (peer_ok) {
         printf("\nlutra/llvmpipe speed ratio (llvmpipe ms / lutra ms, same size and segments, %s, same rounds):\n",
                lt_simd_name(best));

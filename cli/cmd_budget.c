@@ -232,7 +232,7 @@ int lt_cmd_budget(int argc, char **argv)
 
     char err[2048], refpath[4300];
     int reflect = lt_cli_reflect(reflect_s);
-    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL, reflect, 0};
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL, reflect, 0, LT_COLOR_F32, 0};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     int W = lt_session_width(s), H = lt_session_height(s), cached = 0, nrows = 0, status = 1;

@@ -119,7 +119,7 @@ int lt_cmd_error(int argc, char **argv)
     char err[2048];
     if (lt_session_mkdirs(out, err, sizeof err) != 0) return lt_cli_error(VERB, "%s", err), 1;
     int reflect = lt_cli_reflect(reflect_s);
-    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, reflect, 0};
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, reflect, 0, LT_COLOR_F32, 0};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     int W = lt_session_width(s), H = lt_session_height(s);

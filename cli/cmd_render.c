@@ -183,8 +183,11 @@ int lt_cmd_render(int argc, char **argv)
     int ret = 1;
     lt_session_times tm = {0};
     char out_exr[1200], out_png[1200];
+    /* the frame writes float colour only for what reads it (the EXR, a dump, --hash); a PNG alone
+     * takes the 8-bit display buffer the tiles write */
+    const int png_only = png && !out && !dump && !hash;
     lt_session_opts so = {scene_s, env_s, w, h, segments, lt_cli_threads(&c), aovs, lspec, NULL, lt_cli_reflect(reflect_s),
-                          tile};
+                          tile, png_only ? LT_COLOR_NONE : LT_COLOR_F32, 1};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) {
         lt_cli_error(VERB, "%s", err);
@@ -245,7 +248,7 @@ int lt_cmd_render(int argc, char **argv)
         acc.raster_ms += tm.raster[i];
         acc.background_ms += tm.background[i];
         acc.shade_ms += tm.shade[i];
-        acc.display_ms += tm.display[i];
+        acc.output_ms += tm.output[i];
     }
     if (pg.on) {
         pg.frame = pg.frames - 1;
@@ -255,7 +258,7 @@ int lt_cmd_render(int argc, char **argv)
     /* the same check the tests make: nothing non-finite reaches the framebuffer */
     {
         const float *px = lt_frame_rgba(fr);
-        size_t n = (size_t)sc->width * sc->height * 4, bad = 0;
+        size_t n = px ? (size_t)sc->width * sc->height * 4 : 0, bad = 0;
         for (size_t i = 0; i < n; i++) bad += !isfinite(px[i]);
         if (bad) {
             lt_cli_error(VERB, "internal error: %zu non-finite framebuffer values", bad);
@@ -297,11 +300,13 @@ int lt_cmd_render(int argc, char **argv)
     printf("\n");
     if (!c.quiet) {
         double k = 1.0 / frames;
-        printf("stages (mean): vertex %.2f  bin %.2f  raster %.2f  background %.2f  shade %.2f ms; %llu shaded + %llu "
-               "background px, %llu triangles\n",
+        printf("stages (mean): vertex %.2f  bin %.2f  raster %.2f  background %.2f  shade %.2f  output %.2f ms; %llu "
+               "shaded + %llu background px, %llu triangles\n",
                acc.vertex_ms * k, acc.bin_ms * k, acc.raster_ms * k, acc.background_ms * k, acc.shade_ms * k,
-               (unsigned long long)st.shaded, (unsigned long long)st.background, (unsigned long long)st.triangles);
-        printf("output: display buffer %.2f ms (written by the tiles: inside the frame time above, outside its stages);", acc.display_ms * k);
+               acc.output_ms * k, (unsigned long long)st.shaded, (unsigned long long)st.background,
+               (unsigned long long)st.triangles);
+        printf("frame outputs (the tiles' output stage, inside the frame time):%s%s%s; files (after the frame):",
+               lt_frame_rgba(fr) ? " float RGBA" : "", lt_frame_srgb8(fr) ? " 8-bit display" : "", aovs ? " AOVs" : "");
         if (out) printf(" exr %.2f ms", exr_ms);
         if (png) printf(" png %.2f ms", png_ms);
         if (dump) printf(" dump %.2f ms", dump_ms);
@@ -317,8 +322,8 @@ int lt_cmd_render(int argc, char **argv)
             printf("; built in %.0f ms\n", prep_ms);
         } else
             printf("%s: %d spp, %s model; prepared in %.0f ms\n", lt_render_path_name(path), spp, model_s, prep_ms);
-        lt_frame_config fcfg = {sc->width, sc->height, 0, threads, aovs};
-        printf("memory: frame %.1f MB (colour, visibility buffer, AOVs; display buffer %.1f MB), tables %.1f KB; "
+        lt_frame_config fcfg = {sc->width, sc->height, 0, threads, aovs, so.color};
+        printf("memory: frame %.1f MB (colour, AOVs; display buffer %.1f MB), tables %.1f KB; "
                "peak of all lutra's allocations %.1f MB\n",
                (double)lt_frame_bytes(&fcfg) / 1048576.0, lt_frame_srgb8(fr) ? sc->width * (double)sc->height * 4 / 1048576.0 : 0.0,
                lt_session_table_bytes(s) / 1024.0, (double)lt_mem_get_stats().peak / 1048576.0);

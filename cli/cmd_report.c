@@ -159,7 +159,7 @@ int lt_cmd_report(int argc, char **argv)
     char imgdir[4200];
     snprintf(imgdir, sizeof imgdir, "%s/img", out);
     if (lt_session_mkdirs(imgdir, err, sizeof err) != 0) return lt_cli_error(VERB, "%s", err), 1;
-    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, 0, 0};
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, 0, 0, LT_COLOR_F32, 0};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     int W = lt_session_width(s), H = lt_session_height(s);

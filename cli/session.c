@@ -168,7 +168,8 @@ int lt_session_set_threads(lt_session *s, int threads, char *err, size_t errn)
         snprintf(err, errn, "cannot start %d threads", threads);
         return -1;
     }
-    lt_frame_config fc = {s->sc.width, s->sc.height, s->o.tile, lt_pool_threads(sl->pool), s->o.aovs};
+    lt_frame_config fc = {s->sc.width, s->sc.height, s->o.tile, lt_pool_threads(sl->pool),
+                          s->o.aovs | (s->o.no_mask ? 0 : LT_AOV_DRAW), s->o.color};
     sl->frame = lt_frame_create(&fc, err, errn);
     if (!sl->frame) {
         lt_pool_destroy(sl->pool);
@@ -311,7 +312,7 @@ int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err,
         if (lt_frame_render(sl->frame, &s->rs, s->sel_path, sl->pool, err, errn) != 0) return -1;
         lt_frame_stats st = lt_frame_stats_get(sl->frame);
         const double v[NT] = {st.total_ms, st.vertex_ms, st.bin_ms, st.raster_ms, st.background_ms, st.shade_ms,
-                              st.display_ms};
+                              st.output_ms};
         for (int k = 0; k < NT; k++) s->times[k * frames + i] = v[k];
     }
     if (frames > 0) s->mask_valid = 0, s->rendered = 1;
@@ -323,7 +324,7 @@ int lt_session_render(lt_session *s, int frames, lt_session_times *t, char *err,
         t->raster = s->times + 3 * frames;
         t->background = s->times + 4 * frames;
         t->shade = s->times + 5 * frames;
-        t->display = s->times + 6 * frames;
+        t->output = s->times + 6 * frames;
     }
     return 0;
 }
@@ -349,6 +350,7 @@ const uint8_t *lt_session_mask(lt_session *s)
     if (!s->rendered) return NULL; /* a cached reference renders nothing: there is no frame yet */
     if (!s->mask_valid) {
         const uint32_t *d = lt_frame_draw(s->slots[s->cur].frame);
+        if (!d) return NULL; /* opened with no_mask */
         size_t n = (size_t)s->sc.width * (size_t)s->sc.height;
         for (size_t i = 0; i < n; i++) s->mask[i] = d && d[i] != LT_RASTER_NONE;
         s->mask_valid = 1;

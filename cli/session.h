@@ -34,6 +34,9 @@ typedef struct lt_session_opts {
     const char *data_dir; /* shared data folder (NULL: the scene loader's search) */
     int reflect;         /* si: lt_si_reflect (0: the dominant direction) */
     int tile;            /* tile size 32 or 64 (0: 32) */
+    int color;           /* the frames' colour buffer, LT_COLOR_* (0: float RGBA, lt_session_rgba) */
+    int no_mask;         /* the frames keep no coverage (LT_AOV_DRAW, lt_session_mask): bench's frames
+                            write only what it times */
 } lt_session_opts;
 
 /* How the selected path shades. */
@@ -50,8 +53,8 @@ typedef struct lt_session_shade {
 /* Times of the frames of one lt_session_render call, in ms (arrays of `frames`). */
 typedef struct lt_session_times {
     int frames;
-    double *total, *vertex, *bin, *raster, *background, *shade, *display; /* owned by the session; valid until the
-                                                                             next render */
+    double *total, *vertex, *bin, *raster, *background, *shade, *output; /* owned by the session; valid until the
+                                                                            next render */
 } lt_session_times;
 
 typedef struct lt_session lt_session;

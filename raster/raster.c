@@ -205,18 +205,20 @@ lt_raster *lt_raster_create(const lt_raster_config *cfg, char *err, unsigned lon
     lt_raster_vis *v = &r->vis;
     v->width = cfg->width;
     v->height = cfg->height;
-    v->draw = lt_malloc_aligned(npx * 4, 64);
-    v->tri = lt_malloc_aligned(npx * 4, 64);
-    v->b1 = lt_malloc_aligned(npx * 4, 64);
-    v->b2 = lt_malloc_aligned(npx * 4, 64);
-    v->depth = lt_malloc_aligned(npx * 4, 64);
-    if (cfg->overdraw) v->overdraw = lt_malloc_aligned(npx * 4, 64);
-    if (!v->draw || !v->tri || !v->b1 || !v->b2 || !v->depth || (cfg->overdraw && !v->overdraw)) goto oom;
-    for (size_t i = 0; i < npx; i++) {
-        v->draw[i] = v->tri[i] = LT_RASTER_NONE;
-        v->b1[i] = v->b2[i] = 0.0f;
-        v->depth[i] = LT_RASTER_DEPTH_CLEAR;
-        if (v->overdraw) v->overdraw[i] = 0;
+    if (!cfg->tile_only) {
+        v->draw = lt_malloc_aligned(npx * 4, 64);
+        v->tri = lt_malloc_aligned(npx * 4, 64);
+        v->b1 = lt_malloc_aligned(npx * 4, 64);
+        v->b2 = lt_malloc_aligned(npx * 4, 64);
+        v->depth = lt_malloc_aligned(npx * 4, 64);
+        if (cfg->overdraw) v->overdraw = lt_malloc_aligned(npx * 4, 64);
+        if (!v->draw || !v->tri || !v->b1 || !v->b2 || !v->depth || (cfg->overdraw && !v->overdraw)) goto oom;
+        for (size_t i = 0; i < npx; i++) {
+            v->draw[i] = v->tri[i] = LT_RASTER_NONE;
+            v->b1[i] = v->b2[i] = 0.0f;
+            v->depth[i] = LT_RASTER_DEPTH_CLEAR;
+            if (v->overdraw) v->overdraw[i] = 0;
+        }
     }
     r->ws = lt_calloc((size_t)r->cfg.workers, sizeof *r->ws);
     if (!r->ws) goto oom;
@@ -935,7 +937,7 @@ static lt_rs_setup_batch_fn setup_batch_for(lt_simd_backend b)
     return NULL;
 }
 
-void lt_raster_tile(lt_raster *r, int tile, int worker)
+void lt_raster_tile_into(lt_raster *r, int tile, int worker, const lt_raster_view *out)
 {
     if (tile < 0 || tile >= r->ntiles || worker < 0 || worker >= r->cfg.workers) return;
     rs_worker *w = &r->ws[worker];
@@ -957,17 +959,27 @@ void lt_raster_tile(lt_raster *r, int tile, int worker)
     w->fragments += job.fragments;
 
     /* resolve: ids, perspective-correct barycentrics and depth for each pixel, once */
-    lt_raster_vis *v = &r->vis;
     const lt_rs_tri *ctris[MAX_CHUNKS];
     for (int c = 0; c < r->nchunks; c++) ctris[c] = r->chunks[c].tris;
-    const size_t W = (size_t)v->width, o0 = (size_t)y0 * W + (size_t)x0;
-    lt_rs_resolve_job rj = {T, x0, y0, x1, y1, w->ref, w->depth, ctris,
-                            v->draw + o0, v->tri + o0, v->depth + o0, v->b1 + o0, v->b2 + o0, W};
+    const size_t S = (size_t)out->stride;
+    lt_rs_resolve_job rj = {T, x0, y0, x1, y1, w->ref, w->depth, ctris, out->draw, out->tri, out->depth, out->b1, out->b2, S};
     r->resolve(&rj);
-    if (w->overdraw)
+    if (w->overdraw && out->overdraw)
         for (int y = y0; y < y1; y++)
-            memcpy(&v->overdraw[(size_t)y * W + (size_t)x0], &w->overdraw[(size_t)(y - y0) * (size_t)T],
-                   (size_t)(x1 - x0) * sizeof *v->overdraw);
+            memcpy(&out->overdraw[(size_t)(y - y0) * S], &w->overdraw[(size_t)(y - y0) * (size_t)T],
+                   (size_t)(x1 - x0) * sizeof *out->overdraw);
+}
+
+void lt_raster_tile(lt_raster *r, int tile, int worker)
+{
+    lt_raster_vis *v = &r->vis;
+    if (!v->draw || tile < 0 || tile >= r->ntiles) return;
+    int x0, y0, x1, y1;
+    lt_raster_tile_rect(r, tile, &x0, &y0, &x1, &y1);
+    const size_t W = (size_t)v->width, o0 = (size_t)y0 * W + (size_t)x0;
+    lt_raster_view out = {v->draw + o0, v->tri + o0, v->b1 + o0, v->b2 + o0, v->depth + o0,
+                          v->overdraw ? v->overdraw + o0 : NULL, v->width};
+    lt_raster_tile_into(r, tile, worker, &out);
 }
 
 typedef struct { lt_raster *r; } run_ctx;

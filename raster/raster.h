@@ -39,6 +39,8 @@ typedef struct lt_raster_config {
     int tile_size; /* 32 or 64; 0 = LT_RASTER_DEFAULT_TILE */
     int workers;   /* how many threads may call lt_raster_tile at once (worker < workers); 0 = 1 */
     int overdraw;  /* also fill vis.overdraw: fragments passing coverage, before the depth test */
+    int tile_only; /* no frame-sized visibility buffer: tiles are only rastered with lt_raster_tile_into
+                      (lt_raster_vis_get then holds NULL arrays) */
 } lt_raster_config;
 #define LT_RASTER_DEFAULT_TILE 32 /* measured ~6% faster than 64 on the chart (docs/render.md) */
 
@@ -99,9 +101,22 @@ int lt_raster_tile_count(const lt_raster *r);
 /* The pixel rectangle [x0, x1) x [y0, y1) of a tile (tiles are row-major). */
 void lt_raster_tile_rect(const lt_raster *r, int tile, int *x0, int *y0, int *x1, int *y1);
 
-/* Rasterizes one tile into the visibility buffer: safe to call concurrently for different tiles
- * with different worker indices in 0..workers-1, after lt_raster_setup has returned. */
+/* A visibility buffer to raster a tile into: each array points at the tile's pixel (x0, y0), and
+ * pixel (x0 + i, y0 + j) sits at [j * stride + i]. overdraw may be NULL (it is only written when
+ * config.overdraw is set). */
+typedef struct lt_raster_view {
+    uint32_t *draw, *tri;
+    float *b1, *b2;
+    uint32_t *depth, *overdraw;
+    int stride;
+} lt_raster_view;
+
+/* Rasterizes one tile into the frame's visibility buffer: safe to call concurrently for different
+ * tiles with different worker indices in 0..workers-1, after lt_raster_setup has returned. */
 void lt_raster_tile(lt_raster *r, int tile, int worker);
+/* The same into any buffer, for example one of tile size that the caller shades while it is in
+ * cache (the values are the same bits as lt_raster_tile's). */
+void lt_raster_tile_into(lt_raster *r, int tile, int worker, const lt_raster_view *out);
 /* Every tile on the pool (NULL: this thread). Sets stats.raster_ms. A pool with more threads than
  * config.workers has scratch slots for runs on this thread instead. */
 void lt_raster_run(lt_raster *r, lt_pool *pool);

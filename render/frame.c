@@ -14,6 +14,11 @@
 #define PAD 16 /* SoA arrays hold a multiple of 16 entries: the widest SIMD chunk */
 
 typedef struct worker {
+    /* the tile's visibility buffer and colour, row stride = tile size: rastered, shaded and
+     * written out by one task while they are in cache */
+    uint32_t *vdraw, *vtri, *vdepth, *vover;
+    float *vb1, *vb2;
+    float *rgba;      /* 4 floats per tile pixel */
     /* SoA scratch for one tile, (tile^2 + PAD) entries each */
     float *a[6];      /* p x y z, n x y z */
     void *scratch;    /* the path's, ops->scratch bytes per slot */
@@ -30,7 +35,8 @@ typedef struct worker {
 struct lt_frame {
     lt_frame_config cfg;
     lt_raster *r;
-    float *rgba, *depth, *normal;
+    float *rgba, *depth, *normal; /* the frame's outputs: each NULL unless asked for */
+    uint32_t *id, *draw, *overdraw;
     worker *w;
     int nw;
     /* per draw, per frame: object -> world (3x4 row-major) and the normal matrix (3x3) */
@@ -55,6 +61,13 @@ struct lt_frame {
 static void worker_free(worker *w)
 {
     for (int i = 0; i < 6; i++) lt_free_aligned(w->a[i]);
+    lt_free_aligned(w->vdraw);
+    lt_free_aligned(w->vtri);
+    lt_free_aligned(w->vdepth);
+    lt_free_aligned(w->vover);
+    lt_free_aligned(w->vb1);
+    lt_free_aligned(w->vb2);
+    lt_free_aligned(w->rgba);
     lt_free_aligned(w->scratch);
     lt_free_aligned(w->pix);
     lt_free(w->order);
@@ -71,6 +84,9 @@ void lt_frame_destroy(lt_frame *f)
     lt_free(f->rgba);
     lt_free(f->depth);
     lt_free(f->normal);
+    lt_free(f->id);
+    lt_free(f->draw);
+    lt_free(f->overdraw);
     for (int i = 0; i < f->nw; i++) worker_free(&f->w[i]);
     lt_free(f->w);
     lt_free(f->xf);
@@ -86,9 +102,10 @@ size_t lt_frame_bytes(const lt_frame_config *cfg)
 {
     if (cfg->width <= 0 || cfg->height <= 0) return 0;
     uint64_t px = (uint64_t)cfg->width * (uint64_t)cfg->height;
-    /* colour RGBA float 16, visibility buffer 20 (draw, triangle, b1, b2, depth), AOVs */
-    uint64_t per = 16 + 20 + ((cfg->aovs & LT_AOV_DEPTH) ? 4 : 0) + ((cfg->aovs & LT_AOV_NORMAL) ? 12 : 0) +
-                   ((cfg->aovs & LT_AOV_OVERDRAW) ? 4 : 0);
+    /* the visibility buffer is per tile, not per frame: only the outputs asked for are frame-sized */
+    const int a = cfg->aovs;
+    uint64_t per = (cfg->color == LT_COLOR_F32 ? 16 : 0) + ((a & LT_AOV_DEPTH) ? 4 : 0) + ((a & LT_AOV_NORMAL) ? 12 : 0) +
+                   ((a & LT_AOV_ID) ? 4 : 0) + ((a & LT_AOV_DRAW) ? 4 : 0) + ((a & LT_AOV_OVERDRAW) ? 4 : 0);
     uint64_t b = px * per;
     return b > (uint64_t)SIZE_MAX ? SIZE_MAX : (size_t)b;
 }
@@ -98,7 +115,7 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
     size_t need = lt_frame_bytes(cfg);
     if (need > LT_FRAME_MAX_BYTES) {
         if (err && errn)
-            snprintf(err, errn, "a %dx%d frame needs %.0f MB (colour, visibility buffer, AOVs), more than the %.0f MB cap",
+            snprintf(err, errn, "a %dx%d frame needs %.0f MB (colour and AOVs), more than the %.0f MB cap",
                      cfg->width, cfg->height, (double)need / 1048576.0, (double)LT_FRAME_MAX_BYTES / 1048576.0);
         return NULL;
     }
@@ -110,27 +127,44 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
     f->cfg = *cfg;
     if (f->cfg.tile_size == 0) f->cfg.tile_size = LT_RASTER_DEFAULT_TILE;
     if (f->cfg.workers <= 0) f->cfg.workers = 1;
-    lt_raster_config rc = {cfg->width, cfg->height, f->cfg.tile_size, f->cfg.workers, (cfg->aovs & LT_AOV_OVERDRAW) != 0};
+    if (cfg->color < LT_COLOR_F32 || cfg->color > LT_COLOR_NONE) {
+        if (err && errn) snprintf(err, errn, "colour format %d (expected LT_COLOR_F32 or LT_COLOR_NONE)", cfg->color);
+        lt_free(f);
+        return NULL;
+    }
+    lt_raster_config rc = {cfg->width, cfg->height, f->cfg.tile_size, f->cfg.workers, (cfg->aovs & LT_AOV_OVERDRAW) != 0, 1};
     f->r = lt_raster_create(&rc, err, errn);
     if (!f->r) {
         lt_free(f);
         return NULL;
     }
     size_t np = (size_t)cfg->width * (size_t)cfg->height;
-    f->rgba = lt_malloc(np * 4 * sizeof(float));
-    if (cfg->aovs & LT_AOV_DEPTH) f->depth = lt_malloc(np * sizeof(float));
-    if (cfg->aovs & LT_AOV_NORMAL) f->normal = lt_malloc(np * 3 * sizeof(float));
+    const int a = cfg->aovs;
+    int ok = 1;
+    if (cfg->color == LT_COLOR_F32) ok = ok && (f->rgba = lt_malloc(np * 4 * sizeof(float))) != NULL;
+    if (a & LT_AOV_DEPTH) ok = ok && (f->depth = lt_malloc(np * sizeof(float))) != NULL;
+    if (a & LT_AOV_NORMAL) ok = ok && (f->normal = lt_malloc(np * 3 * sizeof(float))) != NULL;
+    if (a & LT_AOV_ID) ok = ok && (f->id = lt_malloc(np * sizeof(uint32_t))) != NULL;
+    if (a & LT_AOV_DRAW) ok = ok && (f->draw = lt_malloc(np * sizeof(uint32_t))) != NULL;
+    if (a & LT_AOV_OVERDRAW) ok = ok && (f->overdraw = lt_malloc(np * sizeof(uint32_t))) != NULL;
     f->nw = f->cfg.workers;
     f->w = lt_calloc((size_t)f->nw, sizeof *f->w);
-    int ok = f->rgba && (!(cfg->aovs & LT_AOV_DEPTH) || f->depth) && (!(cfg->aovs & LT_AOV_NORMAL) || f->normal) && f->w;
-    size_t ts = (size_t)f->cfg.tile_size * (size_t)f->cfg.tile_size + PAD;
+    ok = ok && f->w;
+    size_t tt = (size_t)f->cfg.tile_size * (size_t)f->cfg.tile_size, ts = tt + PAD;
     for (int i = 0; ok && i < f->nw; i++) {
         worker *w = &f->w[i];
         for (int k = 0; k < 6; k++) ok = ok && (w->a[k] = lt_malloc_aligned(ts * sizeof(float), 64)) != NULL;
         w->pix = lt_malloc_aligned(ts * sizeof(int32_t), 64);
         w->order = lt_malloc(ts * sizeof(int32_t));
         w->distinct = lt_malloc(ts * sizeof(uint32_t));
-        ok = ok && w->pix && w->order && w->distinct;
+        w->vdraw = lt_malloc_aligned(tt * sizeof(uint32_t), 64);
+        w->vtri = lt_malloc_aligned(tt * sizeof(uint32_t), 64);
+        w->vdepth = lt_malloc_aligned(tt * sizeof(uint32_t), 64);
+        w->vb1 = lt_malloc_aligned(tt * sizeof(float), 64);
+        w->vb2 = lt_malloc_aligned(tt * sizeof(float), 64);
+        w->rgba = lt_malloc_aligned(tt * 4 * sizeof(float), 64);
+        if (a & LT_AOV_OVERDRAW) ok = ok && (w->vover = lt_malloc_aligned(tt * sizeof(uint32_t), 64)) != NULL;
+        ok = ok && w->pix && w->order && w->distinct && w->vdraw && w->vtri && w->vdepth && w->vb1 && w->vb2 && w->rgba;
     }
     if (!ok) {
         if (err && errn) snprintf(err, errn, "out of memory for a %dx%d frame", cfg->width, cfg->height);
@@ -154,18 +188,34 @@ int lt_frame_set_display(lt_frame *f, double exposure, char *err, unsigned long 
 
 const uint8_t *lt_frame_srgb8(const lt_frame *f) { return f->srgb8; }
 
-/* The tile's pixels into the display buffer while they are in cache (not inlined: its own entry
+/* The tile into the frame's outputs while it is in cache: the colour in the frame's format, the
+ * display buffer, and the AOVs read from the tile's visibility buffer (not inlined: its own entry
  * in callgrind's counts, bench/stage-insn.sh). */
-__attribute__((noinline)) static void tile_display(lt_frame *f, int x0, int y0, int x1, int y1)
+__attribute__((noinline)) static void tile_output(lt_frame *f, const worker *w, int x0, int y0, int x1, int y1)
 {
-    const int W = f->cfg.width;
+    const size_t W = (size_t)f->cfg.width, T = (size_t)f->cfg.tile_size, nx = (size_t)(x1 - x0);
     for (int y = y0; y < y1; y++) {
-        const float *src = f->rgba + ((size_t)y * W + (size_t)x0) * 4;
-        uint8_t *dst = f->srgb8 + ((size_t)y * W + (size_t)x0) * 4;
-        for (int x = 0; x < x1 - x0; x++) {
-            for (int k = 0; k < 3; k++) dst[4 * x + k] = lt_tonemap_lut_apply(f->lut, src[4 * x + k]);
-            dst[4 * x + 3] = 255;
+        const size_t g = (size_t)y * W + (size_t)x0, l = (size_t)(y - y0) * T;
+        const float *src = w->rgba + l * 4;
+        if (f->rgba) memcpy(f->rgba + g * 4, src, nx * 4 * sizeof(float));
+        if (f->srgb8) {
+            uint8_t *dst = f->srgb8 + g * 4;
+            for (size_t x = 0; x < nx; x++) {
+                for (int k = 0; k < 3; k++) dst[4 * x + k] = lt_tonemap_lut_apply(f->lut, src[4 * x + k]);
+                dst[4 * x + 3] = 255;
+            }
         }
+        if (f->id) memcpy(f->id + g, w->vtri + l, nx * sizeof(uint32_t));
+        if (f->draw) memcpy(f->draw + g, w->vdraw + l, nx * sizeof(uint32_t));
+        if (f->overdraw) memcpy(f->overdraw + g, w->vover + l, nx * sizeof(uint32_t));
+        if (f->depth)
+            for (size_t x = 0; x < nx; x++) {
+                uint32_t d = w->vdepth[l + x];
+                f->depth[g + x] = d == LT_RASTER_DEPTH_CLEAR ? 1.0f : (float)d * (1.0f / (float)LT_RASTER_DEPTH_ONE);
+            }
+        if (f->normal)
+            for (size_t x = 0; x < nx; x++)
+                if (w->vdraw[l + x] == LT_RASTER_NONE) memset(f->normal + (g + x) * 3, 0, 3 * sizeof(float));
     }
 }
 
@@ -245,43 +295,34 @@ static int grow(lt_frame *f, const lt_render_scene *sc, size_t scratch_per_slot)
     return 0;
 }
 
-/* The background: the path's environment lookup along the primary rays of the tile's rows, and
- * the AOVs' background values. Returns the pixels written. */
-static int tile_background(lt_frame *f, worker *w, const lt_raster_vis *vis, int x0, int y0, int x1, int y1)
+/* The background: the path's environment lookup along the primary rays of the tile's rows.
+ * Returns the pixels written. */
+static int tile_background(lt_frame *f, worker *w, int x0, int y0, int x1, int y1)
 {
     const int W = f->cfg.width;
     const float *R = f->cam_rot;
     const float sx = 2.0f * f->tan_half * f->aspect / (float)W, sy = 2.0f * f->tan_half / (float)f->cfg.height;
     const float ox = f->tan_half * f->aspect;
     /* camera ray (nx, ny, -1) with nx = (x + 1/2) sx - ox, ny = tan - (y + 1/2) sy, rotated to world */
-    lt_tile_bg br = {x0, y0, x1, y1, W, vis->draw, f->rgba, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    lt_tile_bg br = {x0, y0, x1, y1, f->cfg.tile_size, w->vdraw, w->rgba, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     for (int i = 0; i < 3; i++) {
         br.base[i] = -ox * R[i * 3] + f->tan_half * R[i * 3 + 1] - R[i * 3 + 2];
         br.ystep[i] = -sy * R[i * 3 + 1];
         br.step[i] = sx * R[i * 3];
     }
-    int nb = f->path->ops->background(f->path->made.state, &br, w->scratch);
-    if (nb > 0 && (f->depth || f->normal))
-        for (int y = y0; y < y1; y++)
-            for (int x = x0; x < x1; x++) {
-                int p = y * W + x;
-                if (vis->draw[p] != LT_RASTER_NONE) continue;
-                if (f->depth) f->depth[p] = 1.0f;
-                if (f->normal) memset(f->normal + (size_t)p * 3, 0, 3 * sizeof(float));
-            }
-    return nb;
+    return f->path->ops->background(f->path->made.state, &br, w->scratch);
 }
 
 /* The tile's covered pixels into w->pix, grouped into runs of one draw (a draw has one material,
  * and the attributes of a run come from one vertex array): w->distinct[0..nd) the draws in order
  * of first appearance, w->count[d] their pixels. Returns the covered pixel count. */
-static int tile_runs(worker *w, const lt_raster_vis *vis, int W, int x0, int y0, int x1, int y1, int *ndraws)
+static int tile_runs(worker *w, int T, int nx, int ny, int *ndraws)
 {
-    const uint32_t *const vdraw = vis->draw;
+    const uint32_t *const vdraw = w->vdraw;
     uint32_t *const count = w->count, *const distinct = w->distinct;
     int32_t *const order = w->order, *const start = w->start, *const pix = w->pix;
     uint32_t one;
-    int nc = lt_tile_collect(vdraw, W, x0, y0, x1, y1, order, &one), nd = 0;
+    int nc = lt_tile_collect(vdraw, T, 0, 0, nx, ny, order, &one), nd = 0;
     if (one != LT_RASTER_NONE) { /* one draw in the tile (the usual case): tile order is sorted */
         memcpy(pix, order, (size_t)nc * sizeof *pix);
         count[one] = (uint32_t)nc;
@@ -307,8 +348,8 @@ static int tile_runs(worker *w, const lt_raster_vis *vis, int W, int x0, int y0,
 }
 
 /* World position and normal of every covered pixel, run by run, into the slots (SIMD); the tail
- * past the last run gets harmless values. Then the depth and normal AOVs. */
-static void tile_attributes(lt_frame *f, worker *w, const lt_raster_vis *vis, int nc, int nd)
+ * past the last run gets harmless values. Then the normal AOV. */
+static void tile_attributes(lt_frame *f, worker *w, int nc, int nd, int x0, int y0)
 {
     const lt_render_scene *sc = f->sc;
     float *const *a = w->a;
@@ -316,7 +357,7 @@ static void tile_attributes(lt_frame *f, worker *w, const lt_raster_vis *vis, in
         uint32_t d = w->distinct[k];
         int n = (int)w->count[d];
         float *o[6] = {a[0] + base, a[1] + base, a[2] + base, a[3] + base, a[4] + base, a[5] + base};
-        lt_tile_interp(n, w->pix + base, vis->tri, vis->b1, vis->b2, sc->draws[d].raster.indices, f->wv + f->voff[d] * 6, o);
+        lt_tile_interp(n, w->pix + base, w->vtri, w->vb1, w->vb2, sc->draws[d].raster.indices, f->wv + f->voff[d] * 6, o);
         base += n;
     }
     for (int i = nc; i < nc + PAD; i++) {
@@ -324,46 +365,48 @@ static void tile_attributes(lt_frame *f, worker *w, const lt_raster_vis *vis, in
         a[5][i] = 1;
         a[2][i] = sc->camera.eye[2] - 1;
     }
-    if (f->normal)
+    if (f->normal) {
+        const int T = f->cfg.tile_size;
         for (int i = 0; i < nc; i++) {
-            float *o = f->normal + (size_t)w->pix[i] * 3;
+            const int p = w->pix[i];
+            float *o = f->normal + ((size_t)(y0 + p / T) * (size_t)f->cfg.width + (size_t)(x0 + p % T)) * 3;
             float l = sqrtf(a[3][i] * a[3][i] + a[4][i] * a[4][i] + a[5][i] * a[5][i]);
             for (int k = 0; k < 3; k++) o[k] = l > 0 && isfinite(l) ? a[3 + k][i] / l : 0.0f;
         }
+    }
 }
 
-/* One tile: raster, background, the covered pixels in runs, each run shaded by the path. */
+/* One tile: raster into the tile's visibility buffer, background, the covered pixels in runs,
+ * each run shaded by the path into the tile's colour, then the tile into the frame's outputs. */
 static void tile_task(void *ctx, int tile, int wi)
 {
     lt_frame *f = ctx;
     worker *w = &f->w[wi];
     const lt_render_scene *sc = f->sc;
     const lt_path *path = f->path;
+    const int T = f->cfg.tile_size;
     uint64_t t0 = lt_clock_ns();
-    lt_raster_tile(f->r, tile, wi);
+    const lt_raster_view view = {w->vdraw, w->vtri, w->vb1, w->vb2, w->vdepth, w->vover, T};
+    lt_raster_tile_into(f->r, tile, wi, &view);
     uint64_t t1 = lt_clock_ns();
-    const lt_raster_vis *vis = lt_raster_vis_get(f->r);
     int x0, y0, x1, y1;
     lt_raster_tile_rect(f->r, tile, &x0, &y0, &x1, &y1);
-    const int W = f->cfg.width;
-    int nb = tile_background(f, w, vis, x0, y0, x1, y1);
+    int nb = tile_background(f, w, x0, y0, x1, y1);
     uint64_t tb = lt_clock_ns();
-    int nd, nc = tile_runs(w, vis, W, x0, y0, x1, y1, &nd);
+    int nd, nc = tile_runs(w, T, x1 - x0, y1 - y0, &nd);
     const int world = (path->ops->flags & LT_PATH_WORLD) != 0;
-    if (world || f->normal) tile_attributes(f, w, vis, nc, nd);
-    if (f->depth)
-        for (int i = 0; i < nc; i++) {
-            int p = w->pix[i];
-            f->depth[p] = (float)vis->depth[p] * (1.0f / (float)LT_RASTER_DEPTH_ONE);
-        }
+    if (world || f->normal) tile_attributes(f, w, nc, nd, x0, y0);
     lt_path_run run = {0};
-    run.tri = vis->tri;
-    run.b1 = vis->b1;
-    run.b2 = vis->b2;
+    run.tri = w->vtri;
+    run.b1 = w->vb1;
+    run.b2 = w->vb2;
     run.eye = sc->camera.eye;
-    run.rgba = f->rgba;
+    run.rgba = w->rgba;
     run.scratch = w->scratch;
-    run.worker = wi;
+    run.x0 = x0;
+    run.y0 = y0;
+    run.stride = T;
+    run.width = f->cfg.width;
     for (int k = 0, base = 0; k < nd; k++) {
         uint32_t d = w->distinct[k];
         run.n = (int)w->count[d];
@@ -382,7 +425,7 @@ static void tile_task(void *ctx, int tile, int wi)
         base += run.n;
     }
     uint64_t t2 = lt_clock_ns();
-    if (f->srgb8) tile_display(f, x0, y0, x1, y1);
+    tile_output(f, w, x0, y0, x1, y1);
     w->out_ns += lt_clock_ns() - t2;
     w->raster_ns += t1 - t0;
     w->bg_ns += tb - t1;
@@ -464,7 +507,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
         for (int i = 0; i < sc->ndraws; i++) world_task(f, i, 0);
     double world_ms = lt_clock_ms_since(tv);
     if (path->ops->begin_frame) {
-        lt_path_frame pf = {sc, f->wv, vo, f->cfg.width, f->cfg.height, f->cfg.tile_size, f->nw};
+        lt_path_frame pf = {sc, f->wv, vo, f->cfg.width, f->cfg.height};
         if (path->ops->begin_frame(path->made.state, &pf, err, errn) != 0) return -1;
     }
     for (int i = 0; i < f->nw; i++)
@@ -499,7 +542,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
     f->st.raster_ms = (double)rn / 1e6 / used;
     f->st.background_ms = (double)bn / 1e6 / used;
     f->st.shade_ms = (double)sn / 1e6 / used;
-    f->st.display_ms = (double)on / 1e6 / used;
+    f->st.output_ms = (double)on / 1e6 / used;
     f->st.triangles = rs.tris_in;
     f->st.fragments = rs.fragments;
     f->st.total_ms = lt_clock_ms_since(t0);
@@ -509,9 +552,9 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
 const float *lt_frame_rgba(const lt_frame *f) { return f->rgba; }
 const float *lt_frame_depth(const lt_frame *f) { return f->depth; }
 const float *lt_frame_normal(const lt_frame *f) { return f->normal; }
-const uint32_t *lt_frame_id(const lt_frame *f) { return lt_raster_vis_get(f->r)->tri; }
-const uint32_t *lt_frame_overdraw(const lt_frame *f) { return lt_raster_vis_get(f->r)->overdraw; }
-const uint32_t *lt_frame_draw(const lt_frame *f) { return lt_raster_vis_get(f->r)->draw; }
+const uint32_t *lt_frame_id(const lt_frame *f) { return f->id; }
+const uint32_t *lt_frame_overdraw(const lt_frame *f) { return f->overdraw; }
+const uint32_t *lt_frame_draw(const lt_frame *f) { return f->draw; }
 lt_frame_stats lt_frame_stats_get(const lt_frame *f) { return f->st; }
 int lt_frame_width(const lt_frame *f) { return f->cfg.width; }
 int lt_frame_height(const lt_frame *f) { return f->cfg.height; }

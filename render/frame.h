@@ -7,8 +7,11 @@
  *   per frame:  lt_frame_render(f, &scene, path, pool);   (path: lt_path_prepare, render/path.h)
  *               lt_frame_rgba(f), lt_frame_aov_*(f), lt_frame_stats_get(f)
  *
- * Per frame: lt_raster_setup (vertex, clip, bin) once, then one pool task per tile: lt_raster_tile,
- * then that tile's pixels are shaded once from the visibility buffer (deferred): grouped by draw
+ * Per frame: lt_raster_setup (vertex, clip, bin) once, then one pool task per tile: the raster
+ * writes a tile-sized visibility buffer (lt_raster_tile_into), and the same task shades it while it
+ * is in cache, into a tile-sized colour buffer, then writes the tile into the frame's outputs in
+ * their formats (float colour, the 8-bit display buffer, the AOVs asked for). Pixels are shaded
+ * once (deferred): grouped by draw
  * (so by material), position and normal interpolated perspective-correctly with (b1, b2) from the
  * world-space vertices, and shaded by the path's kernel; background pixels show the environment (level 0 of
  * the octahedral mirror map, bilinear) along the primary ray of DESIGN.md Conventions.
@@ -28,13 +31,21 @@
 #include "render/material.h"
 #include "render/path.h"
 
-enum { LT_AOV_DEPTH = 1, LT_AOV_NORMAL = 2, LT_AOV_ID = 4, LT_AOV_OVERDRAW = 8 };
+/* Frame-sized outputs besides the colour. The visibility buffer lives in the tile that shades it;
+ * an AOV asks for its frame-sized copy. */
+enum { LT_AOV_DEPTH = 1, LT_AOV_NORMAL = 2, LT_AOV_ID = 4, LT_AOV_OVERDRAW = 8,
+       LT_AOV_DRAW = 16 /* the draw per pixel: coverage, and the material through the draw */ };
+
+/* The frame's colour buffer. */
+enum { LT_COLOR_F32 = 0,  /* linear float RGBA (lt_frame_rgba) */
+       LT_COLOR_NONE = 1  /* none: only the display buffer (lt_frame_set_display), if set */ };
 
 typedef struct lt_frame_config {
     int width, height;
     int tile_size; /* 32 or 64 (0: LT_RASTER_DEFAULT_TILE) */
     int workers;   /* threads of the pool that will run frames (0: 1) */
     int aovs;      /* LT_AOV_* */
+    int color;     /* LT_COLOR_* */
 } lt_frame_config;
 
 typedef struct lt_render_draw {
@@ -62,7 +73,7 @@ typedef struct lt_frame_stats {
     double vertex_ms, bin_ms;             /* wall (lt_raster_setup) */
     double raster_ms, background_ms, shade_ms; /* summed over workers, divided by the worker count;
                                                   shade: the covered pixels (runs, attributes, AOVs) */
-    double display_ms;                    /* the tiles' display conversion (lt_frame_set_display), likewise */
+    double output_ms;                     /* the tiles into the frame's outputs (colour, display, AOVs), likewise */
     uint64_t shaded, background;          /* pixels */
     uint64_t triangles;                   /* submitted */
     uint64_t fragments;                   /* passing coverage */
@@ -70,8 +81,8 @@ typedef struct lt_frame_stats {
 
 typedef struct lt_frame lt_frame;
 
-/* The frame-sized memory of a frame of this config (colour, the raster's visibility buffer and
- * the AOVs asked for; not the per-frame triangle storage, which grows with the scene), and the
+/* The frame-sized memory of a frame of this config (colour and the AOVs asked for; not the
+ * per-tile buffers, nor the per-frame triangle storage, which grows with the scene), and the
  * cap lt_frame_create checks it against before allocating anything: 4 GiB (1 GiB where size_t is
  * 32 bits). Returns SIZE_MAX when it does not fit in a size_t. */
 #define LT_FRAME_MAX_BYTES (sizeof(size_t) > 4 ? (size_t)4 << 30 : (size_t)1 << 30)
@@ -90,12 +101,13 @@ void lt_frame_set_progress(lt_frame *f, void (*fn)(void *ctx, double done), void
 int lt_frame_set_display(lt_frame *f, double exposure, char *err, unsigned long errn);
 const uint8_t *lt_frame_srgb8(const lt_frame *f); /* width * height * 4 bytes, or NULL */
 
-const float *lt_frame_rgba(const lt_frame *f);     /* width * height * 4 floats, row 0 at the top */
-const float *lt_frame_depth(const lt_frame *f);    /* window depth in [0, 1]; 1 on background */
-const float *lt_frame_normal(const lt_frame *f);   /* 3 floats per pixel, world unit normal; 0 on background */
-const uint32_t *lt_frame_id(const lt_frame *f);    /* triangle index, 0xffffffff on background */
-const uint32_t *lt_frame_overdraw(const lt_frame *f); /* fragments passing coverage (before depth) */
-const uint32_t *lt_frame_draw(const lt_frame *f);  /* draw index per pixel (LT_RASTER_NONE on background) */
+/* The outputs, each NULL unless the config asked for it. */
+const float *lt_frame_rgba(const lt_frame *f);     /* LT_COLOR_F32: width * height * 4 floats, row 0 at the top */
+const float *lt_frame_depth(const lt_frame *f);    /* LT_AOV_DEPTH: window depth in [0, 1]; 1 on background */
+const float *lt_frame_normal(const lt_frame *f);   /* LT_AOV_NORMAL: 3 floats per pixel, world unit normal; 0 on background */
+const uint32_t *lt_frame_id(const lt_frame *f);    /* LT_AOV_ID: triangle index, 0xffffffff on background */
+const uint32_t *lt_frame_overdraw(const lt_frame *f); /* LT_AOV_OVERDRAW: fragments passing coverage (before depth) */
+const uint32_t *lt_frame_draw(const lt_frame *f);  /* LT_AOV_DRAW: draw index per pixel (LT_RASTER_NONE on background) */
 lt_frame_stats lt_frame_stats_get(const lt_frame *f);
 int lt_frame_width(const lt_frame *f);
 int lt_frame_height(const lt_frame *f);

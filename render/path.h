@@ -103,25 +103,35 @@ typedef struct lt_path_frame {
     const struct lt_render_scene *scene;
     const float *wv;     /* every draw's world vertices: position and unnormalised normal, 6 floats each */
     size_t nv;
-    int width, height, tile, workers;
+    int width, height;
 } lt_path_frame;
 
-/* A run: n covered pixels of one draw, in tile order. */
+/* A run: n covered pixels of one draw, in tile order. Pixels are indexed in the tile's buffers:
+ * pix = j * stride + i is frame pixel (x0 + i, y0 + j) (lt_path_run_pixel). */
 typedef struct lt_path_run {
-    int material, n, worker;
-    const int32_t *pix;       /* pixel indices y * width + x */
+    int material, n;
+    const int32_t *pix;       /* tile pixel indices */
+    int x0, y0, stride, width; /* the tile's origin and row stride, the frame's width */
     /* LT_PATH_WORLD paths: perspective-correct world position and unnormalised normal in SoA,
      * valid for n rounded up to 16 (the tail holds harmless values); otherwise NULL */
     const float *const *p, *const *nrm;
-    /* the visibility buffer and the draw, for paths that interpolate for themselves */
-    const uint32_t *tri;      /* triangle per pixel (frame-sized) */
-    const float *b1, *b2;     /* perspective-correct barycentrics per pixel (frame-sized) */
+    /* the tile's visibility buffer and the draw, for paths that interpolate for themselves */
+    const uint32_t *tri;      /* triangle per tile pixel */
+    const float *b1, *b2;     /* perspective-correct barycentrics per tile pixel */
     const uint32_t *indices;  /* the draw's triangles, 3 vertex indices each */
     size_t vfirst;            /* the draw's first vertex in lt_path_frame.wv */
     const float *eye;         /* the camera's world position */
-    float *rgba;              /* the framebuffer: the path writes (r, g, b, 1) at each pix */
+    float *rgba;              /* the tile's colour: the path writes (r, g, b, 1) at each pix */
     void *scratch;            /* the worker's, ops->scratch bytes per tile pixel, 64-byte aligned */
 } lt_path_run;
+
+/* The frame pixel index y * width + x of the run's pixel i (is and fis seed their samples with it,
+ * so an image does not depend on the tile size). */
+static inline uint32_t lt_path_run_pixel(const lt_path_run *r, int i)
+{
+    const int p = r->pix[i];
+    return (uint32_t)(r->y0 + p / r->stride) * (uint32_t)r->width + (uint32_t)(r->x0 + p % r->stride);
+}
 
 enum { LT_PATH_WORLD = 1, /* the frame interpolates world position and normal for every run */
        LT_PATH_SI = 2     /* reads Split Integral tables */ };

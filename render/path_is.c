@@ -134,9 +134,9 @@ static void shade_run(void *state, const lt_path_run *run)
         }
         float rgb[3] = {0, 0, 0};
         if (s->kind == LT_PATH_IS)
-            lt_is_shade(s->ctx, nn, v, m, (uint32_t)run->pix[i], s->seed, s->spp, rgb);
+            lt_is_shade(s->ctx, nn, v, m, lt_path_run_pixel(run, i), s->seed, s->spp, rgb);
         else
-            lt_fis_shade(s->ctx, nn, v, m, (uint32_t)run->pix[i], s->seed, s->spp, rgb);
+            lt_fis_shade(s->ctx, nn, v, m, lt_path_run_pixel(run, i), s->seed, s->spp, rgb);
         float *px = run->rgba + (size_t)run->pix[i] * 4;
         for (int k = 0; k < 3; k++) px[k] = isfinite(rgb[k]) && rgb[k] > 0 ? (rgb[k] < 3e38f ? rgb[k] : 3e38f) : 0;
         px[3] = 1.0f;

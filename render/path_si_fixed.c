@@ -159,7 +159,7 @@ static int background(void *state, const lt_tile_bg *r, void *scratch)
     int nb = 0;
     for (int y = r->y0; y < r->y1; y++)
         for (int x = r->x0; x < r->x1; x++) {
-            int p = y * r->stride + x;
+            int p = (y - r->y0) * r->stride + (x - r->x0);
             if (r->draw[p] != LT_RASTER_NONE) continue;
             w.xy[2 * nb] = x;
             w.xy[2 * nb + 1] = y;

@@ -416,8 +416,9 @@ int LT_SIMD_FN(lt_tile_background_k)(const lt_si_lmap *map, const lt_tile_bg *r)
     float tr[LT_W], tg[LT_W], tb[LT_W];
     int32_t tm[LT_W];
     for (int y = r->y0; y < r->y1; y++) {
-        const int32_t *drow = (const int32_t *)r->draw + (size_t)y * r->stride;
-        float *frow = r->rgba + (size_t)y * r->stride * 4;
+        /* the row, indexed by frame x */
+        const int32_t *drow = (const int32_t *)r->draw + (size_t)(y - r->y0) * r->stride - r->x0;
+        float *frow = r->rgba + ((size_t)(y - r->y0) * r->stride - (size_t)r->x0) * 4;
         float fy = (float)y + 0.5f;
         lt_vf bx = lt_vf_set1(r->base[0] + fy * r->ystep[0]);
         lt_vf by = lt_vf_set1(r->base[1] + fy * r->ystep[1]);

@@ -18,13 +18,14 @@ void lt_tile_interp(int n, const int32_t *pix, const uint32_t *tri, const float 
  * indices y stride + x, into order (room for the rectangle's area + 16); returns how many. *one is
  * their common draw, or LT_RASTER_NONE when they are several (or none). */
 int lt_tile_collect(const uint32_t *draw, int stride, int x0, int y0, int x1, int y1, int32_t *order, uint32_t *one);
-/* A rectangle of the framebuffer for the background pass: the ray through pixel centre
- * (x + 1/2, y + 1/2) is base + (y + 1/2) ystep + (x + 1/2) step (world, not unit). */
+/* A rectangle of the frame for the background pass: the ray through pixel centre
+ * (x + 1/2, y + 1/2) is base + (y + 1/2) ystep + (x + 1/2) step (world, not unit). Frame pixel
+ * (x, y) sits at (y - y0) stride + (x - x0) of draw and rgba. */
 typedef struct lt_tile_bg {
-    int x0, y0, x1, y1;      /* [x0, x1) x [y0, y1) */
+    int x0, y0, x1, y1;      /* [x0, x1) x [y0, y1), frame pixels */
     int stride;              /* pixels per row of draw and rgba */
-    const uint32_t *draw;    /* the visibility buffer's draw per pixel (LT_RASTER_NONE = background) */
-    float *rgba;             /* the framebuffer, 4 floats per pixel */
+    const uint32_t *draw;    /* the visibility buffer's draw per pixel (LT_RASTER_NONE = background), at (x0, y0) */
+    float *rgba;             /* the colour, 4 floats per pixel, at (x0, y0) */
     float base[3], ystep[3], step[3];
 } lt_tile_bg;
 

@@ -16,6 +16,7 @@
 #include "platform/simd_backend.h"
 #include "platform/threads.h"
 #include "render/frame.h"
+#include "render/tonemap.h"
 #include "tables/env_image.h"
 
 #define PI_D 3.14159265358979323846
@@ -128,7 +129,7 @@ static void build(lt_si_tables *t, const fixture *f, lt_render_path p, lt_pool *
 static lt_frame *render(const fixture *f, const lt_si_tables *t, lt_render_path p, lt_pool *pool)
 {
     char err[256];
-    lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, 0};
+    lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, LT_AOV_DRAW | LT_AOV_ID, LT_COLOR_F32};
     lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
     assert_non_null(fr);
     lt_path *pa = lt_path_prepare(&(lt_path_opts){.path = p, .si = t}, err, sizeof err);
@@ -337,7 +338,7 @@ static void test_bad_input(void **state)
     lt_si_tables t;
     build(&t, &f, LT_PATH_SI_F32, NULL);
     char err[256];
-    lt_frame_config fc = {W, H, 32, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW};
+    lt_frame_config fc = {W, H, 32, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW | LT_AOV_DRAW, LT_COLOR_F32};
     lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
     assert_non_null(fr);
     lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_F32, .si = &t}, err, sizeof err);
@@ -414,16 +415,22 @@ static void test_rebuild_d(void **state)
 }
 
 /* The frame's memory is counted before anything is allocated, and a frame over the cap is refused
- * with why (a 16384^2 frame with every AOV needs 20 GB). */
+ * with why (a 16384^2 frame with every AOV needs 11 GB). The visibility buffer is per tile: only
+ * the colour and the AOVs asked for are frame-sized. */
 static void test_frame_memory_cap(void **state)
 {
     (void)state;
-    lt_frame_config a = {1280, 720, 0, 1, 0};
-    assert_true(lt_frame_bytes(&a) == (size_t)1280 * 720 * 36);
-    lt_frame_config b = {1280, 720, 0, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW};
-    assert_true(lt_frame_bytes(&b) == (size_t)1280 * 720 * 56);
+    lt_frame_config a = {1280, 720, 0, 1, 0, LT_COLOR_F32};
+    assert_true(lt_frame_bytes(&a) == (size_t)1280 * 720 * 16);
+    lt_frame_config none = {1280, 720, 0, 1, 0, LT_COLOR_NONE};
+    assert_true(lt_frame_bytes(&none) == 0);
+    lt_frame_config b = {1280, 720, 0, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW, LT_COLOR_F32};
+    assert_true(lt_frame_bytes(&b) == (size_t)1280 * 720 * 36);
+    const int all = LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW | LT_AOV_ID | LT_AOV_DRAW;
+    lt_frame_config c = {1280, 720, 0, 1, all, LT_COLOR_F32};
+    assert_true(lt_frame_bytes(&c) == (size_t)1280 * 720 * 44);
     char err[256] = "";
-    lt_frame_config big = {16384, 16384, 0, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW};
+    lt_frame_config big = {16384, 16384, 0, 1, all, LT_COLOR_F32};
     assert_true(lt_frame_bytes(&big) > LT_FRAME_MAX_BYTES);
     assert_null(lt_frame_create(&big, err, sizeof err));
     assert_non_null(strstr(err, "cap"));
@@ -432,11 +439,77 @@ static void test_frame_memory_cap(void **state)
     lt_frame_destroy(f);
 }
 
+/* The visibility buffer lives in the tile: every output the frame writes from it (colour, the
+ * display buffer, every AOV) is the same for tile sizes 32 (four tiles, three of them partial at
+ * 48 x 48) and 64 (one), for 1 and 2 threads, and the id and draw AOVs equal the raster's own
+ * frame-sized visibility buffer. A frame without a colour buffer writes the same display buffer,
+ * which is the tone map of the float colour pixel by pixel (lt_tonemap_to_srgb8, in double). */
+static void test_tile_local_outputs(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_make(&f, demo_mats, 2, 1.0f);
+    lt_si_tables t;
+    build(&t, &f, LT_PATH_SI_F32, NULL);
+    char err[256];
+    const int all = LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW | LT_AOV_ID | LT_AOV_DRAW;
+    lt_path *pa = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_F32, .si = &t}, err, sizeof err);
+    assert_non_null(pa);
+    lt_pool *pool = lt_pool_create(2);
+    assert_non_null(pool);
+    lt_frame *fr[3];
+    const lt_frame_config cf[3] = {{W, H, 32, 2, all, LT_COLOR_F32}, {W, H, 64, 2, all, LT_COLOR_F32},
+                                   {W, H, 32, 2, 0, LT_COLOR_NONE}};
+    for (int i = 0; i < 3; i++) {
+        fr[i] = lt_frame_create(&cf[i], err, sizeof err);
+        assert_non_null(fr[i]);
+        assert_int_equal(lt_frame_set_display(fr[i], 0.0, err, sizeof err), 0);
+        assert_int_equal(lt_frame_render(fr[i], &f.sc, pa, i == 1 ? NULL : pool, err, sizeof err), 0);
+    }
+    const size_t n = (size_t)W * H;
+    assert_memory_equal(lt_frame_rgba(fr[0]), lt_frame_rgba(fr[1]), n * 4 * sizeof(float));
+    assert_memory_equal(lt_frame_depth(fr[0]), lt_frame_depth(fr[1]), n * sizeof(float));
+    assert_memory_equal(lt_frame_normal(fr[0]), lt_frame_normal(fr[1]), n * 3 * sizeof(float));
+    assert_memory_equal(lt_frame_id(fr[0]), lt_frame_id(fr[1]), n * sizeof(uint32_t));
+    assert_memory_equal(lt_frame_draw(fr[0]), lt_frame_draw(fr[1]), n * sizeof(uint32_t));
+    assert_memory_equal(lt_frame_overdraw(fr[0]), lt_frame_overdraw(fr[1]), n * sizeof(uint32_t));
+    assert_memory_equal(lt_frame_srgb8(fr[0]), lt_frame_srgb8(fr[1]), n * 4);
+    assert_memory_equal(lt_frame_srgb8(fr[0]), lt_frame_srgb8(fr[2]), n * 4);
+    assert_null(lt_frame_rgba(fr[2]));
+    assert_null(lt_frame_draw(fr[2]));
+    const float *px = lt_frame_rgba(fr[0]);
+    const uint8_t *d8 = lt_frame_srgb8(fr[0]);
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < 4; c++) {
+            uint8_t want = c == 3 ? 255 : lt_tonemap_to_srgb8(px[4 * i + c], 0.0);
+            if (d8[4 * i + c] != want) fail_msg("pixel %zu channel %d: display %u, tone map %u", i, c, d8[4 * i + c], want);
+        }
+    /* against the raster alone, into its frame-sized buffer */
+    lt_raster *r = lt_raster_create(&(lt_raster_config){W, H, 32, 1, 0, 0}, err, sizeof err);
+    assert_non_null(r);
+    lt_raster_draw rd[2] = {f.draws[0].raster, f.draws[1].raster};
+    assert_int_equal(lt_raster_setup(r, &f.sc.camera.raster, rd, f.sc.ndraws, NULL), 0);
+    lt_raster_run(r, NULL);
+    const lt_raster_vis *v = lt_raster_vis_get(r);
+    assert_memory_equal(v->tri, lt_frame_id(fr[0]), n * sizeof(uint32_t));
+    assert_memory_equal(v->draw, lt_frame_draw(fr[0]), n * sizeof(uint32_t));
+    int covered = 0;
+    for (size_t i = 0; i < n; i++) covered += v->draw[i] != LT_RASTER_NONE;
+    assert_true(covered > W * H / 4 && covered < W * H);
+    lt_raster_destroy(r);
+    for (int i = 0; i < 3; i++) lt_frame_destroy(fr[i]);
+    lt_pool_destroy(pool);
+    lt_path_release(pa);
+    lt_si_free(&t);
+    fixture_free(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_furnace),         cmocka_unit_test(test_extremes_finite),
         cmocka_unit_test(test_lobes_and_bytes), cmocka_unit_test(test_determinism_threads),
+        cmocka_unit_test(test_tile_local_outputs),
         cmocka_unit_test(test_backends),        cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_frame_memory_cap),
         cmocka_unit_test(test_rebuild_d),

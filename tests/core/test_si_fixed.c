@@ -61,7 +61,7 @@ static void fix_free(fix *f)
 static float *render(const fix *f, lt_render_path p, int threads)
 {
     char err[256];
-    lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = W, .height = H, .workers = threads}, err, sizeof err);
+    lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = W, .height = H, .workers = threads, .aovs = LT_AOV_DRAW}, err, sizeof err);
     assert_non_null(fr);
     lt_pool *pool = threads > 1 ? lt_pool_create(threads) : NULL;
     lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = p, .si = &f->si}, err, sizeof err);
@@ -78,7 +78,7 @@ static float *render(const fix *f, lt_render_path p, int threads)
 static uint8_t *covered_mask(const fix *f)
 {
     char err[256];
-    lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = W, .height = H, .workers = 1}, err, sizeof err);
+    lt_frame *fr = lt_frame_create(&(lt_frame_config){.width = W, .height = H, .workers = 1, .aovs = LT_AOV_DRAW}, err, sizeof err);
     lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_FIXED, .si = &f->si}, err, sizeof err);
     assert_non_null(sh);
     assert_int_equal(lt_frame_render(fr, &f->ch.scene, sh, NULL, err, sizeof err), 0);
