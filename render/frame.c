@@ -198,13 +198,7 @@ __attribute__((noinline)) static void tile_output(lt_frame *f, const worker *w, 
         const size_t g = (size_t)y * W + (size_t)x0, l = (size_t)(y - y0) * T;
         const float *src = w->rgba + l * 4;
         if (f->rgba) memcpy(f->rgba + g * 4, src, nx * 4 * sizeof(float));
-        if (f->srgb8) {
-            uint8_t *dst = f->srgb8 + g * 4;
-            for (size_t x = 0; x < nx; x++) {
-                for (int k = 0; k < 3; k++) dst[4 * x + k] = lt_tonemap_lut_apply(f->lut, src[4 * x + k]);
-                dst[4 * x + 3] = 255;
-            }
-        }
+        if (f->srgb8) lt_tonemap_lut_rgba8(f->lut, src, (int)nx, f->srgb8 + g * 4);
         if (f->id) memcpy(f->id + g, w->vtri + l, nx * sizeof(uint32_t));
         if (f->draw) memcpy(f->draw + g, w->vdraw + l, nx * sizeof(uint32_t));
         if (f->overdraw) memcpy(f->overdraw + g, w->vover + l, nx * sizeof(uint32_t));

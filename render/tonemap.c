@@ -97,4 +97,49 @@ void lt_tonemap_lut_make(lt_tonemap_lut *t, double exposure)
                 if (x >= t->thr[c + s]) c += s;
         t->bucket[i] = (uint8_t)c;
     }
+    /* how many thresholds one bucket can hold past its first float: the apply's step count */
+    /* (the thresholds ascend, so those of one bucket are consecutive) */
+    t->steps = 0;
+    uint32_t run_bucket = 0xffffffffu;
+    int run = 0;
+    for (int q = 1; q <= 255; q++) {
+        uint32_t b;
+        memcpy(&b, &t->thr[q], sizeof b);
+        if ((b & 0xffffu) == 0 || b >= 0x7f800000u) continue; /* a bucket's first float: in bucket[] */
+        run = (b >> 16) == run_bucket ? run + 1 : 1;
+        run_bucket = b >> 16;
+        if (run > t->steps) t->steps = run;
+    }
+}
+
+/* One step past the bucket, inlined, with the table's pointers in locals: the byte stores could
+ * alias them, and reloading them per value cost more than the lookup (callgrind). */
+static inline unsigned apply1(const uint8_t *bucket, const float *thr, float x)
+{
+    uint32_t b;
+    memcpy(&b, &x, sizeof b);
+    const unsigned ok = b - 1u < 0x7f800000u;
+    unsigned c = bucket[(b >> 16) & 0x7fffu];
+    c += x >= thr[c + 1];
+    return ok ? c : 0u;
+}
+
+void lt_tonemap_lut_rgba8(const lt_tonemap_lut *t, const float *rgba, int n, uint8_t *dst)
+{
+    if (t->steps != 1) {
+        for (int i = 0; i < n; i++) {
+            for (int k = 0; k < 3; k++) dst[4 * i + k] = lt_tonemap_lut_apply(t, rgba[4 * i + k]);
+            dst[4 * i + 3] = 255;
+        }
+        return;
+    }
+    const uint8_t *bucket = t->bucket;
+    const float *thr = t->thr;
+    for (int i = 0; i < n; i++) {
+        const unsigned r = apply1(bucket, thr, rgba[4 * i]), g = apply1(bucket, thr, rgba[4 * i + 1]);
+        const unsigned b = apply1(bucket, thr, rgba[4 * i + 2]);
+        const uint32_t px = r | g << 8 | b << 16 | 0xff000000u; /* little-endian bytes R G B A */
+        const uint8_t out[4] = {(uint8_t)px, (uint8_t)(px >> 8), (uint8_t)(px >> 16), 255};
+        memcpy(dst + 4 * i, out, 4);
+    }
 }

@@ -17,10 +17,6 @@
 #include <stdint.h>
 #include <string.h>
 
-typedef struct lt_tonemap {
-    double exposure; /* stops: the input is multiplied by 2^exposure */
-} lt_tonemap;
-
 /* The curve alone: [0, inf] -> [0, 1]; NaN and x <= 0 -> 0. */
 double lt_tonemap_filmic(double x);
 /* sRGB OETF (IEC 61966-2-1) of v clamped to [0, 1]; NaN -> 0. */
@@ -34,21 +30,27 @@ uint8_t lt_tonemap_to_srgb8(double x, double exposure);
  * 8-bit result, so lt_tonemap_lut_apply(t, x) == lt_tonemap_to_srgb8(x, exposure) for every float
  * x (test_tonemap_lut) at a table load and a compare instead of a pow(). Making one costs about
  * 8000 evaluations of the chain. 33 KB: allocate it, or keep it static, on small stacks. */
-#define LT_TONEMAP_LUT_N 384
+#define LT_TONEMAP_LUT_N 384 /* the make's binary search reads thr[255 + 128] */
 typedef struct lt_tonemap_lut {
     float thr[LT_TONEMAP_LUT_N]; /* [q]: smallest float with result >= q (q = 1..255); NaN elsewhere */
     uint8_t bucket[32768];       /* the result at the first positive float of each 2^16 bit patterns */
+    int steps;                   /* the most thresholds inside one bucket (1 for every exposure tried) */
 } lt_tonemap_lut;
 void lt_tonemap_lut_make(lt_tonemap_lut *t, double exposure);
-/* Inline: the display buffer applies it to every channel of every pixel. */
+/* Inline: the display buffer applies it to every channel of every pixel. Branch-free but for a
+ * loop of a fixed count (t->steps): a data-dependent loop mispredicted often enough to cost more
+ * than the arithmetic (docs/render.md). */
 static inline uint8_t lt_tonemap_lut_apply(const lt_tonemap_lut *t, float x)
 {
-    if (!(x > 0)) return 0; /* NaN, zero, negative */
     uint32_t b;
     memcpy(&b, &x, sizeof b);
-    unsigned c = t->bucket[b >> 16];
-    while (x >= t->thr[c + 1]) c++; /* thr[256] is NaN: stops at 255 */
-    return (uint8_t)c;
+    /* positive, +Inf included; zero, negatives and NaN give 0 */
+    const unsigned ok = b - 1u < 0x7f800000u;
+    unsigned c = t->bucket[(b >> 16) & 0x7fffu];
+    for (int k = 0; k < t->steps; k++) c += x >= t->thr[c + 1]; /* thr[256] is NaN: stops at 255 */
+    return (uint8_t)(ok ? c : 0u);
 }
+/* n RGBA float pixels to 8-bit sRGB RGBA (alpha 255), each channel lt_tonemap_lut_apply. */
+void lt_tonemap_lut_rgba8(const lt_tonemap_lut *t, const float *rgba, int n, uint8_t *dst);
 
 #endif

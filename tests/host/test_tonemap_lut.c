@@ -60,6 +60,30 @@ static void test_lut_exact(void **st)
     assert_int_equal(bad, 0);
 }
 
+/* The apply takes a fixed number of steps past its bucket (t.steps, counted by the make): over a
+ * sweep of exposures, every threshold and its neighbours still give the double chain's value. */
+static void test_lut_steps_sweep(void **st)
+{
+    (void)st;
+    long bad = 0;
+    int most = 0;
+    for (double e = -30.0; e <= 30.0; e += 0.37) {
+        lt_tonemap_lut t;
+        lt_tonemap_lut_make(&t, e);
+        if (t.steps > most) most = t.steps;
+        for (int q = 1; q <= 255; q++) {
+            uint32_t b = bits_of(t.thr[q]);
+            for (int d = -3; d <= 3; d++) {
+                float x = float_of(b + (uint32_t)d);
+                bad += lt_tonemap_lut_apply(&t, x) != lt_tonemap_to_srgb8(x, e);
+            }
+        }
+    }
+    print_message("most thresholds inside one bucket over the sweep: %d\n", most);
+    assert_true(most >= 1);
+    assert_int_equal(bad, 0);
+}
+
 /* A table that is off by one step somewhere must be caught: move one threshold by one float. */
 static void test_lut_detects_shift(void **st)
 {
@@ -74,6 +98,7 @@ static void test_lut_detects_shift(void **st)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_lut_exact), cmocka_unit_test(test_lut_detects_shift)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_lut_exact), cmocka_unit_test(test_lut_steps_sweep),
+                                       cmocka_unit_test(test_lut_detects_shift)};
     return cmocka_run_group_tests_name("test_tonemap_lut", tests, NULL, NULL);
 }
