@@ -71,6 +71,22 @@
 #endif
 
 /* Helpers every backend gets from the primitives above. */
+
+/* The lanes of mask (bit i = lane i, as lt_vi_movemask gives) moved to the front in lane order;
+ * the lanes past popcount(mask) hold anything. A permute where the ISA has one (avx2), else
+ * through memory. For left-packing: store the result, advance by the popcount. */
+#ifndef LT_SIMD_HAVE_COMPRESS
+static inline lt_vi lt_vi_compress(lt_vi v, int mask)
+{
+    int32_t in[LT_W], out[LT_W] = {0};
+    lt_vi_storeu(in, v);
+    int n = 0;
+    for (int i = 0; i < LT_W; i++)
+        if (mask >> i & 1) out[n++] = in[i];
+    return lt_vi_loadu(out);
+}
+#endif
+static inline lt_vf lt_vf_compress(lt_vf v, int mask) { return lt_vi_as_vf(lt_vi_compress(lt_vf_as_vi(v), mask)); }
 static inline lt_vf lt_vf_clamp(lt_vf x, lt_vf lo, lt_vf hi) { return lt_vf_min(lt_vf_max(x, lo), hi); }
 static inline lt_vf lt_vf_lerp(lt_vf a, lt_vf b, lt_vf t) { return lt_vf_fma(t, lt_vf_sub(b, a), a); }
 static inline int lt_vi_any(lt_vi m) { return lt_vi_movemask(m) != 0; }

@@ -79,6 +79,8 @@ typedef struct lt_simd_selftest {
      * | lane(i) of the aligned load of a | aligned store of it], iout likewise from ai. a and
      * ai hold lanes elements (any alignment: they are copied to aligned memory first). */
     void (*basic)(const float *a, const int32_t *ai, float *fout, int32_t *iout);
+    /* For each vector v of `lanes` values: lt_vi_compress(a[v], m[v]) into out[v * lanes ..]. */
+    void (*compress)(const int32_t *a, const int32_t *m, int32_t *out, int nvec);
 } lt_simd_selftest;
 
 /* One table per compiled backend (platform/simd_selftest.simd.c, LT_SIMD_FN). */

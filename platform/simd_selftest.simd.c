@@ -251,9 +251,14 @@ static void st_basic(const float *a, const int32_t *ai, float *fout, int32_t *io
     memcpy(iout + 4 * LT_W, is, sizeof is);
 }
 
+static void st_compress(const int32_t *a, const int32_t *m, int32_t *out, int nvec)
+{
+    for (int v = 0; v < nvec; v++) lt_vi_storeu(out + v * LT_W, lt_vi_compress(lt_vi_loadu(a + v * LT_W), m[v]));
+}
+
 const lt_simd_selftest LT_SIMD_FN(lt_simd_selftest_table) = {
     LT_SIMD_NAME, LT_W, LT_SIMD_ALIGN,
     st_fop, st_cop, st_iop, st_i2f,
     st_load_mask, st_store_mask, st_load_mask_i, st_store_mask_i,
-    st_gather, st_gather_i, st_gather4, st_movemask, st_hsum, st_basic,
+    st_gather, st_gather_i, st_gather4, st_movemask, st_hsum, st_basic, st_compress,
 };

@@ -962,7 +962,8 @@ void lt_raster_tile_into(lt_raster *r, int tile, int worker, const lt_raster_vie
     const lt_rs_tri *ctris[MAX_CHUNKS];
     for (int c = 0; c < r->nchunks; c++) ctris[c] = r->chunks[c].tris;
     const size_t S = (size_t)out->stride;
-    lt_rs_resolve_job rj = {T, x0, y0, x1, y1, w->ref, w->depth, ctris, out->draw, out->tri, out->depth, out->b1, out->b2, S};
+    lt_rs_resolve_job rj = {T, x0, y0, x1, y1, w->ref, w->depth, ctris, out->draw, out->tri, out->depth, out->b1, out->b2, S,
+                            out->cov, out->ncov, out->one};
     r->resolve(&rj);
     if (w->overdraw && out->overdraw)
         for (int y = y0; y < y1; y++)
@@ -978,7 +979,7 @@ void lt_raster_tile(lt_raster *r, int tile, int worker)
     lt_raster_tile_rect(r, tile, &x0, &y0, &x1, &y1);
     const size_t W = (size_t)v->width, o0 = (size_t)y0 * W + (size_t)x0;
     lt_raster_view out = {v->draw + o0, v->tri + o0, v->b1 + o0, v->b2 + o0, v->depth + o0,
-                          v->overdraw ? v->overdraw + o0 : NULL, v->width};
+                          v->overdraw ? v->overdraw + o0 : NULL, v->width, NULL, NULL, NULL};
     lt_raster_tile_into(r, tile, worker, &out);
 }
 

@@ -103,12 +103,20 @@ void lt_raster_tile_rect(const lt_raster *r, int tile, int *x0, int *y0, int *x1
 
 /* A visibility buffer to raster a tile into: each array points at the tile's pixel (x0, y0), and
  * pixel (x0 + i, y0 + j) sits at [j * stride + i]. overdraw may be NULL (it is only written when
- * config.overdraw is set). */
+ * config.overdraw is set).
+ *
+ * With cov set, the covered pixels also come out left-packed, in row order, as tile pixel
+ * indices j * stride + i in cov (room for the tile's pixels plus 8), *ncov their count and *one
+ * their common draw (LT_RASTER_NONE when several, or none): a renderer's list of the pixels to
+ * shade, made while the resolve has them in registers. */
 typedef struct lt_raster_view {
     uint32_t *draw, *tri;
     float *b1, *b2;
     uint32_t *depth, *overdraw;
     int stride;
+    int32_t *cov;
+    int *ncov;
+    uint32_t *one;
 } lt_raster_view;
 
 /* Rasterizes one tile into the frame's visibility buffer: safe to call concurrently for different

@@ -74,7 +74,7 @@ typedef struct lt_rs_job {
     uint64_t fragments;    /* out */
 } lt_rs_job;
 
-/* One tile's resolve into the frame's visibility buffer (row stride W). */
+/* One tile's resolve into a visibility buffer (row stride W). */
 typedef struct lt_rs_resolve_job {
     int T, x0, y0, x1, y1;
     const uint32_t *ref;              /* T*T tile buffers */
@@ -83,6 +83,10 @@ typedef struct lt_rs_resolve_job {
     uint32_t *draw, *tri, *vdepth;    /* at the tile origin */
     float *b1, *b2;
     size_t W;
+    /* the left-packed covered pixels (lt_raster_view.cov), or cov NULL */
+    int32_t *cov;
+    int *ncov;      /* out: covered pixels */
+    uint32_t *one;  /* out: their common draw, or LT_RASTER_NONE */
 } lt_rs_resolve_job;
 
 /* Setup of a batch of LT_RS_BATCH unclipped, front-facing triangles of non-zero area: the

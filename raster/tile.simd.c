@@ -337,6 +337,14 @@ void LT_SIMD_FN(lt_rs_kernel)(lt_rs_job *job)
  * keeps the scalar loop, as does the scalar backend (its emulated selects cost more than they save). */
 static inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
+/* Appends a covered pixel to the left-packed list (lt_raster_view.cov). */
+static inline void pack_px(const lt_rs_resolve_job *job, int o, uint32_t draw)
+{
+    job->cov[(*job->ncov)++] = o;
+    if (*job->one == 0xfffffffeu) *job->one = draw;
+    else if (*job->one != draw) *job->one = 0xffffffffu;
+}
+
 static inline void resolve_px(const lt_rs_resolve_job *job, size_t o, int x, int y, uint32_t ref, int32_t z)
 {
     if (ref == 0xffffffffu) {
@@ -361,6 +369,7 @@ static inline void resolve_px(const lt_rs_resolve_job *job, size_t o, int x, int
     job->b1[o] = b1;
     job->b2[o] = b2;
     job->vdepth[o] = z < 0 ? 0u : z > (int32_t)(1u << 30) ? (1u << 30) : (uint32_t)z;
+    if (job->cov) pack_px(job, (int)o, t->draw);
 }
 
 #if (defined(LT_SIMD_BACKEND_NEON) && !defined(__aarch64__)) || defined(LT_SIMD_BACKEND_SCALAR)
@@ -378,6 +387,11 @@ static inline lt_vf vclamp01(lt_vf v)
 void LT_SIMD_FN(lt_rs_resolve)(const lt_rs_resolve_job *job)
 {
     const int T = job->T, nx = job->x1 - job->x0;
+    const int pack = job->cov != NULL;
+    if (pack) {
+        *job->ncov = 0;
+        *job->one = 0xfffffffeu; /* none yet */
+    }
     for (int y = job->y0; y < job->y1; y++) {
         const size_t ro = (size_t)(y - job->y0) * job->W;
         const uint32_t *lr = &job->ref[(size_t)(y - job->y0) * (size_t)T];
@@ -391,7 +405,8 @@ void LT_SIMD_FN(lt_rs_resolve)(const lt_rs_resolve_job *job)
             lt_vi rv = lt_vi_loadu((const int32_t *)(const void *)(lr + i));
             lt_vi zv = lt_vi_min(lt_vi_max(lt_vi_loadu(ld + i), zmin), zmax);
             lt_vi_storeu((int32_t *)(void *)(job->vdepth + o), lt_vi_select(lt_vi_eq(rv, none), none, zv));
-            int todo = ~lt_vi_movemask(lt_vi_eq(rv, none)) & ((1 << LT_W) - 1);
+            const int covered = ~lt_vi_movemask(lt_vi_eq(rv, none)) & ((1 << LT_W) - 1);
+            int todo = covered;
             lt_vi dv = none, tv = none;
             lt_vf b1 = lt_vf_zero(), b2 = lt_vf_zero();
             while (todo) {
@@ -408,9 +423,12 @@ void LT_SIMD_FN(lt_rs_resolve)(const lt_rs_resolve_job *job)
                 lt_vf nw = lt_vf_add(lt_vf_add(lt_vf_set1(t->nw[0]), lt_vf_mul(lt_vf_set1(t->nw[1]), fu)),
                                      lt_vf_mul(lt_vf_set1(t->nw[2]), fv));
                 lt_vf rw = lt_vf_div(lt_vf_set1(1.0f), nw);
-                lt_vi ok = lt_vi_and(m, lt_vf_gt(nw, lt_vf_zero()));
-                b1 = lt_vf_select(ok, vclamp01(lt_vf_mul(n1, rw)), lt_vf_select(m, lt_vf_zero(), b1));
-                b2 = lt_vf_select(ok, vclamp01(lt_vf_mul(n2, rw)), lt_vf_select(m, lt_vf_zero(), b2));
+                lt_vi ok = lt_vf_gt(nw, lt_vf_zero());
+                /* this triangle's barycentrics (0 where 1/w is not positive) */
+                lt_vf c1 = lt_vf_select(ok, vclamp01(lt_vf_mul(n1, rw)), lt_vf_zero());
+                lt_vf c2 = lt_vf_select(ok, vclamp01(lt_vf_mul(n2, rw)), lt_vf_zero());
+                b1 = lt_vf_select(m, c1, b1);
+                b2 = lt_vf_select(m, c2, b2);
                 dv = lt_vi_select(m, lt_vi_set1((int32_t)t->draw), dv);
                 tv = lt_vi_select(m, lt_vi_set1((int32_t)t->tri), tv);
             }
@@ -418,8 +436,19 @@ void LT_SIMD_FN(lt_rs_resolve)(const lt_rs_resolve_job *job)
             lt_vi_storeu((int32_t *)(void *)(job->tri + o), tv);
             lt_vf_storeu(job->b1 + o, b1);
             lt_vf_storeu(job->b2 + o, b2);
+            if (pack && covered) {
+                const int n = *job->ncov;
+                lt_vi_storeu(job->cov + n, lt_vi_compress(lt_vi_add(iota, lt_vi_set1((int32_t)o)), covered));
+                *job->ncov = n + __builtin_popcount((unsigned)covered);
+                /* the draw of every covered lane: the first one's, or none when they differ */
+                const uint32_t d0 = *job->one == 0xfffffffeu ? (uint32_t)lt_vi_lane(dv, __builtin_ctz((unsigned)covered))
+                                                             : *job->one;
+                const int same = lt_vi_movemask(lt_vi_eq(dv, lt_vi_set1((int32_t)d0))) & covered;
+                *job->one = same == covered ? d0 : 0xffffffffu;
+            }
         }
 #endif
         for (; i < nx; i++) resolve_px(job, ro + (size_t)i, job->x0 + i, y, lr[i], ld[i]);
     }
+    if (pack && *job->one == 0xfffffffeu) *job->one = 0xffffffffu; /* nothing covered */
 }

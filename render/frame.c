@@ -341,8 +341,12 @@ static int tile_runs(worker *w, int T, int nx, int ny, int *ndraws)
     return nc;
 }
 
-/* World position and normal of every covered pixel, run by run, into the slots (SIMD); the tail
- * past the last run gets harmless values. Then the normal AOV. */
+static void attributes_tail(lt_frame *f, worker *w, int nc);
+static void normal_aov(lt_frame *f, worker *w, int nc, int x0, int y0);
+
+/* World position and normal of every covered pixel, run by run, into the slots (SIMD): for tiles
+ * of several draws, whose runs are not in tile order. The tail past the last run gets harmless
+ * values. Then the normal AOV. */
 static void tile_attributes(lt_frame *f, worker *w, int nc, int nd, int x0, int y0)
 {
     const lt_render_scene *sc = f->sc;
@@ -354,11 +358,24 @@ static void tile_attributes(lt_frame *f, worker *w, int nc, int nd, int x0, int 
         lt_tile_interp(n, w->pix + base, w->vtri, w->vb1, w->vb2, sc->draws[d].raster.indices, f->wv + f->voff[d] * 6, o);
         base += n;
     }
+    attributes_tail(f, w, nc);
+    normal_aov(f, w, nc, x0, y0);
+}
+
+/* The slots past the last run get harmless values: the kernels read whole vectors. */
+static void attributes_tail(lt_frame *f, worker *w, int nc)
+{
+    float *const *a = w->a;
     for (int i = nc; i < nc + PAD; i++) {
         for (int k = 0; k < 6; k++) a[k][i] = 0;
         a[5][i] = 1;
-        a[2][i] = sc->camera.eye[2] - 1;
+        a[2][i] = f->sc->camera.eye[2] - 1;
     }
+}
+
+static void normal_aov(lt_frame *f, worker *w, int nc, int x0, int y0)
+{
+    float *const *a = w->a;
     if (f->normal) {
         const int T = f->cfg.tile_size;
         for (int i = 0; i < nc; i++) {
@@ -379,16 +396,25 @@ static void tile_task(void *ctx, int tile, int wi)
     const lt_render_scene *sc = f->sc;
     const lt_path *path = f->path;
     const int T = f->cfg.tile_size;
+    const int world = (path->ops->flags & LT_PATH_WORLD) != 0;
     uint64_t t0 = lt_clock_ns();
-    const lt_raster_view view = {w->vdraw, w->vtri, w->vb1, w->vb2, w->vdepth, w->vover, T};
+    /* the raster hands over the covered pixels left-packed in tile order, which is the run order
+     * of a tile of one draw; a tile of several draws is grouped into runs here */
+    int nc = 0, nd = 0;
+    uint32_t one = LT_RASTER_NONE;
+    const lt_raster_view view = {w->vdraw, w->vtri, w->vb1, w->vb2, w->vdepth, w->vover, T, w->pix, &nc, &one};
     lt_raster_tile_into(f->r, tile, wi, &view);
     uint64_t t1 = lt_clock_ns();
     int x0, y0, x1, y1;
     lt_raster_tile_rect(f->r, tile, &x0, &y0, &x1, &y1);
     int nb = tile_background(f, w, x0, y0, x1, y1);
     uint64_t tb = lt_clock_ns();
-    int nd, nc = tile_runs(w, T, x1 - x0, y1 - y0, &nd);
-    const int world = (path->ops->flags & LT_PATH_WORLD) != 0;
+    if (one != LT_RASTER_NONE) {
+        nd = 1;
+        w->distinct[0] = one;
+        w->count[one] = (uint32_t)nc;
+    } else if (nc > 0)
+        nc = tile_runs(w, T, x1 - x0, y1 - y0, &nd);
     if (world || f->normal) tile_attributes(f, w, nc, nd, x0, y0);
     lt_path_run run = {0};
     run.tri = w->vtri;

@@ -80,7 +80,7 @@ static void sub_to_ndc(int64_t X, int64_t Y, int W, int H, float *out)
 
 static lt_raster *mk(int W, int H, int T, int workers)
 {
-    lt_raster_config c = {W, H, T, workers, 1};
+    lt_raster_config c = {W, H, T, workers, 1, 0};
     lt_raster *r = lt_raster_create(&c, NULL, 0);
     assert_non_null(r);
     return r;
@@ -470,13 +470,13 @@ static void test_config(void **state)
 {
     (void)state;
     char err[128];
-    lt_raster_config bad = {0, 10, 32, 1, 0};
+    lt_raster_config bad = {0, 10, 32, 1, 0, 0};
     assert_null(lt_raster_create(&bad, err, sizeof err));
     assert_non_null(strstr(err, "viewport"));
-    lt_raster_config bad2 = {10, 10, 48, 1, 0};
+    lt_raster_config bad2 = {10, 10, 48, 1, 0, 0};
     assert_null(lt_raster_create(&bad2, err, sizeof err));
     assert_non_null(strstr(err, "tile size 48"));
-    lt_raster_config ok = {37, 29, 0, 0, 0};
+    lt_raster_config ok = {37, 29, 0, 0, 0, 0};
     lt_raster *r = lt_raster_create(&ok, err, sizeof err);
     assert_non_null(r);
     const int T = LT_RASTER_DEFAULT_TILE;
@@ -492,6 +492,70 @@ static void test_config(void **state)
     lt_raster_destroy(r);
 }
 
+/* A tile rastered into a buffer of its own (lt_raster_tile_into, stride = tile size) holds the
+ * bits of the frame-sized buffer, and its left-packed covered pixels are exactly the covered ones
+ * in row order, with their common draw only where one draw covers the tile: every backend, both
+ * tile sizes, an 80 x 72 viewport (partial tiles), two overlapping draws. */
+static void test_tile_into(void **state)
+{
+    (void)state;
+    const int W = 80, H = 72;
+    float pos[] = {-1.4f, -1.2f, -3.0f, 1.3f, -1.0f, -3.2f, 0.2f, 1.4f, -2.8f, -0.3f, -0.6f, -2.0f, 0.9f, -0.2f, -2.2f, 0.1f, 0.8f, -2.1f};
+    uint32_t idx0[] = {0, 1, 2}, idx1[] = {3, 4, 5};
+    lt_raster_draw dr[2] = {{pos, idx0, 6, 1, {0}, 0}, {pos, idx1, 6, 1, {0}, 0}};
+    lt_raster_mat_identity(dr[0].model);
+    lt_raster_mat_identity(dr[1].model);
+    lt_raster_camera cam;
+    lt_raster_mat_identity(cam.view);
+    lt_raster_mat_perspective(cam.proj, 60.0, (double)W / H, 0.1, 50.0);
+    const lt_simd_backend keep = lt_simd_active();
+    int checked = 0, single = 0, mixed = 0;
+    for (int b = 0; b < LT_SIMD_COUNT; b++) {
+        if (!lt_simd_available((lt_simd_backend)b)) continue;
+        lt_simd_set((lt_simd_backend)b);
+        for (int T = 32; T <= 64; T *= 2) {
+            lt_raster *r = mk(W, H, T, 1);
+            assert_int_equal(lt_raster_setup(r, &cam, dr, 2, NULL), 0);
+            lt_raster_run(r, NULL);
+            const lt_raster_vis *v = lt_raster_vis_get(r);
+            uint32_t dw[64 * 64], tr[64 * 64], dp[64 * 64], od[64 * 64];
+            float b1[64 * 64], b2[64 * 64];
+            int32_t cov[64 * 64 + 8];
+            for (int t = 0; t < lt_raster_tile_count(r); t++) {
+                int x0, y0, x1, y1, nc = -1;
+                uint32_t one = 7;
+                lt_raster_tile_rect(r, t, &x0, &y0, &x1, &y1);
+                const lt_raster_view view = {dw, tr, b1, b2, dp, od, T, cov, &nc, &one};
+                lt_raster_tile_into(r, t, 0, &view);
+                int n = 0;
+                uint32_t d0 = LT_RASTER_NONE;
+                int several = 0;
+                for (int y = y0; y < y1; y++)
+                    for (int x = x0; x < x1; x++) {
+                        const size_t g = (size_t)y * W + (size_t)x;
+                        const int l = (y - y0) * T + (x - x0);
+                        if (dw[l] != v->draw[g] || tr[l] != v->tri[g] || dp[l] != v->depth[g] || od[l] != v->overdraw[g] ||
+                            memcmp(&b1[l], &v->b1[g], 4) != 0 || memcmp(&b2[l], &v->b2[g], 4) != 0)
+                            fail_msg("%s T %d pixel (%d, %d): the tile differs from the frame", lt_simd_name((lt_simd_backend)b), T, x, y);
+                        if (v->draw[g] == LT_RASTER_NONE) continue;
+                        if (n >= nc || cov[n] != l) fail_msg("pixel (%d, %d): not the %d-th packed", x, y, n);
+                        n++;
+                        if (d0 == LT_RASTER_NONE) d0 = v->draw[g];
+                        else if (d0 != v->draw[g]) several = 1;
+                    }
+                assert_int_equal(n, nc);
+                assert_int_equal(one, several ? LT_RASTER_NONE : d0);
+                single += !several && n > 0;
+                mixed += several;
+                checked++;
+            }
+            lt_raster_destroy(r);
+        }
+    }
+    lt_simd_set(keep);
+    assert_true(checked > 0 && single > 0 && mixed > 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -505,6 +569,7 @@ int main(void)
         cmocka_unit_test(test_depth_order_invariance),
         cmocka_unit_test(test_depth_test),
         cmocka_unit_test(test_config),
+        cmocka_unit_test(test_tile_into),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -889,6 +889,32 @@ static void test_gather(void **state)
     assert_int_equal(bad, 0);
 }
 
+/* Left-packing: every mask of the backend's width, against a loop. */
+static void test_compress(void **state)
+{
+    (void)state;
+    lt_simd_backend bs[LT_SIMD_COUNT];
+    int nb = backends(bs), bad = 0;
+    enum { MAXW = 8, NV = 256 };
+    static int32_t a[NV * MAXW], m[NV], out[NV * MAXW];
+    for (int k = 0; k < nb; k++) {
+        const lt_simd_selftest *t = lt_simd_selftest_get(bs[k]);
+        const int L = t->lanes, nm = 1 << L;
+        for (int v = 0; v < nm; v++) {
+            m[v] = v;
+            for (int i = 0; i < L; i++) a[v * L + i] = rand_int();
+        }
+        t->compress(a, m, out, nm);
+        for (int v = 0; v < nm; v++) {
+            int n = 0;
+            for (int i = 0; i < L; i++)
+                if (v >> i & 1) bad += out[v * L + n++] != a[v * L + i];
+        }
+        if (bad) print_message("%s compress: %d wrong\n", t->name, bad);
+    }
+    assert_int_equal(bad, 0);
+}
+
 static void test_movemask_any_all(void **state)
 {
     (void)state;
@@ -1017,6 +1043,7 @@ int main(void)
         cmocka_unit_test(test_masked_load_store),
         cmocka_unit_test(test_masked_ops_at_page_edges),
         cmocka_unit_test(test_gather),
+        cmocka_unit_test(test_compress),
         cmocka_unit_test(test_movemask_any_all),
         cmocka_unit_test(test_hsum),
         cmocka_unit_test(test_construction_and_lanes),
