@@ -46,6 +46,7 @@ typedef struct rs_chunk {
     size_t nentries, ecap;
     uint64_t t0, t1;  /* global triangle range */
     int overflow;
+    int failed;       /* out of memory growing the chunk's arrays */
     lt_raster_stats st;
 } rs_chunk;
 
@@ -74,6 +75,8 @@ struct lt_raster {
     lt_rs_kernel_fn kernel; /* chosen in lt_raster_setup, on the caller's thread */
     lt_rs_resolve_fn resolve;
     lt_rs_setup_batch_fn setup_batch;
+    lt_raster_vertex_fn hook;
+    void *hook_ctx;
     lt_raster_vis vis;
     lt_raster_stats st;
     /* the frame being set up */
@@ -302,10 +305,17 @@ static int draw_of_vertex(const lt_raster *r, uint64_t v)
     return lo;
 }
 
+void lt_raster_set_vertex_hook(lt_raster *r, lt_raster_vertex_fn fn, void *ctx)
+{
+    r->hook = fn;
+    r->hook_ctx = ctx;
+}
+
 static void vertex_task(void *ctx, int piece, int worker)
 {
     (void)worker;
     lt_raster *r = ctx;
+    if (r->hook) r->hook(r->hook_ctx, piece, r->vpieces);
     uint64_t v0 = r->nv_total * (uint64_t)piece / (uint64_t)r->vpieces;
     uint64_t v1 = r->nv_total * (uint64_t)(piece + 1) / (uint64_t)r->vpieces;
     if (v0 >= v1) return;
@@ -790,6 +800,29 @@ static void bin_task(void *ctx, int ci, int worker)
     ch->counts[0] = 0;
 }
 
+/* Setup then binning of one chunk in one task: binning reads only its own chunk's triangles and
+ * counts, so no barrier between the two is needed, and a frame pays one fork/join for both. A
+ * chunk whose triangle array fills (clipping can make up to 8 of one) grows it and runs again. */
+static void setup_bin_task(void *ctx, int ci, int worker)
+{
+    lt_raster *r = ctx;
+    rs_chunk *ch = &r->chunks[ci];
+    ch->failed = 0;
+    setup_task(ctx, ci, worker);
+    while (ch->overflow) {
+        if (grow((void **)&ch->tris, &ch->cap, ch->cap * 2, sizeof *ch->tris) != 0) {
+            ch->failed = 1;
+            return;
+        }
+        setup_task(ctx, ci, worker);
+    }
+    if (ch->nentries > 0xffffffffu || grow((void **)&ch->entries, &ch->ecap, ch->nentries, sizeof *ch->entries) != 0) {
+        ch->failed = 1;
+        return;
+    }
+    bin_task(ctx, ci, worker);
+}
+
 static void run_pool(lt_pool *pool, int count, lt_pool_fn fn, void *ctx)
 {
     if (pool) lt_pool_for(pool, count, fn, ctx);
@@ -863,24 +896,9 @@ int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_d
         size_t want = (size_t)(ch->t1 - ch->t0) + 16;
         if (grow((void **)&ch->tris, &ch->cap, want, sizeof *ch->tris) != 0) goto fail;
     }
-    run_pool(pool, nch, setup_task, r);
-    for (;;) {
-        int again = 0;
-        for (int c = 0; c < nch; c++) {
-            rs_chunk *ch = &r->chunks[c];
-            if (!ch->overflow) continue;
-            if (grow((void **)&ch->tris, &ch->cap, ch->cap * 2, sizeof *ch->tris) != 0) goto fail;
-            setup_task(r, c, 0);
-            again |= ch->overflow;
-        }
-        if (!again) break;
-    }
-    for (int c = 0; c < nch; c++) {
-        rs_chunk *ch = &r->chunks[c];
-        if (ch->nentries > 0xffffffffu) goto fail;
-        if (grow((void **)&ch->entries, &ch->ecap, ch->nentries, sizeof *ch->entries) != 0) goto fail;
-    }
-    run_pool(pool, nch, bin_task, r);
+    run_pool(pool, nch, setup_bin_task, r);
+    for (int c = 0; c < nch; c++)
+        if (r->chunks[c].failed) goto fail;
     size_t maxlist = 0;
     for (int t = 0; t < r->ntiles; t++) {
         size_t n = 0;

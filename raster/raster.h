@@ -96,6 +96,13 @@ void lt_raster_destroy(lt_raster *r);
 int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_draw *draws, int ndraws,
                     lt_pool *pool);
 
+/* Per-vertex work of the caller's own (a renderer's world-space transform) run inside the vertex
+ * pass of every following lt_raster_setup, so that a frame pays one fork/join for both:
+ * fn(ctx, piece, npieces) once for each piece, on whichever worker runs that piece of the
+ * vertices. fn NULL removes it. */
+typedef void (*lt_raster_vertex_fn)(void *ctx, int piece, int npieces);
+void lt_raster_set_vertex_hook(lt_raster *r, lt_raster_vertex_fn fn, void *ctx);
+
 int lt_raster_tile_size(const lt_raster *r);
 int lt_raster_tile_count(const lt_raster *r);
 /* The pixel rectangle [x0, x1) x [y0, y1) of a tile (tiles are row-major). */

@@ -44,6 +44,7 @@ struct lt_frame {
     lt_raster_draw *rd; /* the raster's view of the draws */
     float *wv;          /* per frame: world-space position and normal of every vertex, 6 floats each */
     size_t *voff;       /* first vertex of each draw in wv */
+    size_t nv;          /* vertices of all draws */
     size_t wv_cap;
     int xf_cap;
     const lt_render_scene *sc;
@@ -457,19 +458,31 @@ static void tile_task(void *ctx, int tile, int wi)
 }
 
 /* The shading half of the vertex stage: every vertex to world space once per frame, so a pixel
- * interpolates world attributes directly. Indices >= nv are dropped by the raster, never read. */
-static void world_task(void *ctx, int d, int wk)
+ * interpolates world attributes directly; run by the raster inside its vertex pass (one fork/join
+ * for both), piece by piece of the vertices of all draws. Indices >= nv are dropped by the
+ * raster, never read. */
+static void world_piece(void *ctx, int piece, int npieces)
 {
-    (void)wk;
     lt_frame *f = ctx;
-    const lt_render_draw *dr = &f->sc->draws[d];
-    const float *M = f->xf + (size_t)d * 21, *Nm = M + 12;
-    float *o = f->wv + f->voff[d] * 6;
-    for (uint32_t i = 0; i < dr->raster.nv; i++, o += 6) {
-        const float *p = dr->raster.positions + 3 * (size_t)i, *n = dr->normals + 3 * (size_t)i;
-        for (int k = 0; k < 3; k++) {
-            o[k] = M[k * 4] * p[0] + M[k * 4 + 1] * p[1] + M[k * 4 + 2] * p[2] + M[k * 4 + 3];
-            o[3 + k] = Nm[k * 3] * n[0] + Nm[k * 3 + 1] * n[1] + Nm[k * 3 + 2] * n[2];
+    const lt_render_scene *sc = f->sc;
+    const size_t nv = f->nv;
+    const size_t v0 = nv * (size_t)piece / (size_t)npieces, v1 = nv * (size_t)(piece + 1) / (size_t)npieces;
+    int d = 0;
+    while (d + 1 < sc->ndraws && f->voff[d + 1] <= v0) d++;
+    for (size_t v = v0; v < v1; d++) {
+        const lt_render_draw *dr = &sc->draws[d];
+        const size_t vend = f->voff[d] + dr->raster.nv < v1 ? f->voff[d] + dr->raster.nv : v1;
+        float M[21]; /* in locals: the stores through o cannot force reloads */
+        memcpy(M, f->xf + (size_t)d * 21, sizeof M);
+        const float *Nm = M + 12;
+        float *o = f->wv + v * 6;
+        for (; v < vend; v++, o += 6) {
+            const size_t i = v - f->voff[d];
+            const float *p = dr->raster.positions + 3 * i, *n = dr->normals + 3 * i;
+            for (int k = 0; k < 3; k++) {
+                o[k] = M[k * 4] * p[0] + M[k * 4 + 1] * p[1] + M[k * 4 + 2] * p[2] + M[k * 4 + 3];
+                o[3 + k] = Nm[k * 3] * n[0] + Nm[k * 3 + 1] * n[1] + Nm[k * 3 + 2] * n[2];
+            }
         }
     }
 }
@@ -520,26 +533,25 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
         f->voff[i] = vo;
         vo += sc->draws[i].raster.nv;
     }
-    uint64_t tv = lt_clock_ns();
-    if (pool)
-        lt_pool_for(pool, sc->ndraws, world_task, f);
-    else
-        for (int i = 0; i < sc->ndraws; i++) world_task(f, i, 0);
-    double world_ms = lt_clock_ms_since(tv);
-    if (path->ops->begin_frame) {
-        lt_path_frame pf = {sc, f->wv, vo, f->cfg.width, f->cfg.height};
-        if (path->ops->begin_frame(path->made.state, &pf, err, errn) != 0) return -1;
-    }
+    f->nv = vo;
     for (int i = 0; i < f->nw; i++)
         f->w[i].raster_ns = f->w[i].bg_ns = f->w[i].shade_ns = f->w[i].out_ns = f->w[i].shaded = f->w[i].background = 0;
     atomic_store(&f->tiles_done, 0);
 
     lt_raster_draw *rd = f->rd;
     for (int i = 0; i < sc->ndraws; i++) rd[i] = sc->draws[i].raster;
-    if (lt_raster_setup(f->r, &sc->camera.raster, rd, sc->ndraws, pool) != 0) {
+    lt_raster_set_vertex_hook(f->r, world_piece, f);
+    int rc = lt_raster_setup(f->r, &sc->camera.raster, rd, sc->ndraws, pool);
+    lt_raster_set_vertex_hook(f->r, NULL, NULL);
+    if (rc != 0) {
         if (err && errn) snprintf(err, errn, "out of memory in the raster setup");
         return -1;
     }
+    if (path->ops->begin_frame) {
+        lt_path_frame pf = {sc, f->wv, vo, f->cfg.width, f->cfg.height};
+        if (path->ops->begin_frame(path->made.state, &pf, err, errn) != 0) return -1;
+    }
+
     int nt = lt_raster_tile_count(f->r);
     if (pool)
         lt_pool_for(pool, nt, tile_task, f);
@@ -557,7 +569,7 @@ int lt_frame_render(lt_frame *f, const lt_render_scene *sc, const lt_path *path,
         f->st.shaded += f->w[i].shaded;
         f->st.background += f->w[i].background;
     }
-    f->st.vertex_ms = rs.vertex_ms + world_ms;
+    f->st.vertex_ms = rs.vertex_ms; /* the world transform runs inside it */
     f->st.bin_ms = rs.bin_ms;
     f->st.raster_ms = (double)rn / 1e6 / used;
     f->st.background_ms = (double)bn / 1e6 / used;

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "platform/simd_backend.h"
+#include "platform/threads.h"
 #include "raster/raster.h"
 
 static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
@@ -556,6 +557,47 @@ static void test_tile_into(void **state)
     assert_true(checked > 0 && single > 0 && mixed > 0);
 }
 
+/* The vertex hook runs inside the vertex pass: every piece exactly once, with one count, whether
+ * the pass runs on a pool or on this thread; removed, it runs no more. */
+typedef struct hook_log {
+    int calls[64], npieces, bad;
+} hook_log;
+static void hook_fn(void *ctx, int piece, int npieces)
+{
+    hook_log *h = ctx;
+    const int seen = __atomic_exchange_n(&h->npieces, npieces, __ATOMIC_RELAXED);
+    if (piece < 0 || piece >= 64 || (seen && npieces != seen)) __atomic_fetch_add(&h->bad, 1, __ATOMIC_RELAXED);
+    else __atomic_fetch_add(&h->calls[piece], 1, __ATOMIC_RELAXED);
+}
+static void test_vertex_hook(void **state)
+{
+    (void)state;
+    float pos[] = {-1, -1, -3, 1, -1, -3, 0, 1, -3};
+    uint32_t idx[] = {0, 1, 2};
+    lt_raster_draw dr = {pos, idx, 3, 1, {0}, 0};
+    lt_raster_mat_identity(dr.model);
+    lt_raster_camera cam;
+    lt_raster_mat_identity(cam.view);
+    lt_raster_mat_perspective(cam.proj, 60.0, 1.0, 0.1, 50.0);
+    lt_pool *pool = lt_pool_create(2);
+    assert_non_null(pool);
+    for (int p = 0; p < 2; p++) {
+        lt_raster *r = mk(32, 32, 32, 2);
+        hook_log h;
+        memset(&h, 0, sizeof h);
+        lt_raster_set_vertex_hook(r, hook_fn, &h);
+        assert_int_equal(lt_raster_setup(r, &cam, &dr, 1, p ? pool : NULL), 0);
+        assert_int_equal(h.bad, 0);
+        assert_true(h.npieces >= 1 && h.npieces <= 64);
+        for (int i = 0; i < h.npieces; i++) assert_int_equal(h.calls[i], 1);
+        lt_raster_set_vertex_hook(r, NULL, NULL);
+        assert_int_equal(lt_raster_setup(r, &cam, &dr, 1, p ? pool : NULL), 0);
+        for (int i = 0; i < h.npieces; i++) assert_int_equal(h.calls[i], 1);
+        lt_raster_destroy(r);
+    }
+    lt_pool_destroy(pool);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -570,6 +612,7 @@ int main(void)
         cmocka_unit_test(test_depth_test),
         cmocka_unit_test(test_config),
         cmocka_unit_test(test_tile_into),
+        cmocka_unit_test(test_vertex_hook),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
