@@ -13,6 +13,12 @@
 
 #define K_2P112 0x1p112f /* 2^112: rebias a half's exponent field to float's */
 
+/* The D and L formats are compile-time arguments of every fetch below: each entry point is
+ * instantiated per format pair (FORMATS at the end), so a chunk carries no format switch and no
+ * call, and the lanes' indices are extracted once for all the gathers that share them (callgrind:
+ * docs/render.md). L formats other than f32 and f16 take the RGB9E5 branch, as before. */
+#define LT_FETCH static inline __attribute__((always_inline))
+
 void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
                                const float *const nrm[3], const float eye[3], float *const out[3]);
 void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
@@ -36,16 +42,16 @@ typedef struct {
     lt_vf r, g, b;
 } rgb_v;
 
-static inline rgb_v texel(const lt_si_lmap *map, lt_vi idx)
+LT_FETCH rgb_v texel(const lt_si_lmap *map, const int lf, lt_vi idx)
 {
     rgb_v o;
-    if (map->fmt == LT_LFMT_F32) {
+    if (lf == LT_LFMT_F32) {
         const float *f = map->data;
         lt_vi i3 = lt_vi_add(lt_vi_add(idx, idx), idx);
         o.r = lt_vf_gather(f, i3);
         o.g = lt_vf_gather(f, lt_vi_add(i3, lt_vi_set1(1)));
         o.b = lt_vf_gather(f, lt_vi_add(i3, lt_vi_set1(2)));
-    } else if (map->fmt == LT_LFMT_F16) {
+    } else if (lf == LT_LFMT_F16) {
         const int32_t *w = map->data;
         lt_vi i2 = lt_vi_add(idx, idx);
         lt_vi w0 = lt_vi_gather(w, i2), w1 = lt_vi_gather(w, lt_vi_add(i2, lt_vi_set1(1)));
@@ -68,9 +74,9 @@ static inline rgb_v texel(const lt_si_lmap *map, lt_vi idx)
  * each other: f32 and f16 with two row gathers of four words (tables/lmap.h layouts), RGB9E5 with
  * two plain gathers (a row gather could read past the last level's end). The same bits as two
  * texel() calls. */
-static inline void texel_pair(const lt_si_lmap *map, lt_vi idx, rgb_v *a, rgb_v *b)
+LT_FETCH void texel_pair(const lt_si_lmap *map, const int lf, lt_vi idx, rgb_v *a, rgb_v *b)
 {
-    if (map->fmt == LT_LFMT_F32) {
+    if (lf == LT_LFMT_F32) {
         const int32_t *f = map->data;
         lt_vi i3 = lt_vi_add(lt_vi_add(idx, idx), idx), p[4], q[4];
         lt_vi_gather4(f, i3, p);                         /* a.r a.g a.b b.r */
@@ -81,7 +87,7 @@ static inline void texel_pair(const lt_si_lmap *map, lt_vi idx, rgb_v *a, rgb_v 
         b->r = lt_vi_as_vf(q[1]);
         b->g = lt_vi_as_vf(q[2]);
         b->b = lt_vi_as_vf(q[3]);
-    } else if (map->fmt == LT_LFMT_F16) {
+    } else if (lf == LT_LFMT_F16) {
         lt_vi p[4];
         lt_vi_gather4((const int32_t *)map->data, lt_vi_add(idx, idx), p); /* a.w0 a.w1 b.w0 b.w1 */
         a->r = half_lo(p[0]);
@@ -91,8 +97,8 @@ static inline void texel_pair(const lt_si_lmap *map, lt_vi idx, rgb_v *a, rgb_v 
         b->g = half_hi(p[2]);
         b->b = half_lo(p[3]);
     } else {
-        *a = texel(map, idx);
-        *b = texel(map, lt_vi_add(idx, lt_vi_set1(1)));
+        *a = texel(map, lf, idx);
+        *b = texel(map, lf, lt_vi_add(idx, lt_vi_set1(1)));
     }
 }
 
@@ -118,7 +124,7 @@ static inline void octa(lt_vf x, lt_vf y, lt_vf z, lt_vf *u, lt_vf *v)
 }
 
 /* Bilinear on one padded level (tables/lmap.c's sampler). */
-static inline rgb_v bilinear(const lt_si_lmap *map, int32_t off, int32_t n, lt_vf u, lt_vf v)
+LT_FETCH rgb_v bilinear(const lt_si_lmap *map, const int lf, int32_t off, int32_t n, lt_vf u, lt_vf v)
 {
     lt_vf nf = lt_vf_set1((float)n), h = lt_vf_set1(0.5f);
     lt_vf fx = lt_vf_fma(u, nf, h), fy = lt_vf_fma(v, nf, h);
@@ -129,8 +135,8 @@ static inline rgb_v bilinear(const lt_si_lmap *map, int32_t off, int32_t n, lt_v
     lt_vi i00 = lt_vi_add(lt_vi_set1(off), lt_vi_add(lt_vi_mullo(y0, stride), x0));
     lt_vi i01 = lt_vi_add(i00, stride); /* the taps: i00, i00 + 1, i01, i01 + 1 */
     rgb_v a, b, c, d;
-    texel_pair(map, i00, &a, &b);
-    texel_pair(map, i01, &c, &d);
+    texel_pair(map, lf, i00, &a, &b);
+    texel_pair(map, lf, i01, &c, &d);
     rgb_v o;
     lt_vf top, bot;
     top = lt_vf_lerp(a.r, b.r, tx);
@@ -146,11 +152,11 @@ static inline rgb_v bilinear(const lt_si_lmap *map, int32_t off, int32_t n, lt_v
 }
 
 /* Lerped slice value of one D quantity in present-slot order. */
-static inline lt_vf dfetch(const lt_si_tables *t, const lt_si_mat *mm, int slot, int q, lt_vi i, lt_vf f)
+LT_FETCH lt_vf dfetch(const lt_si_tables *t, const int df, const lt_si_mat *mm, int slot, int q, lt_vi i, lt_vf f)
 {
     int N = t->mu_res;
     lt_vf a, b;
-    switch (t->dfmt) {
+    switch (df) {
     case LT_TAB_F32: {
         const float *d = (const float *)t->d + mm->dbase + slot * N;
         a = lt_vf_gather(d, i);
@@ -200,7 +206,7 @@ static inline lt_vf finite_pos(lt_vf x) { return lt_vf_min(lt_vf_max(x, lt_vf_ze
 
 /* One chunk of LT_W pixels of material mm from SoA slots [i, i + LT_W). */
 /* always inlined: as a call it re-made every broadcast per chunk (measured 2.6 % more instructions) */
-static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_tables *t, const lt_si_mat *mm,
+static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_tables *t, const int df, const int lf, const lt_si_mat *mm,
                                                               const float *const p[3], const float *const nrm[3],
                                                               const float eye[3], int i)
 {
@@ -236,16 +242,16 @@ static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_table
         }
         lt_vf u, v;
         octa(rx, ry, rz, &u, &v);
-        rgb_v L = bilinear(&t->lspec, mm->lvl_off[0], mm->lvl_n[0], u, v);
+        rgb_v L = bilinear(&t->lspec, lf, mm->lvl_off[0], mm->lvl_n[0], u, v);
         if (mm->lvl_t > 0) {
-            rgb_v L1 = bilinear(&t->lspec, mm->lvl_off[1], mm->lvl_n[1], u, v);
+            rgb_v L1 = bilinear(&t->lspec, lf, mm->lvl_off[1], mm->lvl_n[1], u, v);
             L.r = lt_vf_lerp(L.r, L1.r, lvt);
             L.g = lt_vf_lerp(L.g, L1.g, lvt);
             L.b = lt_vf_lerp(L.b, L1.b, lvt);
         }
-        acc_r = lt_vf_mul(L.r, dfetch(t, mm, slot_ss + 0, 0, xi, fr));
-        acc_g = lt_vf_mul(L.g, dfetch(t, mm, slot_ss + 1, 1, xi, fr));
-        acc_b = lt_vf_mul(L.b, dfetch(t, mm, slot_ss + 2, 2, xi, fr));
+        acc_r = lt_vf_mul(L.r, dfetch(t, df, mm, slot_ss + 0, 0, xi, fr));
+        acc_g = lt_vf_mul(L.g, dfetch(t, df, mm, slot_ss + 1, 1, xi, fr));
+        acc_b = lt_vf_mul(L.b, dfetch(t, df, mm, slot_ss + 2, 2, xi, fr));
     }
     if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
         lt_vf b[9];
@@ -261,14 +267,14 @@ static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_table
         b[7] = lt_vf_mul(k2, lt_vf_mul(nx, nz));
         b[8] = lt_vf_mul(lt_vf_set1(0.54627421529603959f), lt_vf_sub(lt_vf_mul(nx, nx), lt_vf_mul(ny, ny)));
         if (lobes & LT_SI_LOBE_MS) {
-            acc_r = lt_vf_fma(sh_dot(mm->sh[0][0], b), dfetch(t, mm, slot_ms + 0, 3, xi, fr), acc_r);
-            acc_g = lt_vf_fma(sh_dot(mm->sh[0][1], b), dfetch(t, mm, slot_ms + 1, 4, xi, fr), acc_g);
-            acc_b = lt_vf_fma(sh_dot(mm->sh[0][2], b), dfetch(t, mm, slot_ms + 2, 5, xi, fr), acc_b);
+            acc_r = lt_vf_fma(sh_dot(mm->sh[0][0], b), dfetch(t, df, mm, slot_ms + 0, 3, xi, fr), acc_r);
+            acc_g = lt_vf_fma(sh_dot(mm->sh[0][1], b), dfetch(t, df, mm, slot_ms + 1, 4, xi, fr), acc_g);
+            acc_b = lt_vf_fma(sh_dot(mm->sh[0][2], b), dfetch(t, df, mm, slot_ms + 2, 5, xi, fr), acc_b);
         }
         if (lobes & LT_SI_LOBE_D) {
-            acc_r = lt_vf_fma(sh_dot(mm->sh[1][0], b), dfetch(t, mm, slot_d + 0, 6, xi, fr), acc_r);
-            acc_g = lt_vf_fma(sh_dot(mm->sh[1][1], b), dfetch(t, mm, slot_d + 1, 7, xi, fr), acc_g);
-            acc_b = lt_vf_fma(sh_dot(mm->sh[1][2], b), dfetch(t, mm, slot_d + 2, 8, xi, fr), acc_b);
+            acc_r = lt_vf_fma(sh_dot(mm->sh[1][0], b), dfetch(t, df, mm, slot_d + 0, 6, xi, fr), acc_r);
+            acc_g = lt_vf_fma(sh_dot(mm->sh[1][1], b), dfetch(t, df, mm, slot_d + 1, 7, xi, fr), acc_g);
+            acc_b = lt_vf_fma(sh_dot(mm->sh[1][2], b), dfetch(t, df, mm, slot_d + 2, 8, xi, fr), acc_b);
         }
     }
 rgb_v o = {finite_pos(acc_r), finite_pos(acc_g), finite_pos(acc_b)};
@@ -371,44 +377,92 @@ static inline void store_rgba_row(float *dst, rgb_v c)
 }
 #endif
 
+/* The loops, one instance per (D format, L format class) */
+#define LT_SI_LOOPS(DF, LF, sfx)                                                                                 \
+    static void shade_##sfx(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3], \
+                            const float eye[3], float *const out[3])                                           \
+    {                                                                                                          \
+        const lt_si_mat *mm = &t->mat[m];                                                                      \
+        for (int i = 0; i < n; i += LT_W) {                                                                    \
+            rgb_v c = shade_chunk(t, DF, LF, mm, p, nrm, eye, i);                                              \
+            lt_vf_storeu(out[0] + i, c.r);                                                                     \
+            lt_vf_storeu(out[1] + i, c.g);                                                                     \
+            lt_vf_storeu(out[2] + i, c.b);                                                                     \
+        }                                                                                                      \
+    }                                                                                                          \
+    static void shade_rgba_##sfx(const lt_si_tables *t, int m, int n, const float *const p[3],                  \
+                                 const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba) \
+    {                                                                                                          \
+        const lt_si_mat *mm = &t->mat[m];                                                                      \
+        for (int i = 0; i < n; i += LT_W) {                                                                    \
+            rgb_v c = shade_chunk(t, DF, LF, mm, p, nrm, eye, i);                                              \
+            store_rgba_scatter(rgba, pix + i, n - i < LT_W ? n - i : LT_W, c);                                 \
+        }                                                                                                      \
+    }
+#define LT_SI_LOOPS_L(DF, dn)                                                                                    \
+    LT_SI_LOOPS(DF, LT_LFMT_F32, dn##_lf32)                                                                    \
+    LT_SI_LOOPS(DF, LT_LFMT_F16, dn##_lf16)                                                                    \
+    LT_SI_LOOPS(DF, LT_LFMT_RGB9E5, dn##_le5)
+LT_SI_LOOPS_L(LT_TAB_F32, f32)
+LT_SI_LOOPS_L(LT_TAB_F16, f16)
+LT_SI_LOOPS_L(LT_TAB_U16, u16)
+LT_SI_LOOPS_L(LT_TAB_U8, u8)
+#undef LT_SI_LOOPS_L
+#undef LT_SI_LOOPS
+
+typedef void (*shade_fn)(const lt_si_tables *, int, int, const float *const[3], const float *const[3], const float[3],
+                         float *const[3]);
+typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const[3], const float *const[3],
+                              const float[3], const int32_t *, float *);
+static int lclass(int lf) { return lf == LT_LFMT_F32 ? 0 : lf == LT_LFMT_F16 ? 1 : 2; }
+static int dclass(int df) { return df >= LT_TAB_F32 && df <= LT_TAB_U8 ? df : LT_TAB_U8; }
+
 void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
                                const float *const nrm[3], const float eye[3], float *const out[3])
 {
-    const lt_si_mat *mm = &t->mat[m];
-    for (int i = 0; i < n; i += LT_W) {
-        rgb_v c = shade_chunk(t, mm, p, nrm, eye, i);
-        lt_vf_storeu(out[0] + i, c.r);
-        lt_vf_storeu(out[1] + i, c.g);
-        lt_vf_storeu(out[2] + i, c.b);
-    }
+    static const shade_fn fns[4][3] = {{shade_f32_lf32, shade_f32_lf16, shade_f32_le5},
+                                       {shade_f16_lf32, shade_f16_lf16, shade_f16_le5},
+                                       {shade_u16_lf32, shade_u16_lf16, shade_u16_le5},
+                                       {shade_u8_lf32, shade_u8_lf16, shade_u8_le5}};
+    fns[dclass(t->dfmt)][lclass(t->lspec.fmt)](t, m, n, p, nrm, eye, out);
 }
 
 void LT_SIMD_FN(lt_si_shade_rgba_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
                                     const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba)
 {
-    const lt_si_mat *mm = &t->mat[m];
-    for (int i = 0; i < n; i += LT_W) {
-        rgb_v c = shade_chunk(t, mm, p, nrm, eye, i);
-        store_rgba_scatter(rgba, pix + i, n - i < LT_W ? n - i : LT_W, c);
-    }
+    static const shade_rgba_fn fns[4][3] = {{shade_rgba_f32_lf32, shade_rgba_f32_lf16, shade_rgba_f32_le5},
+                                            {shade_rgba_f16_lf32, shade_rgba_f16_lf16, shade_rgba_f16_le5},
+                                            {shade_rgba_u16_lf32, shade_rgba_u16_lf16, shade_rgba_u16_le5},
+                                            {shade_rgba_u8_lf32, shade_rgba_u8_lf16, shade_rgba_u8_le5}};
+    fns[dclass(t->dfmt)][lclass(t->lspec.fmt)](t, m, n, p, nrm, eye, pix, rgba);
 }
 
-void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3])
+/* Directions to L_spec level 0, n of them (SoA). */
+LT_FETCH void background_dirs(const lt_si_lmap *map, const int lf, int n, const float *const d[3], float *const out[3])
 {
     for (int i = 0; i < n; i += LT_W) {
         lt_vf u, v;
         octa(lt_vf_loadu(d[0] + i), lt_vf_loadu(d[1] + i), lt_vf_loadu(d[2] + i), &u, &v);
-        rgb_v L = bilinear(map, map->off[0], map->n[0], u, v);
+        rgb_v L = bilinear(map, lf, map->off[0], map->n[0], u, v);
         lt_vf_storeu(out[0] + i, finite_pos(L.r));
         lt_vf_storeu(out[1] + i, finite_pos(L.g));
         lt_vf_storeu(out[2] + i, finite_pos(L.b));
     }
 }
 
+void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3])
+{
+    switch (lclass(map->fmt)) {
+    case 0: background_dirs(map, LT_LFMT_F32, n, d, out); break;
+    case 1: background_dirs(map, LT_LFMT_F16, n, d, out); break;
+    default: background_dirs(map, LT_LFMT_RGB9E5, n, d, out); break;
+    }
+}
+
 /* Background over a rectangle of the framebuffer: chunks of LT_W pixels of a row, skipped when
  * every pixel is covered; ray directions made in registers (d = base_y + (x + 1/2) step); only the
  * uncovered lanes are written. Returns the number of pixels written. */
-int LT_SIMD_FN(lt_tile_background_k)(const lt_si_lmap *map, const lt_tile_bg *r)
+LT_FETCH int tile_background(const lt_si_lmap *map, const int lf, const lt_tile_bg *r)
 {
     int written = 0;
     const lt_vi none = lt_vi_set1((int32_t)0xffffffff);
@@ -432,7 +486,7 @@ int LT_SIMD_FN(lt_tile_background_k)(const lt_si_lmap *map, const lt_tile_bg *r)
             lt_vf fx = lt_vf_add(lt_vi_to_vf(lt_vi_add(lt_vi_iota(), lt_vi_set1(x))), lt_vf_set1(0.5f));
             lt_vf u, v;
             octa(lt_vf_fma(fx, sx, bx), lt_vf_fma(fx, sy, by), lt_vf_fma(fx, sz, bz), &u, &v);
-            rgb_v L = bilinear(map, map->off[0], map->n[0], u, v);
+            rgb_v L = bilinear(map, lf, map->off[0], map->n[0], u, v);
             if (lt_vi_all(bg)) { /* the common case: LT_W background pixels in a row */
                 rgb_v c = {finite_pos(L.r), finite_pos(L.g), finite_pos(L.b)};
                 store_rgba_row(frow + (size_t)x * 4, c);
@@ -455,4 +509,13 @@ int LT_SIMD_FN(lt_tile_background_k)(const lt_si_lmap *map, const lt_tile_bg *r)
         }
     }
     return written;
+}
+
+int LT_SIMD_FN(lt_tile_background_k)(const lt_si_lmap *map, const lt_tile_bg *r)
+{
+    switch (lclass(map->fmt)) {
+    case 0: return tile_background(map, LT_LFMT_F32, r);
+    case 1: return tile_background(map, LT_LFMT_F16, r);
+    default: return tile_background(map, LT_LFMT_RGB9E5, r);
+    }
 }
