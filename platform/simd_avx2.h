@@ -169,17 +169,20 @@ static inline int lt_vi_movemask(lt_vi m) { return _mm256_movemask_ps(_mm256_cas
  * 2.9 ns; whole si-u16 frames: docs/simd.md), so the default is the loads, which give the same
  * bits; -DLT_AVX2_HW_GATHER=1 builds the hardware form to measure it again. The masked form
  * stays the hardware one: it must read no memory for lanes that are off. */
+/* The gathers, on every backend, are always inlined: gcc kept the scalar-load form out of line
+ * in the si kernel, which then extracted the same eight indices again for each of its nine D
+ * gathers (callgrind: the kernel 99.1 M -> 88.9 M instructions over three chart frames). */
 #ifndef LT_AVX2_HW_GATHER
 #define LT_AVX2_HW_GATHER 0
 #endif
 #if LT_AVX2_HW_GATHER
-static inline lt_vf lt_vf_gather(const float *base, lt_vi idx) { return _mm256_i32gather_ps(base, idx, 4); }
-static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
+static inline __attribute__((always_inline)) lt_vf lt_vf_gather(const float *base, lt_vi idx) { return _mm256_i32gather_ps(base, idx, 4); }
+static inline __attribute__((always_inline)) lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
 {
     return _mm256_i32gather_epi32((const int *)base, idx, 4);
 }
 #else
-static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
+static inline __attribute__((always_inline)) lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
 {
     __m128i lo = _mm256_castsi256_si128(idx), hi = _mm256_extracti128_si256(idx, 1);
     /* two indices per 64-bit extract: the low half sign-extended by the cast, the high by the shift */
@@ -188,14 +191,14 @@ static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
     return _mm256_setr_epi32(base[(int32_t)a], base[a >> 32], base[(int32_t)b], base[b >> 32], base[(int32_t)c],
                              base[c >> 32], base[(int32_t)d], base[d >> 32]);
 }
-static inline lt_vf lt_vf_gather(const float *base, lt_vi idx)
+static inline __attribute__((always_inline)) lt_vf lt_vf_gather(const float *base, lt_vi idx)
 {
     return _mm256_castsi256_ps(lt_vi_gather((const int32_t *)base, idx));
 }
 #endif
 /* four consecutive words per lane: eight 16-byte loads paired into 256-bit rows (lanes i and
  * i + 4) and a 4x4 transpose in each half */
-static inline void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
+static inline __attribute__((always_inline)) void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
 {
     int32_t i[8];
     _mm256_storeu_si256((__m256i *)i, idx);

@@ -286,7 +286,7 @@ static inline lt_vi lt_vf_round_vi(lt_vf a)
 static inline int lt_vi_movemask(lt_vi m) { return (int)lt_neon_bits(m); }
 
 /* gather: lane by lane */
-static inline lt_vf lt_vf_gather(const float *base, lt_vi idx)
+static inline __attribute__((always_inline)) lt_vf lt_vf_gather(const float *base, lt_vi idx)
 {
     int32_t i[4];
     float t[4];
@@ -294,7 +294,7 @@ static inline lt_vf lt_vf_gather(const float *base, lt_vi idx)
     for (int k = 0; k < 4; k++) t[k] = base[i[k]];
     return vld1q_f32(t);
 }
-static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
+static inline __attribute__((always_inline)) lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
 {
     int32_t i[4], t[4];
     vst1q_s32(i, idx);
@@ -302,7 +302,7 @@ static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
     return vld1q_s32(t);
 }
 /* four consecutive words per lane: four 16-byte loads and a 4x4 transpose */
-static inline void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
+static inline __attribute__((always_inline)) void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
 {
     int32_t i[4];
     vst1q_s32(i, idx);

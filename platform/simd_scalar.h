@@ -147,9 +147,9 @@ static inline int lt_vi_movemask(lt_vi m)
 }
 
 /* gather */
-static inline lt_vf lt_vf_gather(const float *base, lt_vi idx) { LT_SC_MAPF(base[idx.v[i]]); }
-static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx) { LT_SC_MAPI(base[idx.v[i]]); }
-static inline void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
+static inline __attribute__((always_inline)) lt_vf lt_vf_gather(const float *base, lt_vi idx) { LT_SC_MAPF(base[idx.v[i]]); }
+static inline __attribute__((always_inline)) lt_vi lt_vi_gather(const int32_t *base, lt_vi idx) { LT_SC_MAPI(base[idx.v[i]]); }
+static inline __attribute__((always_inline)) void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
 {
     for (int i = 0; i < LT_W; i++)
         for (int k = 0; k < 4; k++) out[k].v[i] = base[idx.v[i] + k];

@@ -248,20 +248,20 @@ static inline lt_vi lt_vf_round_vi(lt_vf a) { return _mm_cvtps_epi32(a); }
 static inline int lt_vi_movemask(lt_vi m) { return _mm_movemask_ps(_mm_castsi128_ps(m)); }
 
 /* gather: no hardware gather before AVX2, so lane by lane */
-static inline lt_vf lt_vf_gather(const float *base, lt_vi idx)
+static inline __attribute__((always_inline)) lt_vf lt_vf_gather(const float *base, lt_vi idx)
 {
     int32_t i[4];
     lt_vi_storeu(i, idx);
     return _mm_setr_ps(base[i[0]], base[i[1]], base[i[2]], base[i[3]]);
 }
-static inline lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
+static inline __attribute__((always_inline)) lt_vi lt_vi_gather(const int32_t *base, lt_vi idx)
 {
     int32_t i[4];
     lt_vi_storeu(i, idx);
     return _mm_setr_epi32(base[i[0]], base[i[1]], base[i[2]], base[i[3]]);
 }
 /* four consecutive words per lane: four loads and a 4x4 transpose */
-static inline void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
+static inline __attribute__((always_inline)) void lt_vi_gather4(const int32_t *base, lt_vi idx, lt_vi out[4])
 {
     int32_t i[4];
     lt_vi_storeu(i, idx);
