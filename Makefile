@@ -85,7 +85,7 @@ CORE_OBJS := $(CORE_PLAIN:%.c=$(BUILD)/obj/%.o) \
 LIBCORE   := $(BUILD)/liblutra.a
 
 # Host libraries (only for the io/ and cli/ layers and host tests).
-PKGS        := OpenEXR
+PKGS        := OpenEXR zlib
 PKG_CFLAGS   = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS     = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 HOST_LIBS    = $(PKG_LIBS) -lstdc++ -lpthread -lm

@@ -4,7 +4,7 @@
 # Usage: scripts/deps.sh [host|cross|peer|fuzz|all]   (default: host)
 set -u
 what=${1:-host}
-host_pkgs="pkg-config libopenexr-dev openexr libstb-dev libcmocka-dev"
+host_pkgs="pkg-config libopenexr-dev openexr libstb-dev libcmocka-dev zlib1g-dev"
 cross_pkgs="qemu-user gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf gcc-i686-linux-gnu libcmocka-dev:arm64 libcmocka-dev:armhf libcmocka-dev:i386"
 peer_pkgs="libosmesa6-dev"
 # clang and its compiler-rt (libFuzzer, ASan, UBSan runtimes) for make fuzz
