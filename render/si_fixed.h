@@ -30,6 +30,7 @@
 
 #include "fixedpoint/hdr.h"
 #include "fixedpoint/lut.h"
+#include "platform/simd_backend.h"
 #include "render/si.h"
 
 typedef struct lt_sifx_mat {
@@ -71,6 +72,24 @@ void lt_sifx_shade_px(const lt_sifx_tables *t, int m, int n, const int32_t *vert
  * (int64, A includes the half-pixel offset; any common scale < 2^60). */
 void lt_sifx_background_px(const lt_sifx_tables *t, const int64_t A[3], const int64_t Bx[3], const int64_t By[3],
                            int n, const int32_t *xy, int32_t *out);
+/* The same bits on the int32 lanes (si_fixed_bg.simd.c), once per backend, for every input where
+ * the scalar kernel's int64 sum A + x Bx + y By does not overflow: _n_<backend> the lanes of one
+ * backend (compiled in), _lanes the lanes of be (the scalar lanes included), _run what the path
+ * should call (the lanes, or lt_sifx_background_px on the scalar backend). Vectors whose pixels
+ * are one row run (x, x + 1, ... at one y, the order a tile's background is collected in) cost
+ * least. */
+#define LT_SIFX_BG_DECL(be)                                                                              \
+    void lt_sifx_background_n_##be(const lt_sifx_tables *t, const int64_t A[3], const int64_t Bx[3], \
+                                   const int64_t By[3], int n, const int32_t *xy, int32_t *out);
+LT_SIFX_BG_DECL(scalar)
+LT_SIFX_BG_DECL(sse2)
+LT_SIFX_BG_DECL(avx2)
+LT_SIFX_BG_DECL(neon)
+#undef LT_SIFX_BG_DECL
+void lt_sifx_background_lanes(lt_simd_backend be, const lt_sifx_tables *t, const int64_t A[3], const int64_t Bx[3],
+                              const int64_t By[3], int n, const int32_t *xy, int32_t *out);
+void lt_sifx_background_run(lt_simd_backend be, const lt_sifx_tables *t, const int64_t A[3], const int64_t Bx[3],
+                            const int64_t By[3], int n, const int32_t *xy, int32_t *out);
 /* The octahedral texel coordinates (Q16.16, padded level of interior size N: u N + 1/2) of an
  * int64 direction (any non-zero vector with components < 2^61): the map of the kernel, after
  * rounding the direction to |d0| + |d1| + |d2| < 2^30 (relative error ~2^-29 before the final

@@ -1,0 +1,160 @@
+/* render/si_fixed_bg.simd.c: si-fixed's background (lt_sifx_background_px, si_fixed_px.nofp.c) on
+ * the int32 lanes of platform/simd.h, compiled once per backend, bit-identical to the scalar
+ * kernel for every input it accepts (tests/core/test_si_fixed_bg.c).
+ *
+ * The primary ray d = A + x Bx + y By is int64, so each lane holds it as two int32 words (hi
+ * signed, lo the low bits) and dir31 of the scalar kernel (|d|_1, its clz, the rounded shift by
+ * a count per lane) is done on the pairs. Forming x Bx per lane would need 32 x 64-bit products;
+ * instead a vector whose pixels are one row run (x0 .. x0 + LT_W - 1 at one y: nearly every
+ * vector of a tile's background) takes d of its first pixel from scalar int64 code and adds the
+ * per-call constants j Bx (j < LT_W) with carries; any other vector forms d per lane in scalar
+ * int64, exactly as the kernel does. Wrapping 64-bit adds give the kernel's d wherever the
+ * kernel's own int64 sum does not overflow. No float: integer lane ops only. */
+#include <string.h>
+
+#include "fixedpoint/simd_fx.h"
+#include "render/si_fixed.h"
+
+#define ONE30 ((int32_t)1 << 30)
+
+static inline lt_vi k_(int32_t x) { return lt_vi_set1(x); }
+static inline lt_vi neg_if(lt_vi c, lt_vi x) { return lt_vi_select(c, lt_vi_sub(lt_vi_zero(), x), x); }
+static inline lt_vi nonzero(lt_vi x) { return lt_vi_andnot(lt_vi_eq(x, lt_vi_zero()), k_(-1)); }
+/* a < b as uint32 */
+static inline lt_vi ltu(lt_vi a, lt_vi b) { return lt_vi_lt(lt_vi_xor(a, k_(INT32_MIN)), lt_vi_xor(b, k_(INT32_MIN))); }
+
+/* The lane twins of si_fixed_geo.simd.c's newton_add, rcp_nr, octa_ab and texel_of (the same
+ * operations; that unit keeps them static). */
+static inline lt_vi newton_add(lt_vi r, lt_vi step) { return lt_vi_add(r, lt_vi_min(step, lt_vi_sub(k_(INT32_MAX), r))); }
+static inline lt_vi rcp_nr(lt_vi m)
+{
+    lt_vi r = lt_fx_v_rcp_m(m);
+    return newton_add(r, lt_vi_mulshr(r, lt_vi_sub(k_(ONE30), lt_vi_mulshr(lt_vi_srl(m, 1), r, 31)), 30));
+}
+static void octa_ab(const lt_vi d[3], lt_vi *A, lt_vi *B)
+{
+    lt_vi L1 = lt_vi_add(lt_vi_add(lt_fx_v_absi(d[0]), lt_fx_v_absi(d[1])), lt_fx_v_absi(d[2]));
+    lt_vi nz = nonzero(L1);
+    lt_vi k1 = lt_vi_sub(lt_vi_clz(L1), k_(1)); /* k - 1; zero lanes: 31 */
+    lt_vi m = lt_vi_select(nz, lt_vi_sll(lt_vi_sllv(L1, k1), 1), k_(INT32_MIN)); /* zero: a valid index */
+    lt_vi r = rcp_nr(m);
+    lt_vi a = lt_vi_mulshr(lt_vi_sllv(d[0], k1), r, 31), b = lt_vi_mulshr(lt_vi_sllv(d[2], k1), r, 31);
+    lt_vi fa = neg_if(lt_vi_lt(a, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(b)));
+    lt_vi fb = neg_if(lt_vi_lt(b, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(a)));
+    lt_vi fold = lt_vi_lt(d[1], lt_vi_zero());
+    *A = lt_fx_v_clamp(lt_vi_select(fold, fa, a), k_(-ONE30), k_(ONE30));
+    *B = lt_fx_v_clamp(lt_vi_select(fold, fb, b), k_(-ONE30), k_(ONE30));
+}
+static inline lt_vi texel_of(lt_vi a, int32_t N) { return lt_vi_add(lt_vi_mulshr(a, k_(N), 15), k_(N * 32768 + 32768)); }
+
+/* ---- int64 per lane as (hi, lo) ---- */
+typedef struct v64 {
+    lt_vi hi, lo;
+} v64;
+
+static inline v64 v64_set1(int64_t x)
+{
+    v64 r = {k_((int32_t)(x >> 32)), k_((int32_t)(uint32_t)(uint64_t)x)};
+    return r;
+}
+/* a + b modulo 2^64: the carry out of lo is lo < a.lo (a mask of -1, subtracted from hi) */
+static inline v64 v64_add(v64 a, v64 b)
+{
+    v64 r;
+    r.lo = lt_vi_add(a.lo, b.lo);
+    r.hi = lt_vi_sub(lt_vi_add(a.hi, b.hi), ltu(r.lo, a.lo));
+    return r;
+}
+/* |a| as uint64: -a = (~hi + (lo == 0), -lo) */
+static inline v64 v64_abs(v64 a)
+{
+    lt_vi neg = lt_vi_lt(a.hi, lt_vi_zero());
+    v64 r;
+    r.lo = neg_if(neg, a.lo);
+    r.hi = lt_vi_select(neg, lt_vi_sub(lt_vi_xor(a.hi, k_(-1)), lt_vi_eq(a.lo, lt_vi_zero())), a.hi);
+    return r;
+}
+
+/* dir31 of si_fixed_px.nofp.c: s = max(34 - clz64(L1), 0) (0 when L1 < 2^30), s <= 33 since
+ * L1 < 2^63; o = the low word of round(d / 2^s) half up (the low word of d when s = 0). The
+ * general shift serves s in 1..32: bits s .. s + 31 of t = d + 2^(s-1) are lo >> s | hi << (32 - s),
+ * with lo >> s (logical) as (lo >> 1) >> (s - 1) so both per-lane counts stay in 0..31; s = 33
+ * (L1 >= 2^62) adds its bias to hi and takes hi >> 1. */
+static void dir31(const v64 d[3], lt_vi o[3])
+{
+    v64 L1 = v64_add(v64_add(v64_abs(d[0]), v64_abs(d[1])), v64_abs(d[2]));
+    lt_vi hz = lt_vi_eq(L1.hi, lt_vi_zero());
+    lt_vi c = lt_vi_add(lt_vi_clz(lt_vi_select(hz, L1.lo, L1.hi)), lt_vi_and(hz, k_(32)));
+    lt_vi s = lt_vi_max(lt_vi_sub(k_(34), c), lt_vi_zero());
+    lt_vi none = lt_vi_eq(s, lt_vi_zero()), top = lt_vi_eq(s, k_(33));
+    lt_vi s1 = lt_vi_sub(lt_fx_v_clamp(s, k_(1), k_(32)), k_(1)); /* s - 1 of the general shift */
+    v64 bias = {lt_vi_and(top, k_(1)), lt_vi_andnot(top, lt_vi_sllv(k_(1), s1))};
+    for (int i = 0; i < 3; i++) {
+        v64 t = v64_add(d[i], bias);
+        lt_vi r = lt_vi_or(lt_vi_srav(lt_vi_srl(t.lo, 1), s1), lt_vi_sllv(t.hi, lt_vi_sub(k_(31), s1)));
+        r = lt_vi_select(top, lt_vi_sra(t.hi, 1), r);
+        o[i] = lt_vi_select(none, d[i].lo, r);
+    }
+}
+
+/* pixels i .. i + LT_W - 1 of xy are x0 + j at one y (all LT_W of them present) */
+static int is_run(const int32_t *xy, int i, int n)
+{
+    if (n - i < LT_W) return 0;
+    const int32_t x0 = xy[2 * i], y0 = xy[2 * i + 1];
+    lt_vi lane = lt_vi_iota(), odd = lt_vi_eq(lt_vi_and(lane, k_(1)), k_(1));
+    lt_vi e0 = lt_vi_select(odd, k_(y0), lt_vi_add(k_(x0), lt_vi_srl(lane, 1))); /* x0, y0, x0 + 1, y0, ... */
+    lt_vi e1 = lt_vi_select(odd, k_(y0), lt_vi_add(k_(x0 + LT_W / 2), lt_vi_srl(lane, 1)));
+    lt_vi ok = lt_vi_and(lt_vi_eq(lt_vi_loadu(xy + 2 * i), e0), lt_vi_eq(lt_vi_loadu(xy + 2 * i + LT_W), e1));
+    return lt_vi_all(ok);
+}
+
+static inline int64_t ray(const int64_t A[3], const int64_t Bx[3], const int64_t By[3], int k, int64_t x, int64_t y)
+{
+    return A[k] + x * Bx[k] + y * By[k];
+}
+
+void LT_SIMD_FN(lt_sifx_background_n)(const lt_sifx_tables *t, const int64_t A[3], const int64_t Bx[3],
+                                      const int64_t By[3], int n, const int32_t *xy, int32_t *out)
+{
+    const lt_fx_hdrmap *map = &t->lvl[0];
+    const int32_t N = t->lvl_n[0];
+    v64 jB[3]; /* j Bx in lane j: the run's step from its first pixel */
+    for (int k = 0; k < 3; k++) {
+        int32_t hi[LT_W], lo[LT_W];
+        for (int j = 0; j < LT_W; j++) {
+            uint64_t v = (uint64_t)j * (uint64_t)Bx[k];
+            hi[j] = (int32_t)(uint32_t)(v >> 32);
+            lo[j] = (int32_t)(uint32_t)v;
+        }
+        jB[k].hi = lt_vi_loadu(hi);
+        jB[k].lo = lt_vi_loadu(lo);
+    }
+    for (int i = 0; i < n; i += LT_W) {
+        const int m = n - i < LT_W ? n - i : LT_W;
+        v64 d[3];
+        if (is_run(xy, i, n)) {
+            for (int k = 0; k < 3; k++) d[k] = v64_add(v64_set1(ray(A, Bx, By, k, xy[2 * i], xy[2 * i + 1])), jB[k]);
+        } else { /* lanes at or past m repeat pixel i (a valid direction) */
+            for (int k = 0; k < 3; k++) {
+                int32_t hi[LT_W], lo[LT_W];
+                for (int j = 0; j < LT_W; j++) {
+                    const int p = i + (j < m ? j : 0);
+                    uint64_t v = (uint64_t)ray(A, Bx, By, k, xy[2 * p], xy[2 * p + 1]);
+                    hi[j] = (int32_t)(uint32_t)(v >> 32);
+                    lo[j] = (int32_t)(uint32_t)v;
+                }
+                d[k].hi = lt_vi_loadu(hi);
+                d[k].lo = lt_vi_loadu(lo);
+            }
+        }
+        lt_vi d31[3], a, b, rgb[3];
+        dir31(d, d31);
+        octa_ab(d31, &a, &b);
+        lt_fx_v_hdr_bilinear(map, texel_of(a, N), texel_of(b, N), rgb);
+        int32_t c[3][LT_W];
+        for (int k = 0; k < 3; k++) lt_vi_storeu(c[k], rgb[k]);
+        for (int j = 0; j < m; j++)
+            for (int k = 0; k < 3; k++) out[3 * (i + j) + k] = c[k][j];
+    }
+}
