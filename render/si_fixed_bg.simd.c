@@ -23,8 +23,19 @@ static inline lt_vi nonzero(lt_vi x) { return lt_vi_andnot(lt_vi_eq(x, lt_vi_zer
 /* a < b as uint32 */
 static inline lt_vi ltu(lt_vi a, lt_vi b) { return lt_vi_lt(lt_vi_xor(a, k_(INT32_MIN)), lt_vi_xor(b, k_(INT32_MIN))); }
 
+/* x << n and x >> n (arithmetic) by a count per lane, or by the one count n1 >= 0 that every lane
+ * shares (the rays of neighbouring pixels nearly always do): sse2 and the scalar lanes have no
+ * per-lane count (five conditional steps), and one-count shifts are one instruction. */
+static inline lt_vi shl(lt_vi x, lt_vi n, int n1) { return n1 >= 0 ? lt_vi_sll(x, n1) : lt_vi_sllv(x, n); }
+static inline lt_vi sar(lt_vi x, lt_vi n, int n1) { return n1 >= 0 ? lt_vi_sra(x, n1) : lt_vi_srav(x, n); }
+static inline int common(lt_vi n)
+{
+    const int32_t n0 = lt_vi_lane(n, 0);
+    return lt_vi_all(lt_vi_eq(n, k_(n0))) ? n0 : -1;
+}
+
 /* The lane twins of si_fixed_geo.simd.c's newton_add, rcp_nr, octa_ab and texel_of (the same
- * operations; that unit keeps them static). */
+ * operations; that unit keeps them static), octa_ab's shifts by shl. */
 static inline lt_vi newton_add(lt_vi r, lt_vi step) { return lt_vi_add(r, lt_vi_min(step, lt_vi_sub(k_(INT32_MAX), r))); }
 static inline lt_vi rcp_nr(lt_vi m)
 {
@@ -36,9 +47,10 @@ static void octa_ab(const lt_vi d[3], lt_vi *A, lt_vi *B)
     lt_vi L1 = lt_vi_add(lt_vi_add(lt_fx_v_absi(d[0]), lt_fx_v_absi(d[1])), lt_fx_v_absi(d[2]));
     lt_vi nz = nonzero(L1);
     lt_vi k1 = lt_vi_sub(lt_vi_clz(L1), k_(1)); /* k - 1; zero lanes: 31 */
-    lt_vi m = lt_vi_select(nz, lt_vi_sll(lt_vi_sllv(L1, k1), 1), k_(INT32_MIN)); /* zero: a valid index */
+    const int k11 = common(k1);
+    lt_vi m = lt_vi_select(nz, lt_vi_sll(shl(L1, k1, k11), 1), k_(INT32_MIN)); /* zero: a valid index */
     lt_vi r = rcp_nr(m);
-    lt_vi a = lt_vi_mulshr(lt_vi_sllv(d[0], k1), r, 31), b = lt_vi_mulshr(lt_vi_sllv(d[2], k1), r, 31);
+    lt_vi a = lt_vi_mulshr(shl(d[0], k1, k11), r, 31), b = lt_vi_mulshr(shl(d[2], k1, k11), r, 31);
     lt_vi fa = neg_if(lt_vi_lt(a, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(b)));
     lt_vi fb = neg_if(lt_vi_lt(b, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(a)));
     lt_vi fold = lt_vi_lt(d[1], lt_vi_zero());
@@ -88,10 +100,11 @@ static void dir31(const v64 d[3], lt_vi o[3])
     lt_vi s = lt_vi_max(lt_vi_sub(k_(34), c), lt_vi_zero());
     lt_vi none = lt_vi_eq(s, lt_vi_zero()), top = lt_vi_eq(s, k_(33));
     lt_vi s1 = lt_vi_sub(lt_fx_v_clamp(s, k_(1), k_(32)), k_(1)); /* s - 1 of the general shift */
-    v64 bias = {lt_vi_and(top, k_(1)), lt_vi_andnot(top, lt_vi_sllv(k_(1), s1))};
+    const int s11 = common(s1);
+    v64 bias = {lt_vi_and(top, k_(1)), lt_vi_andnot(top, shl(k_(1), s1, s11))};
     for (int i = 0; i < 3; i++) {
         v64 t = v64_add(d[i], bias);
-        lt_vi r = lt_vi_or(lt_vi_srav(lt_vi_srl(t.lo, 1), s1), lt_vi_sllv(t.hi, lt_vi_sub(k_(31), s1)));
+        lt_vi r = lt_vi_or(sar(lt_vi_srl(t.lo, 1), s1, s11), shl(t.hi, lt_vi_sub(k_(31), s1), s11 < 0 ? -1 : 31 - s11));
         r = lt_vi_select(top, lt_vi_sra(t.hi, 1), r);
         o[i] = lt_vi_select(none, d[i].lo, r);
     }
