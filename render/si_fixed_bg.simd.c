@@ -35,18 +35,18 @@ static inline int common(lt_vi n)
 }
 
 /* The lane twins of si_fixed_geo.simd.c's newton_add, rcp_nr, octa_ab and texel_of (the same
- * operations; that unit keeps them static), octa_ab's shifts by shl. */
+ * operations; that unit keeps them static). octa_ab takes L1 and clz(L1) from dir31, which knows
+ * them for less than a clz costs (it is a binary search on sse2 and avx2), and shifts by shl. */
 static inline lt_vi newton_add(lt_vi r, lt_vi step) { return lt_vi_add(r, lt_vi_min(step, lt_vi_sub(k_(INT32_MAX), r))); }
 static inline lt_vi rcp_nr(lt_vi m)
 {
     lt_vi r = lt_fx_v_rcp_m(m);
     return newton_add(r, lt_vi_mulshr(r, lt_vi_sub(k_(ONE30), lt_vi_mulshr(lt_vi_srl(m, 1), r, 31)), 30));
 }
-static void octa_ab(const lt_vi d[3], lt_vi *A, lt_vi *B)
+static void octa_ab(const lt_vi d[3], lt_vi L1, lt_vi clz, lt_vi *A, lt_vi *B)
 {
-    lt_vi L1 = lt_vi_add(lt_vi_add(lt_fx_v_absi(d[0]), lt_fx_v_absi(d[1])), lt_fx_v_absi(d[2]));
     lt_vi nz = nonzero(L1);
-    lt_vi k1 = lt_vi_sub(lt_vi_clz(L1), k_(1)); /* k - 1; zero lanes: 31 */
+    lt_vi k1 = lt_vi_sub(clz, k_(1)); /* k - 1; zero lanes: 31 */
     const int k11 = common(k1);
     lt_vi m = lt_vi_select(nz, lt_vi_sll(shl(L1, k1, k11), 1), k_(INT32_MIN)); /* zero: a valid index */
     lt_vi r = rcp_nr(m);
@@ -91,8 +91,11 @@ static inline v64 v64_abs(v64 a)
  * L1 < 2^63; o = the low word of round(d / 2^s) half up (the low word of d when s = 0). The
  * general shift serves s in 1..32: bits s .. s + 31 of t = d + 2^(s-1) are lo >> s | hi << (32 - s),
  * with lo >> s (logical) as (lo >> 1) >> (s - 1) so both per-lane counts stay in 0..31; s = 33
- * (L1 >= 2^62) adds its bias to hi and takes hi >> 1. */
-static void dir31(const v64 d[3], lt_vi o[3])
+ * (L1 >= 2^62) adds its bias to hi and takes hi >> 1.
+ * Also o's L1 and its clz for octa_ab: for s = 0, o = d and the clz is clz64(L1) - 32; for s >= 1,
+ * L1 / 2^s is in [2^29, 2^30) and each rounding moves it by at most 1/2, so o's L1 is an integer
+ * in [2^29 - 1, 2^30 + 1]: clz 1, 2 or 3 by two compares. */
+static void dir31(const v64 d[3], lt_vi o[3], lt_vi *oL1, lt_vi *oclz)
 {
     v64 L1 = v64_add(v64_add(v64_abs(d[0]), v64_abs(d[1])), v64_abs(d[2]));
     lt_vi hz = lt_vi_eq(L1.hi, lt_vi_zero());
@@ -108,6 +111,10 @@ static void dir31(const v64 d[3], lt_vi o[3])
         r = lt_vi_select(top, lt_vi_sra(t.hi, 1), r);
         o[i] = lt_vi_select(none, d[i].lo, r);
     }
+    lt_vi L = lt_vi_add(lt_vi_add(lt_fx_v_absi(o[0]), lt_fx_v_absi(o[1])), lt_fx_v_absi(o[2]));
+    lt_vi near = lt_vi_add(lt_vi_add(k_(3), lt_vi_gt(L, k_((1 << 29) - 1))), lt_vi_gt(L, k_(ONE30 - 1)));
+    *oL1 = L;
+    *oclz = lt_vi_select(none, lt_vi_sub(c, k_(32)), near);
 }
 
 /* pixels i .. i + LT_W - 1 of xy are x0 + j at one y (all LT_W of them present) */
@@ -161,13 +168,15 @@ void LT_SIMD_FN(lt_sifx_background_n)(const lt_sifx_tables *t, const int64_t A[3
                 d[k].lo = lt_vi_loadu(lo);
             }
         }
-        lt_vi d31[3], a, b, rgb[3];
-        dir31(d, d31);
-        octa_ab(d31, &a, &b);
+        lt_vi d31[3], L1, clz, a, b, rgb[3];
+        dir31(d, d31, &L1, &clz);
+        octa_ab(d31, L1, clz, &a, &b);
         lt_fx_v_hdr_bilinear(map, texel_of(a, N), texel_of(b, N), rgb);
-        int32_t c[3][LT_W];
+        int32_t c[3][LT_W], *o = out + 3 * (size_t)i;
         for (int k = 0; k < 3; k++) lt_vi_storeu(c[k], rgb[k]);
-        for (int j = 0; j < m; j++)
-            for (int k = 0; k < 3; k++) out[3 * (i + j) + k] = c[k][j];
+        if (m == LT_W) /* planar lanes to interleaved RGB; a constant count unrolls */
+            for (int j = 0; j < LT_W; j++, o += 3) o[0] = c[0][j], o[1] = c[1][j], o[2] = c[2][j];
+        else
+            for (int j = 0; j < m; j++, o += 3) o[0] = c[0][j], o[1] = c[1][j], o[2] = c[2][j];
     }
 }
