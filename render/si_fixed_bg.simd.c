@@ -10,8 +10,6 @@
  * per-call constants j Bx (j < LT_W) with carries; any other vector forms d per lane in scalar
  * int64, exactly as the kernel does. Wrapping 64-bit adds give the kernel's d wherever the
  * kernel's own int64 sum does not overflow. No float: integer lane ops only. */
-#include <string.h>
-
 #include "fixedpoint/simd_fx.h"
 #include "render/si_fixed.h"
 
@@ -67,6 +65,13 @@ typedef struct v64 {
 static inline v64 v64_set1(int64_t x)
 {
     v64 r = {k_((int32_t)(x >> 32)), k_((int32_t)(uint32_t)(uint64_t)x)};
+    return r;
+}
+static inline v64 v64_loadu(const uint64_t *p)
+{
+    int32_t hi[LT_W], lo[LT_W];
+    for (int j = 0; j < LT_W; j++) hi[j] = (int32_t)(uint32_t)(p[j] >> 32), lo[j] = (int32_t)(uint32_t)p[j];
+    v64 r = {lt_vi_loadu(hi), lt_vi_loadu(lo)};
     return r;
 }
 /* a + b modulo 2^64: the carry out of lo is lo < a.lo (a mask of -1, subtracted from hi) */
@@ -129,6 +134,14 @@ static int is_run(const int32_t *xy, int i, int n)
     return lt_vi_all(ok);
 }
 
+/* lanes 0 .. m - 1 of planar RGB to interleaved */
+static inline void put_rgb(int32_t *o, const lt_vi rgb[3], int m)
+{
+    int32_t c[3][LT_W];
+    for (int k = 0; k < 3; k++) lt_vi_storeu(c[k], rgb[k]);
+    for (int j = 0; j < m; j++, o += 3) o[0] = c[0][j], o[1] = c[1][j], o[2] = c[2][j];
+}
+
 static inline int64_t ray(const int64_t A[3], const int64_t Bx[3], const int64_t By[3], int k, int64_t x, int64_t y)
 {
     return A[k] + x * Bx[k] + y * By[k];
@@ -141,14 +154,9 @@ void LT_SIMD_FN(lt_sifx_background_n)(const lt_sifx_tables *t, const int64_t A[3
     const int32_t N = t->lvl_n[0];
     v64 jB[3]; /* j Bx in lane j: the run's step from its first pixel */
     for (int k = 0; k < 3; k++) {
-        int32_t hi[LT_W], lo[LT_W];
-        for (int j = 0; j < LT_W; j++) {
-            uint64_t v = (uint64_t)j * (uint64_t)Bx[k];
-            hi[j] = (int32_t)(uint32_t)(v >> 32);
-            lo[j] = (int32_t)(uint32_t)v;
-        }
-        jB[k].hi = lt_vi_loadu(hi);
-        jB[k].lo = lt_vi_loadu(lo);
+        uint64_t v[LT_W];
+        for (int j = 0; j < LT_W; j++) v[j] = (uint64_t)j * (uint64_t)Bx[k];
+        jB[k] = v64_loadu(v);
     }
     for (int i = 0; i < n; i += LT_W) {
         const int m = n - i < LT_W ? n - i : LT_W;
@@ -157,26 +165,19 @@ void LT_SIMD_FN(lt_sifx_background_n)(const lt_sifx_tables *t, const int64_t A[3
             for (int k = 0; k < 3; k++) d[k] = v64_add(v64_set1(ray(A, Bx, By, k, xy[2 * i], xy[2 * i + 1])), jB[k]);
         } else { /* lanes at or past m repeat pixel i (a valid direction) */
             for (int k = 0; k < 3; k++) {
-                int32_t hi[LT_W], lo[LT_W];
+                uint64_t v[LT_W];
                 for (int j = 0; j < LT_W; j++) {
                     const int p = i + (j < m ? j : 0);
-                    uint64_t v = (uint64_t)ray(A, Bx, By, k, xy[2 * p], xy[2 * p + 1]);
-                    hi[j] = (int32_t)(uint32_t)(v >> 32);
-                    lo[j] = (int32_t)(uint32_t)v;
+                    v[j] = (uint64_t)ray(A, Bx, By, k, xy[2 * p], xy[2 * p + 1]);
                 }
-                d[k].hi = lt_vi_loadu(hi);
-                d[k].lo = lt_vi_loadu(lo);
+                d[k] = v64_loadu(v);
             }
         }
         lt_vi d31[3], L1, clz, a, b, rgb[3];
         dir31(d, d31, &L1, &clz);
         octa_ab(d31, L1, clz, &a, &b);
         lt_fx_v_hdr_bilinear(map, texel_of(a, N), texel_of(b, N), rgb);
-        int32_t c[3][LT_W], *o = out + 3 * (size_t)i;
-        for (int k = 0; k < 3; k++) lt_vi_storeu(c[k], rgb[k]);
-        if (m == LT_W) /* planar lanes to interleaved RGB; a constant count unrolls */
-            for (int j = 0; j < LT_W; j++, o += 3) o[0] = c[0][j], o[1] = c[1][j], o[2] = c[2][j];
-        else
-            for (int j = 0; j < m; j++, o += 3) o[0] = c[0][j], o[1] = c[1][j], o[2] = c[2][j];
+        if (m == LT_W) put_rgb(out + 3 * (size_t)i, rgb, LT_W); /* a constant count unrolls */
+        else put_rgb(out + 3 * (size_t)i, rgb, m);
     }
 }
