@@ -23,11 +23,19 @@ static inline lt_vi ltu(lt_vi a, lt_vi b) { return lt_vi_lt(lt_vi_xor(a, k_(INT3
 
 /* x << n and x >> n (arithmetic) by a count per lane, or by the one count n1 >= 0 that every lane
  * shares (the rays of neighbouring pixels nearly always do): sse2 and the scalar lanes have no
- * per-lane count (five conditional steps), and one-count shifts are one instruction. */
+ * per-lane count (five conditional steps), and one-count shifts are one instruction. avx2
+ * (vpsllvd) and neon (vshl) have per-lane counts, where the check would only add instructions
+ * (7 % on avx2), so common() says -1 there and the compiler drops the one-count branch. */
+#if defined(LT_SIMD_BACKEND_SSE2) || defined(LT_SIMD_BACKEND_SCALAR)
+#define ONE_COUNT 1
+#else
+#define ONE_COUNT 0
+#endif
 static inline lt_vi shl(lt_vi x, lt_vi n, int n1) { return n1 >= 0 ? lt_vi_sll(x, n1) : lt_vi_sllv(x, n); }
 static inline lt_vi sar(lt_vi x, lt_vi n, int n1) { return n1 >= 0 ? lt_vi_sra(x, n1) : lt_vi_srav(x, n); }
 static inline int common(lt_vi n)
 {
+    if (!ONE_COUNT) return -1;
     const int32_t n0 = lt_vi_lane(n, 0);
     return lt_vi_all(lt_vi_eq(n, k_(n0))) ? n0 : -1;
 }
