@@ -2,7 +2,7 @@
  * integer boundary: once per frame (begin_frame) it converts the world vertices and the camera to
  * integers; once per pixel it converts the raster's float barycentrics (b1, b2) to Q0.30 while it
  * gathers a run. The shading itself is lt_sifx_shade_px / lt_sifx_background_px
- * (si_fixed_px.nofp.c, integer only), and each run's Q16.16 result is converted to the float
+ * (si_fixed_px.nofp.c, integer only; the background on the int32 lanes, si_fixed_bg.simd.c), and each run's Q16.16 result is converted to the float
  * framebuffer after shading. Its integer tables are built once, in prepare, from the si-u16
  * build of the scene. */
 #include <math.h>
@@ -12,6 +12,7 @@
 #include "fixedpoint/out.h"
 #include "platform/dmath.h"
 #include "platform/mem.h"
+#include "platform/simd_backend.h"
 #include "render/frame.h"
 #include "render/path_si_tables.h"
 #include "render/si_fixed.h"
@@ -166,7 +167,7 @@ static int background(void *state, const lt_tile_bg *r, void *scratch)
             w.pix[nb++] = p;
         }
     if (nb) {
-        lt_sifx_background_px(&s->t, s->A, s->Bx, s->By, nb, w.xy, w.out);
+        lt_sifx_background_run(lt_simd_active(), &s->t, s->A, s->Bx, s->By, nb, w.xy, w.out);
         lt_fx_out_float(w.out, (size_t)nb * 3, w.fout);
         put_rgb(r->rgba, w.pix, w.fout, nb);
     }

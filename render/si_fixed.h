@@ -14,7 +14,7 @@
  * Integer boundary (per frame, outside the per-pixel loop, float allowed in path_si_fixed.c):
  *   - every world vertex: position relative to the eye and normal, each scaled by one per-frame
  *     power of two into int32 (|component| < 2^29);
- *   - the camera: primary-ray direction of pixel (x, y) = A + x Bx + y By, int64 at 2^30;
+ *   - the camera: primary-ray direction of pixel (x, y) = A + x Bx + y By, int64 at 2^40;
  *   - per pixel only the raster's perspective-correct barycentrics (b1, b2), which the raster
  *     stores as float: each is converted once to Q0.30 when the tile's pixels are gathered.
  * Everything after that, per pixel (interpolation, normalisation, reflect, octahedral map, table

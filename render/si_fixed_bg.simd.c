@@ -12,12 +12,8 @@
  * kernel's own int64 sum does not overflow. No float: integer lane ops only. */
 #include "fixedpoint/simd_fx.h"
 #include "render/si_fixed.h"
+#include "render/si_fixed_lanes.h"
 
-#define ONE30 ((int32_t)1 << 30)
-
-static inline lt_vi k_(int32_t x) { return lt_vi_set1(x); }
-static inline lt_vi neg_if(lt_vi c, lt_vi x) { return lt_vi_select(c, lt_vi_sub(lt_vi_zero(), x), x); }
-static inline lt_vi nonzero(lt_vi x) { return lt_vi_andnot(lt_vi_eq(x, lt_vi_zero()), k_(-1)); }
 /* a < b as uint32 */
 static inline lt_vi ltu(lt_vi a, lt_vi b) { return lt_vi_lt(lt_vi_xor(a, k_(INT32_MIN)), lt_vi_xor(b, k_(INT32_MIN))); }
 
@@ -31,7 +27,6 @@ static inline lt_vi ltu(lt_vi a, lt_vi b) { return lt_vi_lt(lt_vi_xor(a, k_(INT3
 #else
 #define ONE_COUNT 0
 #endif
-static inline lt_vi shl(lt_vi x, lt_vi n, int n1) { return n1 >= 0 ? lt_vi_sll(x, n1) : lt_vi_sllv(x, n); }
 static inline lt_vi sar(lt_vi x, lt_vi n, int n1) { return n1 >= 0 ? lt_vi_sra(x, n1) : lt_vi_srav(x, n); }
 static inline int common(lt_vi n)
 {
@@ -40,30 +35,12 @@ static inline int common(lt_vi n)
     return lt_vi_all(lt_vi_eq(n, k_(n0))) ? n0 : -1;
 }
 
-/* The lane twins of si_fixed_geo.simd.c's newton_add, rcp_nr, octa_ab and texel_of (the same
- * operations; that unit keeps them static). octa_ab takes L1 and clz(L1) from dir31, which knows
- * them for less than a clz costs (it is a binary search on sse2 and avx2), and shifts by shl. */
-static inline lt_vi newton_add(lt_vi r, lt_vi step) { return lt_vi_add(r, lt_vi_min(step, lt_vi_sub(k_(INT32_MAX), r))); }
-static inline lt_vi rcp_nr(lt_vi m)
-{
-    lt_vi r = lt_fx_v_rcp_m(m);
-    return newton_add(r, lt_vi_mulshr(r, lt_vi_sub(k_(ONE30), lt_vi_mulshr(lt_vi_srl(m, 1), r, 31)), 30));
-}
+/* octa_ab with L1 and clz(L1) from dir31, which knows them for less than a clz costs (it is a
+ * binary search on sse2 and avx2), and one-count shifts where every lane shares the count */
 static void octa_ab(const lt_vi d[3], lt_vi L1, lt_vi clz, lt_vi *A, lt_vi *B)
 {
-    lt_vi nz = nonzero(L1);
-    lt_vi k1 = lt_vi_sub(clz, k_(1)); /* k - 1; zero lanes: 31 */
-    const int k11 = common(k1);
-    lt_vi m = lt_vi_select(nz, lt_vi_sll(shl(L1, k1, k11), 1), k_(INT32_MIN)); /* zero: a valid index */
-    lt_vi r = rcp_nr(m);
-    lt_vi a = lt_vi_mulshr(shl(d[0], k1, k11), r, 31), b = lt_vi_mulshr(shl(d[2], k1, k11), r, 31);
-    lt_vi fa = neg_if(lt_vi_lt(a, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(b)));
-    lt_vi fb = neg_if(lt_vi_lt(b, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(a)));
-    lt_vi fold = lt_vi_lt(d[1], lt_vi_zero());
-    *A = lt_fx_v_clamp(lt_vi_select(fold, fa, a), k_(-ONE30), k_(ONE30));
-    *B = lt_fx_v_clamp(lt_vi_select(fold, fb, b), k_(-ONE30), k_(ONE30));
+    lt_sifx_v_octa_ab(d, L1, clz, common(lt_vi_sub(clz, k_(1))), A, B);
 }
-static inline lt_vi texel_of(lt_vi a, int32_t N) { return lt_vi_add(lt_vi_mulshr(a, k_(N), 15), k_(N * 32768 + 32768)); }
 
 /* ---- int64 per lane as (hi, lo) ---- */
 typedef struct v64 {

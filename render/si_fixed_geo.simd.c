@@ -6,26 +6,16 @@
  * compute both sides and select. No float: scripts/check_nofp.sh disassembles the objects. */
 #include "fixedpoint/simd_fx.h"
 #include "render/si_fixed_geo.h"
+#include "render/si_fixed_lanes.h"
 
-#define ONE30 ((int32_t)1 << 30)
-
-static inline lt_vi k_(int32_t x) { return lt_vi_set1(x); }
-static inline lt_vi neg_if(lt_vi c, lt_vi x) { return lt_vi_select(c, lt_vi_sub(lt_vi_zero(), x), x); }
-static inline lt_vi nonzero(lt_vi x) { return lt_vi_andnot(lt_vi_eq(x, lt_vi_zero()), k_(-1)); }
 static inline lt_vi mulshr30(lt_vi a, lt_vi b) { return lt_vi_mulshr(a, b, 30); }
 
-/* newton_add, rsqrt_nr, rcp_nr of si_fixed_px.nofp.c */
-static inline lt_vi newton_add(lt_vi r, lt_vi step) { return lt_vi_add(r, lt_vi_min(step, lt_vi_sub(k_(INT32_MAX), r))); }
+/* rsqrt_nr of si_fixed_px.nofp.c */
 static inline lt_vi rsqrt_nr(lt_vi m)
 {
     lt_vi r = lt_fx_v_rsqrt_m(m);
     lt_vi t = lt_vi_mulshr(lt_vi_srl(m, 1), r, 31);
     return newton_add(r, lt_vi_mulshr(r, lt_vi_sub(k_(ONE30), lt_vi_mulshr(t, r, 30)), 31));
-}
-static inline lt_vi rcp_nr(lt_vi m)
-{
-    lt_vi r = lt_fx_v_rcp_m(m);
-    return newton_add(r, lt_vi_mulshr(r, lt_vi_sub(k_(ONE30), lt_vi_mulshr(lt_vi_srl(m, 1), r, 31)), 30));
 }
 
 /* norm30: returns the mask of the non-zero lanes (o is 0 in the others) */
@@ -46,23 +36,12 @@ static lt_vi norm30(const lt_vi c[3], lt_vi o[3])
     return nz;
 }
 
-/* octa_ab */
+/* octa_ab: |d|_1 and its clz here (the background's caller has them from dir31) */
 static void octa_ab(const lt_vi d[3], lt_vi *A, lt_vi *B)
 {
     lt_vi L1 = lt_vi_add(lt_vi_add(lt_fx_v_absi(d[0]), lt_fx_v_absi(d[1])), lt_fx_v_absi(d[2]));
-    lt_vi nz = nonzero(L1);
-    lt_vi k1 = lt_vi_sub(lt_vi_clz(L1), k_(1)); /* k - 1; zero lanes: 31 */
-    lt_vi m = lt_vi_select(nz, lt_vi_sll(lt_vi_sllv(L1, k1), 1), k_(INT32_MIN)); /* zero: a valid index */
-    lt_vi r = rcp_nr(m);
-    lt_vi a = lt_vi_mulshr(lt_vi_sllv(d[0], k1), r, 31), b = lt_vi_mulshr(lt_vi_sllv(d[2], k1), r, 31);
-    lt_vi fa = neg_if(lt_vi_lt(a, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(b)));
-    lt_vi fb = neg_if(lt_vi_lt(b, lt_vi_zero()), lt_vi_sub(k_(ONE30), lt_fx_v_absi(a)));
-    lt_vi fold = lt_vi_lt(d[1], lt_vi_zero());
-    *A = lt_fx_v_clamp(lt_vi_select(fold, fa, a), k_(-ONE30), k_(ONE30));
-    *B = lt_fx_v_clamp(lt_vi_select(fold, fb, b), k_(-ONE30), k_(ONE30));
+    lt_sifx_v_octa_ab(d, L1, lt_vi_clz(L1), -1, A, B);
 }
-
-static inline lt_vi texel_of(lt_vi a, int32_t N) { return lt_vi_add(lt_vi_mulshr(a, k_(N), 15), k_(N * 32768 + 32768)); }
 
 /* sh_basis, sh9 */
 static void sh_basis(lt_vi x, lt_vi y, lt_vi z, lt_vi p[8])

@@ -31,7 +31,7 @@ for t in $targets; do
   $t: ${line:-build failed}"
   [ $rc -eq 0 ] || status=1
   o="build/cross-$t/obj"
-  if sh scripts/check_nofp.sh "$o/fixedpoint/fx.*.o" "$o/fixedpoint/*.nofp.o" "$o/render/*.nofp.o" "$o/render/si_fixed_geo.*.o"; then
+  if sh scripts/check_nofp.sh "$o/fixedpoint/fx.*.o" "$o/fixedpoint/*.nofp.o" "$o/render/*.nofp.o" "$o/render/si_fixed_geo.*.o" "$o/render/si_fixed_bg.*.o"; then
     summary="$summary (nofp ok)"
   else echo "FAIL cross-test $t: floating-point instructions in the integer kernels"; summary="$summary (nofp FAILED)"; status=1; fi
   if [ -x scripts/cross-render.sh ]; then

@@ -1,5 +1,5 @@
 # Float-freedom of the integer kernels by disassembly (scripts/check_nofp.sh): the SIMD objects
-# of fixedpoint/ and si-fixed's lane geometry render/si_fixed_geo.simd.c (one per backend built)
+# of fixedpoint/ and si-fixed's lanes render/si_fixed_geo.simd.c and si_fixed_bg.simd.c (one per backend built)
 # and the *.nofp.o units of the build under test hold no floating-point instruction; the same
 # kernels cross-compiled for NEON (aarch64, armv7) and SSE2 (i386) when those compilers are
 # present (scripts/cross-test.sh also checks the objects of each cross build); and the checker does reject float code on every architecture
@@ -10,7 +10,7 @@
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 CHECK="$SRC/scripts/check_nofp.sh"
 OBJ=$(dirname "$LUTRA")/obj
-NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o $OBJ/render/*.nofp.o $OBJ/render/si_fixed_geo.*.o"
+NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o $OBJ/render/*.nofp.o $OBJ/render/si_fixed_geo.*.o $OBJ/render/si_fixed_bg.*.o"
 
 n=0
 for f in $NOFP_OBJS; do [ -e "$f" ] && n=$((n + 1)); done
@@ -21,12 +21,15 @@ fi
 if [ -e "$OBJ/render/si_fixed_px.nofp.o" ]; then
   expect_out "nofp: si-fixed per-pixel kernels (render/si_fixed_px.nofp.o)" "free of floating-point" sh "$CHECK" "$OBJ/render/si_fixed_px.nofp.o"
 else fail "nofp: si-fixed kernel object exists" "no $OBJ/render/si_fixed_px.nofp.o"; fi
-# si-fixed: the lane geometry, one object per backend of this build
-n=0
-for f in "$OBJ"/render/si_fixed_geo.*.o; do [ -e "$f" ] && n=$((n + 1)); done
-if [ "$n" -ge 1 ]; then
-  expect_out "nofp: si-fixed lane geometry ($n backends: render/si_fixed_geo.*.o)" "free of floating-point" sh "$CHECK" "$OBJ"/render/si_fixed_geo.*.o
-else fail "nofp: si-fixed lane geometry objects exist" "no $OBJ/render/si_fixed_geo.*.o"; fi
+# si-fixed: the lane geometry and background, one object per backend of this build
+for unit in geo:geometry bg:background; do
+  u=${unit%%:*} what=${unit#*:}
+  n=0
+  for f in "$OBJ"/render/si_fixed_$u.*.o; do [ -e "$f" ] && n=$((n + 1)); done
+  if [ "$n" -ge 1 ]; then
+    expect_out "nofp: si-fixed lane $what ($n backends: render/si_fixed_$u.*.o)" "free of floating-point" sh "$CHECK" "$OBJ"/render/si_fixed_$u.*.o
+  else fail "nofp: si-fixed lane $what objects exist" "no $OBJ/render/si_fixed_$u.*.o"; fi
+done
 
 # negative control, native
 printf 'float lt_nofp_probe(float a, float b) { return a * b + 1.0f; }\nint lt_nofp_int(int a) { return a * 3; }\n' > "$T/probe.c"
@@ -54,7 +57,7 @@ cross() { # name compiler flags...
   else fail "nofp: compile render/si_fixed_px.nofp.c for $name"; sed 's/^/  | /' "$T/cc.err" | head -5; fi
   be=neon bf=""; [ "$name" = i386 ] && be=sse2 bf=-msse2
   BE=$(echo $be | tr a-z A-Z)
-  for src in fixedpoint/fx.simd.c render/si_fixed_geo.simd.c; do
+  for src in fixedpoint/fx.simd.c render/si_fixed_geo.simd.c render/si_fixed_bg.simd.c; do
     o="$T/$(basename "$src" .simd.c)-$name.o"
     if "$ccx" "$@" $bf -I"$SRC" -std=c11 -O2 -ffp-contract=off -D_POSIX_C_SOURCE=200809L -DLT_HAVE_$BE=1 \
          -DLT_SIMD_BACKEND=$be -DLT_SIMD_BACKEND_$BE=1 -c "$SRC/$src" -o "$o" 2>"$T/cc.err"; then
