@@ -12,6 +12,8 @@
 #include "cli/cmd_model.h"
 #include "cli/common.h"
 #include "cli/session.h"
+#include "io/file.h"
+#include "io/json.h"
 #include "platform/mem.h"
 #include "platform/simd_backend.h"
 
@@ -55,7 +57,7 @@ static int peer_paths(char *src, size_t sn, char *bin, size_t bn, const char *di
         if (l >= 5 && strcmp(data + l - 5, "/data") == 0) data[l - 5] = 0;
         snprintf(src, sn, "%s/peer/llvmpipe/peer_llvmpipe.c", data);
     }
-    snprintf(bin, bn, "%s/peer_llvmpipe", dir);
+    snprintf(bin, bn, "%.1900s/peer_llvmpipe", dir);
     return 0;
 }
 
@@ -137,12 +139,13 @@ int lt_bench_frame_main(int argc, char **argv)
         "min, max over --frames frames after --warmup), the stage breakdown (vertex, bin, raster,\n"
         "shade; medians), shaded Mpixel/s, for every path x thread count x SIMD backend, run\n"
         "round-robin in --rounds rounds so machine drift spreads over every configuration. --peer\n"
-        "builds ../shared/peer/llvmpipe out of tree (build/peer/) and runs it in the same rounds at\n"
+        "builds ../shared/peer/llvmpipe out of tree (peer/ beside the lutra executable, the checkout's\n"
+        "build/peer, whatever the current folder) and runs it in the same rounds at\n"
         "1 and 2 threads and 32 and 128 segments (lutra's chart at the same segments), and prints\n"
         "the lutra/llvmpipe speed ratio. Stage 'raster' is `lutra bench --stage raster --help`.",
         "lutra bench --paths si-u16,si-u8 --threads 1,2 --frames 10 --peer --json bench.json"};
     const char *stage = "frame", *scene = "chart", *paths_s = "si-f32,si-f16,si-u16,si-u8,si-fixed", *threads_s = "1,2";
-    const char *simd_s = "all", *json = NULL, *env = NULL, *seg_s = NULL, *peer_dir = "build/peer", *color = "f32";
+    const char *simd_s = "all", *json = NULL, *env = NULL, *seg_s = NULL, *peer_dir = NULL, *color = "f32";
     int frames = 10, warmup = 2, rounds = 3, peer = 0, spp = 4, w = 0, h = 0, quiet = 0;
     const lt_opt opts[] = {
         {"stage", LT_OPT_CHOICE, &stage, "S", "frame (default) or raster", .choices = "frame|raster"},
@@ -158,14 +161,16 @@ int lt_bench_frame_main(int argc, char **argv)
         {"segments", LT_OPT_STRING, &seg_s, "LIST", "chart sphere segments (default 32; with --peer 32,128)", .dst2 = NULL},
         {"size", LT_OPT_SIZE, &w, "WxH", "image size (default: the scene's, chart 1280x720)", .dst2 = &h},
         {"color", LT_OPT_CHOICE, &color, "F", "the frames' colour buffer: f32 float RGBA (default) or none", .choices = "f32|none"},
-        {"json", LT_OPT_STRING, &json, "FILE", "also write the results as JSON (a list of objects)", .dst2 = NULL},
+        {"json", LT_OPT_STRING, &json, "FILE", "also write the results as JSON (- for stdout; the table then goes to stderr)", .dst2 = NULL},
         {"peer", LT_OPT_FLAG, &peer, NULL, "also run the llvmpipe peer (needs OSMesa) and print the ratio", .dst2 = NULL},
-        {"peer-dir", LT_OPT_STRING, &peer_dir, "DIR", "where the peer is built (default build/peer)", .dst2 = NULL},
+        {"peer-dir", LT_OPT_STRING, &peer_dir, "DIR", "where the peer is built (default: peer/ beside the lutra executable, build/peer)", .dst2 = NULL},
         {"quiet", LT_OPT_FLAG, &quiet, NULL, "no header lines", .dst2 = NULL},
         {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
     if (rc) return rc > 0 ? 0 : 2;
     if (lt_cli_apply_common(VERB, NULL) != 0) return 2;
+    /* with --json - stdout carries the JSON alone: the table goes to stderr */
+    FILE *tx = json && strcmp(json, "-") == 0 ? stderr : stdout;
 
     int paths[LT_PATH_COUNT + 2], np = 0, thr[MAXL], nt, segs[MAXL], nseg;
     lt_simd_backend simd[LT_SIMD_COUNT];
@@ -212,6 +217,16 @@ int lt_bench_frame_main(int argc, char **argv)
 
     char err[2048], psrc[2048], pbin[2048];
     int peer_ok = 0, status = 0;
+    char peer_dflt[2048];
+    if (peer && !peer_dir) {
+        char e2[2100];
+        if (lt_io_exe_dir(psrc, sizeof psrc, e2, sizeof e2) != 0) {
+            lt_cli_error(VERB, "--peer: %s; name the build folder with --peer-dir", e2);
+            return 1;
+        }
+        snprintf(peer_dflt, sizeof peer_dflt, "%.2000s/peer", psrc);
+        peer_dir = peer_dflt;
+    }
     if (peer) {
         peer_paths(psrc, sizeof psrc, pbin, sizeof pbin, peer_dir);
         peer_ok = peer_build(psrc, pbin, peer_dir) == 0;
@@ -251,11 +266,11 @@ int lt_bench_frame_main(int argc, char **argv)
         for (int j = 0; j < NSTAGE; j++) cfg[i].st[j] = cfg[i].ms + (size_t)(j + 1) * (size_t)(per * rounds);
     }
     if (!quiet) {
-        printf("lutra bench --stage frame: %s %dx%d, %d frames per configuration (%d rounds of %d) after %d warm-up; "
+        fprintf(tx, "lutra bench --stage frame: %s %dx%d, %d frames per configuration (%d rounds of %d) after %d warm-up; "
                "%s, %d cores online, %s+%s\n",
                lt_session_scene(sess[0])->name, W, H, per * rounds, rounds, per, warmup, LT_ARCH, lt_cpu_online(),
                LT_VERSION, LT_GITREV);
-        fflush(stdout);
+        fflush(tx);
     }
     /* warm-up: builds every path's tables (outside the timing) and warms caches */
     for (int i = 0; i < ncfg && !status; i++) {
@@ -316,12 +331,25 @@ int lt_bench_frame_main(int argc, char **argv)
 
     /* report */
     if (!quiet)
-        printf("%-8s %-8s %-7s %3s %9s %9s %9s %8s %8s %8s %8s %8s %8s %9s\n", "scene", "path", "simd", "thr", "median_ms",
+        fprintf(tx, "%-8s %-8s %-7s %3s %9s %9s %9s %8s %8s %8s %8s %8s %8s %9s\n", "scene", "path", "simd", "thr", "median_ms",
                "min_ms", "max_ms", "vertex", "bin", "raster", "bg", "shade", "out", "Mpix/s");
-    lt_text js = {0};
-    lt_text_printf(&js, "[\n");
+    lt_json js;
+    lt_json_init(&js);
+    lt_json_object(&js, NULL);
+    lt_json_meta(&js, "lutra-bench/2",
+                 &(lt_json_meta_info){.scene = lt_session_scene(sess[0])->name, .scene_source = lt_session_scene(sess[0])->source,
+                                      .env = lt_session_env_spec(sess[0]), .simd = strcmp(simd_s, "all") == 0 ? "all" : simd_s});
+    lt_json_object(&js, "config");
+    lt_json_int(&js, "width", W);
+    lt_json_int(&js, "height", H);
+    lt_json_int(&js, "frames", per * rounds);
+    lt_json_int(&js, "rounds", rounds);
+    lt_json_int(&js, "warmup", warmup);
+    lt_json_str(&js, "threads", threads_s);
+    lt_json_str(&js, "colour", color);
+    lt_json_end(&js);
+    lt_json_array(&js, "results");
     double *med = lt_calloc((size_t)ncfg, sizeof *med);
-    int first = 1;
     for (int i = 0; i < ncfg; i++) {
         cfgrow *c = &cfg[i];
         if (c->failed || c->n == 0) continue;
@@ -336,56 +364,69 @@ int lt_bench_frame_main(int argc, char **argv)
         snprintf(sname, sizeof sname, "%s%d", lt_session_scene(sess[c->seg_i])->name, segs[c->seg_i]);
         const char *pname = c->path < 0 ? "llvmpipe" : lt_render_path_name((lt_render_path)c->path);
         const char *bname = c->path < 0 ? "llvm" : lt_simd_name(c->simd);
-        printf("%-8s %-8s %-7s %3d %9.2f %9.2f %9.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %9.2f\n", sname, pname, bname,
+        fprintf(tx, "%-8s %-8s %-7s %3d %9.2f %9.2f %9.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %9.2f\n", sname, pname, bname,
                c->threads, m, mn, mx, st[0], st[1], st[2], st[3], st[4], st[5], mpix);
-        lt_text_printf(&js,
-                       "%s  {\"scene\": \"%s\", \"segments\": %d, \"path\": \"%s\", \"threads\": %d, \"simd\": \"%s\", "
-                       "\"width\": %d, \"height\": %d, \"frames\": %d, \"median_ms\": %.4f, \"min_ms\": %.4f, "
-                       "\"max_ms\": %.4f, \"mpix_s\": %.4f, \"shaded_px\": %llu, ",
-                       first ? "" : ",\n", lt_session_scene(sess[c->seg_i])->name, segs[c->seg_i], pname, c->threads,
-                       bname, W, H, c->path < 0 ? c->n * per : c->n, m, mn, mx, mpix, (unsigned long long)c->shaded);
-        if (c->path < 0)
-            lt_text_printf(&js, "\"stages\": {\"vertex\": null, \"bin\": null, \"raster\": null, \"background\": null, "
-                                "\"shade\": null, \"output\": null}}");
-        else
-            lt_text_printf(&js,
-                           "\"spp\": %d, \"stages\": {\"vertex\": %.4f, \"bin\": %.4f, \"raster\": %.4f, \"background\": %.4f, "
-                           "\"shade\": %.4f, \"output\": %.4f}}",
-                           lt_render_path_is_si((lt_render_path)c->path) ? 0 : spp, st[0], st[1], st[2], st[3], st[4], st[5]);
-        first = 0;
+        lt_json_object(&js, NULL);
+        lt_json_str(&js, "scene", lt_session_scene(sess[c->seg_i])->name);
+        lt_json_int(&js, "segments", segs[c->seg_i]);
+        lt_json_str(&js, "path", pname);
+        lt_json_int(&js, "threads", c->threads);
+        lt_json_str(&js, "simd", bname);
+        lt_json_int(&js, "width", W);
+        lt_json_int(&js, "height", H);
+        lt_json_int(&js, "frames", c->path < 0 ? c->n * per : c->n);
+        if (c->path < 0) lt_json_null(&js, "spp");
+        else lt_json_int(&js, "spp", lt_render_path_is_si((lt_render_path)c->path) ? 0 : spp);
+        lt_json_numf(&js, "median_ms", m, 6);
+        lt_json_numf(&js, "min_ms", mn, 6);
+        lt_json_numf(&js, "max_ms", mx, 6);
+        lt_json_numf(&js, "mpix_s", mpix, 6);
+        lt_json_uint(&js, "shaded_px", c->shaded);
+        static const char *const stage_names[NSTAGE] = {"vertex", "bin", "raster", "background", "shade", "output"};
+        lt_json_object(&js, "stages"); /* each null for the peer, which reports none */
+        for (int j = 0; j < NSTAGE; j++) lt_json_numf(&js, stage_names[j], st[j], 6);
+        lt_json_end(&js);
+        lt_json_end(&js);
     }
-    lt_text_printf(&js, "\n]\n");
+    lt_json_end(&js);
+    lt_json_end(&js);
     if (!quiet)
-        printf("stage columns: medians in ms (raster, bg = background, shade = covered pixels and out = the tiles into "
+        fprintf(tx, "stage columns: medians in ms (raster, bg = background, shade = covered pixels and out = the tiles into "
                "the frame's %s colour: summed over workers / worker count); Mpix/s: shaded "
                "(covered) pixels / median frame time; llvmpipe: median of its %d round medians\n",
                color, rounds);
     if (peer_ok) {
-        printf("\nlutra/llvmpipe speed ratio (llvmpipe ms / lutra ms, same size and segments, %s, same rounds):\n",
+        fprintf(tx, "\nlutra/llvmpipe speed ratio (llvmpipe ms / lutra ms, same size and segments, %s, same rounds):\n",
                lt_simd_name(best));
-        printf("%-4s %3s %11s", "seg", "thr", "llvmpipe_ms");
-        for (int p = 0; p < np; p++) printf(" %9s", lt_render_path_name((lt_render_path)paths[p]));
-        printf("\n");
+        fprintf(tx, "%-4s %3s %11s", "seg", "thr", "llvmpipe_ms");
+        for (int p = 0; p < np; p++) fprintf(tx, " %9s", lt_render_path_name((lt_render_path)paths[p]));
+        fprintf(tx, "\n");
         for (int i = 0; i < ncfg; i++) {
             cfgrow *c = &cfg[i];
             if (c->path >= 0 || c->failed || !c->n) continue;
-            printf("%-4d %3d %11.2f", segs[c->seg_i], c->threads, med[i]);
+            fprintf(tx, "%-4d %3d %11.2f", segs[c->seg_i], c->threads, med[i]);
             for (int p = 0; p < np; p++) {
                 double r = NAN;
                 for (int j = 0; j < ncfg; j++)
                     if (cfg[j].seg_i == c->seg_i && cfg[j].path == paths[p] && cfg[j].threads == c->threads &&
                         cfg[j].simd == best && !cfg[j].failed && med[j] > 0)
                         r = med[i] / med[j];
-                printf(" %8.2fx", r);
+                fprintf(tx, " %8.2fx", r);
             }
-            printf("\n");
+            fprintf(tx, "\n");
         }
-        printf("targets (issue 12): si-u16 on avx2 with 2 threads at <= 0.15x llvmpipe's ms at 32 segments (ratio >= 6.7x, "
+        fprintf(tx, "targets (issue 12): si-u16 on avx2 with 2 threads at <= 0.15x llvmpipe's ms at 32 segments (ratio >= 6.7x, "
                "goal 10x), <= 0.2x at 128 (>= 5x) (ratios above: %s)\n",
                lt_simd_name(best));
     }
-    if (json && lt_text_write(VERB, &js, json) != 0) status = 1;
-    else if (!json) lt_text_free(&js);
+    if (json) {
+        if (lt_json_write_file(&js, json, err, sizeof err) != 0) {
+            lt_cli_error(VERB, "%s", err);
+            status = 1;
+        } else if (strcmp(json, "-") != 0)
+            fprintf(tx, "wrote %s\n", json);
+    }
+    lt_json_free(&js);
     lt_free(med);
     for (int i = 0; i < ncfg; i++) lt_free(cfg[i].ms);
     lt_free(cfg);

@@ -11,6 +11,7 @@
 
 #include "cli/cmd_model.h"
 #include "cli/common.h"
+#include "cli/gate.h"
 #include "cli/session.h"
 #include "platform/mem.h"
 #include "platform/simd_backend.h"
@@ -169,6 +170,37 @@ static int reference_noise(lt_session *s, const char *cache, int spp, double cla
     return 0;
 }
 
+/* --fail-below: every path of the sweep must have a configuration at or above db against the
+ * chosen reference; for each that has none, its best configuration is rendered again to show
+ * where its worst pixel is. Returns how many paths fail, or -1 with why. */
+static int gate(lt_session *s, const sweep *w, const row *rows, int n, int against_conv, double db, const float *ref,
+                const float *conv, char *err, size_t errn)
+{
+    int failed = 0;
+    for (int p = 0; p < w->np; p++) {
+        int best;
+        if (smallest(rows, n, w->paths[p], against_conv, db, &best) >= 0 || best < 0) continue;
+        const row *r = &rows[best];
+        lt_session_shade sh = {.path = (lt_render_path)r->path, .model = LT_MODEL_REDUCED, .mu_res = r->res,
+                               .lspec_size = r->lspec};
+        float *img = render_copy(s, &sh, err, errn);
+        if (!img) return -1;
+        lt_cli_worst wp = lt_cli_worst_pixel(img, against_conv ? conv : ref, lt_session_width(s), lt_session_height(s), 4,
+                                             lt_session_mask(s), w->clamp);
+        lt_free(img);
+        char nm[64];
+        row_name(r, nm, sizeof nm);
+        fprintf(stderr, "lutra budget: FAIL %s: no configuration reaches --fail-below %g dB against %s; the best, %s, is "
+                        "%.2f dB; ",
+                lt_render_path_name((lt_render_path)r->path), db, against_conv ? "the converged split-sum" : "the is reference",
+                nm, against_conv ? r->vs_conv.psnr : r->vs_ref.psnr);
+        lt_cli_worst_print(stderr, &wp);
+        fputc('\n', stderr);
+        failed++;
+    }
+    return failed;
+}
+
 static int max_of(const int *v, int n)
 {
     int m = v[0];
@@ -190,12 +222,16 @@ int lt_cmd_budget(int argc, char **argv)
         "reference; --csv writes every row. The reference's own noise (a second seed against the\n"
         "first) is printed too: at 256 spp it caps the PSNR any image can reach against it. --clamp V\n"
         "compares radiance clamped to [0, V]: a sub-pixel sun glint (thousands, point-sampled by every\n"
-        "path) then weighs as one saturated pixel instead of deciding the figure.",
+        "path) then weighs as one saturated pixel instead of deciding the figure. --fail-below DB gates a\n"
+        "CI job: when some path has no configuration at DB or above (against the converged split-sum,\n"
+        "or the is reference with --fail-against is) it prints that path's best configuration and its\n"
+        "worst pixel and exits 3.",
         "lutra budget --env ../shared/data/envmaps/venice_sunset_1k.hdr --csv out/budget.csv"};
     const char *scene = "chart", *env = NULL, *cache = "out/cache", *csv = NULL;
     const char *paths_s = "si-u8,si-u16,si-f16,si-f32,si-fixed", *lspec_s = "16,32,64,128,256,512,1024", *res_s = "8,16,32,64";
     int w = 320, h = 180, refspp = 256, segments = 0, conv_l = 0, conv_r = 0, no_noise = 0;
-    double target = 40, clamp = 0;
+    double target = 40, clamp = 0, fail_below = NAN;
+    const char *fail_against = "converged";
     const char *reflect_s = "dominant";
     lt_cli_common c = {0};
     const lt_opt opts[] = {
@@ -215,6 +251,10 @@ int lt_cmd_budget(int argc, char **argv)
          .max = 1e30},
         {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
         {"csv", LT_OPT_STRING, &csv, "FILE", "write every configuration as CSV", .dst2 = NULL},
+        {"fail-below", LT_OPT_DOUBLE, &fail_below, "DB", "exit 3 when a path has no configuration at DB or above",
+         .min = -1000, .max = 1000},
+        {"fail-against", LT_OPT_CHOICE, &fail_against, "R", "the reference of --fail-below: converged (default) or is",
+         .choices = "converged|is"},
         {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
         LT_CLI_REFLECT_OPT(&reflect_s),
         LT_CLI_COMMON_OPTS(&c),
@@ -262,6 +302,14 @@ int lt_cmd_budget(int argc, char **argv)
     if (csv && write_csv(csv, rows, nrows) != 0) goto done;
     if (csv) printf("wrote %s\n", csv);
     status = 0;
+    if (!isnan(fail_below)) {
+        int against_conv = strcmp(fail_against, "converged") == 0;
+        int nf = gate(s, &sw, rows, nrows, against_conv, fail_below, ref, conv, err, sizeof err);
+        if (nf < 0) goto fail;
+        if (nf) status = LT_CLI_EXIT_BELOW;
+        else printf("PASS: every path has a configuration at or above %g dB against %s\n", fail_below,
+                    against_conv ? "the converged split-sum" : "the is reference");
+    }
     goto done;
 fail_oom:
     snprintf(err, sizeof err, "out of memory or non-finite pixels");

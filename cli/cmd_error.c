@@ -8,7 +8,9 @@
 
 #include "cli/cmd_model.h"
 #include "cli/common.h"
+#include "cli/gate.h"
 #include "cli/session.h"
+#include "io/json.h"
 #include "io/tonemap.h"
 #include "platform/mem.h"
 #include "platform/simd_backend.h"
@@ -48,17 +50,18 @@ typedef struct cmp_row {
     lt_metrics m;
 } cmp_row;
 
-static void print_row(const cmp_row *r)
+static void print_row(FILE *tx, const cmp_row *r)
 {
-    printf("%-14s %-18s %-18s %10.3e %8.2f %10.3e %10.3e\n", r->what, r->a, r->b, r->m.rmse, r->m.psnr, r->m.max, r->m.p99);
+    fprintf(tx, "%-14s %-18s %-18s %10.3e %8.2f %10.3e %10.3e\n", r->what, r->a, r->b, r->m.rmse, r->m.psnr, r->m.max, r->m.p99);
 }
 
-static void json_metrics(lt_text *j, const lt_metrics *m)
+static void json_metrics(lt_json *j, const lt_metrics *m)
 {
-    char b[4][40];
-    lt_text_printf(j, "\"pixels\": %llu, \"rmse\": %s, \"psnr\": %s, \"max\": %s, \"p99\": %s",
-                   (unsigned long long)m->pixels, lt_session_jnum(b[0], 40, m->rmse), lt_session_jnum(b[1], 40, m->psnr),
-                   lt_session_jnum(b[2], 40, m->max), lt_session_jnum(b[3], 40, m->p99));
+    lt_json_uint(j, "pixels", m->pixels);
+    lt_json_numf(j, "rmse", m->rmse, 6);
+    lt_json_numf(j, "psnr", m->psnr, 6); /* +Inf (identical images) is null */
+    lt_json_numf(j, "max", m->max, 6);
+    lt_json_numf(j, "p99", m->p99, 6);
 }
 
 int lt_cmd_error(int argc, char **argv)
@@ -73,11 +76,15 @@ int lt_cmd_error(int argc, char **argv)
         "si-u8 vs si-f32 (quantization); si-fixed vs si-u16 (arithmetic, once that path exists);\n"
         "is --model original vs reduced at the reference spp (the paper's table reduction); the\n"
         "reference against a second seed (its own noise). Heat maps of |error| (mean over RGB) per\n"
-        "path: DIR/<path>-err.exr and a false-colour DIR/<path>-err.png with a scale bar.",
+        "path: DIR/<path>-err.exr and a false-colour DIR/<path>-err.png with a scale bar.\n"
+        "--fail-below DB gates a CI job: when any path of --paths is below DB dB PSNR against the\n"
+        "reference it prints the path, its PSNR and its worst pixel (x, y, channel, both values) and\n"
+        "exits 3 (1 is a run that failed, 2 a usage error).",
         "lutra error --env ../shared/data/envmaps/venice_sunset_1k.hdr --json out/error/error.json"};
     const char *scene = "chart", *env = NULL, *paths_s = NULL, *out = "out/error";
     const char *json = NULL, *cache = NULL;
     int refspp = 256, spp = 16, w = 640, h = 360, no_noise = 0, segments = 0, lspec = 0;
+    double fail_below = NAN;
     const char *reflect_s = "dominant";
     lt_cli_common c = {0};
     const lt_opt opts[] = {
@@ -93,7 +100,10 @@ int lt_cmd_error(int argc, char **argv)
         {"lspec-size", LT_OPT_INT, &lspec, "N", "si L_spec level-0 size (default 256)", .min = 8, .max = 4096},
         {"out", LT_OPT_STRING, &out, "DIR", "images and heat maps (default out/error)", .shortname = 'o'},
         {"cache", LT_OPT_STRING, &cache, "DIR", "reference cache (default out/cache)", .dst2 = NULL},
-        {"json", LT_OPT_STRING, &json, "FILE", "write the figures as JSON", .dst2 = NULL},
+        {"json", LT_OPT_STRING, &json, "FILE", "write the figures as JSON (- for stdout; the table then goes to stderr)",
+         .dst2 = NULL},
+        {"fail-below", LT_OPT_DOUBLE, &fail_below, "DB", "exit 3 when a path's PSNR against the reference is below DB",
+         .min = -1000, .max = 1000},
         {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
         LT_CLI_REFLECT_OPT(&reflect_s),
         LT_CLI_COMMON_OPTS(&c),
@@ -101,6 +111,8 @@ int lt_cmd_error(int argc, char **argv)
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
     if (rc) return rc > 0 ? 0 : 2;
     if (lt_cli_apply_common(VERB, &c) != 0) return 2;
+    /* with --json - stdout carries the JSON alone: the table goes to stderr */
+    FILE *tx = json && strcmp(json, "-") == 0 ? stderr : stdout;
     if (!cache) cache = "out/cache";
     int paths[LT_PATH_COUNT + 4], np = 0;
     if (!paths_s) /* every path the renderer has (si-fixed included once it exists) */
@@ -130,29 +142,30 @@ int lt_cmd_error(int argc, char **argv)
     float *ref = NULL, *ref2 = NULL, *orig = NULL, *heat = lt_malloc(npx * sizeof(float));
     cmp_row rows[40];
     int nrows = 0;
-    lt_text js = {0};
+    lt_json js;
+    lt_json_init(&js);
     char refpath[4300], b2[4300];
     int cached = 0, cached2 = 0, cached3 = 0;
     if (!heat) goto done;
     if (!c.quiet) {
-        printf("lutra error: %s %dx%d under %s, reference is %d spp (seed 1), %s, %d threads\n", lt_session_scene(s)->name,
+        fprintf(tx, "lutra error: %s %dx%d under %s, reference is %d spp (seed 1), %s, %d threads\n", lt_session_scene(s)->name,
                W, H, lt_session_env_spec(s), refspp, lt_simd_name(lt_simd_active()), lt_session_threads(s));
-        fflush(stdout);
+        fflush(tx);
     }
     /* the references: is reduced (seed 1), its second seed, is original */
     if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
         goto fail;
-    printf("reference: %s %s\n", cached ? "cached" : "rendered", refpath);
-    fflush(stdout);
+    fprintf(tx, "reference: %s %s\n", cached ? "cached" : "rendered", refpath);
+    fflush(tx);
     if (!no_noise) {
         if (lt_session_reference(s, cache, refspp, 2, LT_MODEL_REDUCED, &ref2, &cached2, b2, sizeof b2, err, sizeof err) != 0)
             goto fail;
-        printf("reference, second seed: %s %s\n", cached2 ? "cached" : "rendered", b2);
+        fprintf(tx, "reference, second seed: %s %s\n", cached2 ? "cached" : "rendered", b2);
     }
     if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_ORIGINAL, &orig, &cached3, b2, sizeof b2, err, sizeof err) != 0)
         goto fail;
-    printf("reference, original model: %s %s\n", cached3 ? "cached" : "rendered", b2);
-    fflush(stdout);
+    fprintf(tx, "reference, original model: %s %s\n", cached3 ? "cached" : "rendered", b2);
+    fflush(tx);
     /* the renders: every path asked for, plus the si paths the parts need */
     int need[LT_PATH_COUNT + 4];
     memset(need, 0, sizeof need);
@@ -185,7 +198,7 @@ int lt_cmd_error(int argc, char **argv)
         parts[npart++] = (part){"arithmetic", IMG(fixed), IMG(LT_PATH_SI_U16), "si-fixed", "si-u16"};
     parts[npart++] = (part){"reduction", orig, ref, origname, refname};
     if (ref2) parts[npart++] = (part){"ref-noise", ref2, ref, ref2name, refname};
-    printf("\n%-14s %-18s %-18s %10s %8s %10s %10s\n", "part", "image", "against", "RMSE", "PSNR", "max", "p99");
+    fprintf(tx, "\n%-14s %-18s %-18s %10s %8s %10s %10s\n", "part", "image", "against", "RMSE", "PSNR", "max", "p99");
     for (int i = 0; i < npart; i++) {
         cmp_row *r = &rows[nrows];
         snprintf(r->what, sizeof r->what, "%s", parts[i].what);
@@ -201,11 +214,11 @@ int lt_cmd_error(int argc, char **argv)
         /* scale: twice the p99 (a few sun-glint pixels would otherwise flatten the map; they saturate) */
         float pv = (float)(2.0 * r->m.p99);
         if (lt_session_write_heat(pe, pp, heat, W, H, pv > 0 ? pv : 0, err, sizeof err) != 0) goto fail;
-        print_row(r);
+        print_row(tx, r);
         nrows++;
     }
     if (ref2)
-        printf("reference noise: the two seeds differ by RMSE %.3e, so one reference carries about %.3e (RMSE / sqrt 2)\n",
+        fprintf(tx, "reference noise: the two seeds differ by RMSE %.3e, so one reference carries about %.3e (RMSE / sqrt 2)\n",
                rows[nrows - 1].m.rmse, rows[nrows - 1].m.rmse / sqrt(2.0));
     /* each path vs the reference, on one common heat scale (the largest p99) */
     int first_path_row = nrows;
@@ -222,7 +235,7 @@ int lt_cmd_error(int argc, char **argv)
         }
         if (r->m.p99 > vmax) vmax = (float)r->m.p99;
     }
-    printf("\n%-8s %5s %10s %10s %8s %10s %10s %10s\n", "path", "spp", "ms", "bytes", "PSNR", "RMSE", "max", "p99");
+    fprintf(tx, "\n%-8s %5s %10s %10s %8s %10s %10s %10s\n", "path", "spp", "ms", "bytes", "PSNR", "RMSE", "max", "p99");
     for (int i = 0; i < np; i++) {
         cmp_row *r = &rows[first_path_row + i];
         const img *im = &imgs[idx[paths[i]]];
@@ -234,7 +247,7 @@ int lt_cmd_error(int argc, char **argv)
         if (lt_session_write_heat(pe, pp, heat, W, H, vmax, err, sizeof err) != 0 ||
             lt_tonemap_write_png(pi, im->px, W, H, 0, 0.0, err, sizeof err) != 0)
             goto fail;
-        printf("%-8s %5d %10.2f %10zu %8.2f %10.3e %10.3e %10.3e\n", im->name,
+        fprintf(tx, "%-8s %5d %10.2f %10zu %8.2f %10.3e %10.3e %10.3e\n", im->name,
                lt_render_path_is_si((lt_render_path)paths[i]) ? 0 : spp, im->ms, im->bytes, r->m.psnr, r->m.rmse, r->m.max,
                r->m.p99);
     }
@@ -243,39 +256,81 @@ int lt_cmd_error(int argc, char **argv)
         snprintf(pi, sizeof pi, "%s/reference.png", out);
         if (lt_tonemap_write_png(pi, ref, W, H, 0, 0.0, err, sizeof err) != 0) goto fail;
     }
-    printf("heat maps: %s/<path>-err.{exr,png} (|error| mean over RGB, common scale 0..%.3g = the largest p99), "
+    fprintf(tx, "heat maps: %s/<path>-err.{exr,png} (|error| mean over RGB, common scale 0..%.3g = the largest p99), "
            "%s/part-*.png (each 0..2 x its p99)\n",
            out, vmax, out);
     if (json) {
-        lt_text_printf(&js, "{\n  \"scene\": \"%s\", \"env\": \"%s\", \"width\": %d, \"height\": %d, \"version\": \"%s+%s\",\n",
-                       lt_session_scene(s)->name, lt_session_env_spec(s), W, H, LT_VERSION, LT_GITREV);
-        lt_text_printf(&js, "  \"reference\": {\"path\": \"is\", \"spp\": %d, \"seed\": 1, \"cached\": %s, \"file\": \"%s\"},\n",
-                       refspp, cached ? "true" : "false", refpath);
-        lt_text_printf(&js, "  \"parts\": [\n");
+        lt_json_object(&js, NULL);
+        lt_json_meta(&js, "lutra-error/2",
+                     &(lt_json_meta_info){.scene = lt_session_scene(s)->name, .scene_source = lt_session_scene(s)->source,
+                                          .env = lt_session_env_spec(s), .threads = lt_session_threads(s)});
+        lt_json_int(&js, "width", W);
+        lt_json_int(&js, "height", H);
+        lt_json_object(&js, "reference");
+        lt_json_str(&js, "path", "is");
+        lt_json_int(&js, "spp", refspp);
+        lt_json_int(&js, "seed", 1);
+        lt_json_bool(&js, "cached", cached);
+        lt_json_str(&js, "file", refpath);
+        lt_json_end(&js);
+        lt_json_array(&js, "parts");
         for (int i = 0; i < first_path_row; i++) {
-            lt_text_printf(&js, "    {\"part\": \"%s\", \"image\": \"%s\", \"against\": \"%s\", ", rows[i].what, rows[i].a,
-                           rows[i].b);
+            lt_json_object(&js, NULL);
+            lt_json_str(&js, "part", rows[i].what);
+            lt_json_str(&js, "image", rows[i].a);
+            lt_json_str(&js, "against", rows[i].b);
             json_metrics(&js, &rows[i].m);
-            lt_text_printf(&js, "}%s\n", i + 1 < first_path_row ? "," : "");
+            lt_json_end(&js);
         }
-        lt_text_printf(&js, "  ],\n  \"paths\": [\n");
+        lt_json_end(&js);
+        lt_json_array(&js, "paths");
         for (int i = 0; i < np; i++) {
             const img *im = &imgs[idx[paths[i]]];
-            lt_text_printf(&js, "    {\"path\": \"%s\", \"spp\": %d, \"ms\": %.3f, \"table_bytes\": %zu, ", im->name,
-                           lt_render_path_is_si((lt_render_path)paths[i]) ? 0 : spp, im->ms, im->bytes);
+            char f[3][80];
+            snprintf(f[0], sizeof f[0], "%s-err.exr", im->name);
+            snprintf(f[1], sizeof f[1], "%s-err.png", im->name);
+            snprintf(f[2], sizeof f[2], "%s.png", im->name);
+            lt_json_object(&js, NULL);
+            lt_json_str(&js, "path", im->name);
+            lt_json_int(&js, "spp", lt_render_path_is_si((lt_render_path)paths[i]) ? 0 : spp);
+            lt_json_numf(&js, "ms", im->ms, 6);
+            lt_json_uint(&js, "table_bytes", im->bytes);
             json_metrics(&js, &rows[first_path_row + i].m);
-            lt_text_printf(&js, ", \"heat_exr\": \"%s-err.exr\", \"heat_png\": \"%s-err.png\", \"image\": \"%s.png\"}%s\n",
-                           im->name, im->name, im->name, i + 1 < np ? "," : "");
+            lt_json_str(&js, "heat_exr", f[0]);
+            lt_json_str(&js, "heat_png", f[1]);
+            lt_json_str(&js, "image", f[2]);
+            if (!isnan(fail_below)) lt_json_bool(&js, "passes", !(rows[first_path_row + i].m.psnr < fail_below));
+            lt_json_end(&js);
         }
-        lt_text_printf(&js, "  ]\n}\n");
-        if (lt_text_write(VERB, &js, json) != 0) goto done;
+        lt_json_end(&js);
+        if (!isnan(fail_below)) lt_json_num(&js, "fail_below_db", fail_below);
+        lt_json_end(&js);
+        if (lt_json_write_file(&js, json, err, sizeof err) != 0) goto fail;
+        if (strcmp(json, "-") != 0) fprintf(tx, "wrote %s\n", json);
     }
     status = 0;
+    /* the gate, after every output is written: a CI job keeps the figures of a failing run */
+    if (!isnan(fail_below)) {
+        int below = 0;
+        for (int i = 0; i < np; i++) {
+            const cmp_row *r = &rows[first_path_row + i];
+            if (!(r->m.psnr < fail_below)) continue;
+            const img *im = &imgs[idx[paths[i]]];
+            lt_cli_worst wp = lt_cli_worst_pixel(im->px, ref, W, H, 4, mask, INFINITY);
+            fprintf(stderr, "lutra error: FAIL %s: PSNR %.2f dB is below --fail-below %g dB against %s; ", im->name,
+                    r->m.psnr, fail_below, refname);
+            lt_cli_worst_print(stderr, &wp);
+            fputc('\n', stderr);
+            below++;
+        }
+        if (below) status = LT_CLI_EXIT_BELOW;
+        else fprintf(tx, "PASS: every path is at or above %g dB against %s\n", fail_below, refname);
+    }
     goto done;
 fail:
     lt_cli_error(VERB, "%s", err);
 done:
-    lt_text_free(&js);
+    lt_json_free(&js);
     for (int i = 0; i < nimg; i++) lt_free(imgs[i].px);
     lt_free(ref);
     lt_free(ref2);

@@ -161,3 +161,25 @@ int lt_io_check_outputs(const char *const *paths, int n, char *err, size_t errn)
     }
     return 0;
 }
+
+int lt_io_exe_dir(char *out, size_t n, char *err, size_t errn)
+{
+    char exe[4096];
+    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (k <= 0) {
+        snprintf(err, errn, "cannot find the lutra executable's folder: /proc/self/exe: %s", strerror(errno));
+        return -1;
+    }
+    exe[k] = 0;
+    char *slash = strrchr(exe, '/');
+    if (!slash) {
+        snprintf(err, errn, "cannot find the lutra executable's folder: /proc/self/exe is '%s'", exe);
+        return -1;
+    }
+    *slash = 0;
+    if (snprintf(out, n, "%s", slash == exe ? "/" : exe) >= (int)n) {
+        snprintf(err, errn, "the lutra executable's folder is a path longer than %zu bytes", n - 1);
+        return -1;
+    }
+    return 0;
+}

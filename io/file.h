@@ -27,4 +27,9 @@ int lt_io_check_input(const char *path, char *err, size_t errn);
  * or -1 with "PATH: why" in err for the first bad one. */
 int lt_io_check_outputs(const char *const *paths, int n, char *err, size_t errn);
 
+/* The folder of the running executable (from /proc/self/exe): where files that belong to the
+ * build go (bench --peer builds its peer in <that folder>/peer), never the current folder.
+ * Returns 0, or -1 with why in err when the system does not say. */
+int lt_io_exe_dir(char *out, size_t n, char *err, size_t errn);
+
 #endif

@@ -10,7 +10,10 @@ expect_out "bench frame tiny" '^chart32 +si-u16 +scalar +1 ' \
 if [ "$PY" = 1 ]; then
   if python3 - "$T/b.json" >"$T/py" 2>&1 <<'PYEOF'
 import json, sys
-rows = json.load(open(sys.argv[1]))
+j = json.load(open(sys.argv[1]))
+assert j["schema"] == "lutra-bench/2", j.get("schema")
+assert j["lutra"]["machine"]["arch"] and j["lutra"]["revision"] and j["lutra"]["environment"] == "studio", j["lutra"]
+rows = j["results"]
 assert isinstance(rows, list) and len(rows) == 2, rows
 for r in rows:
     for k in ("scene", "path", "threads", "simd", "width", "height", "frames", "median_ms", "min_ms", "max_ms", "mpix_s", "stages"):
@@ -41,8 +44,9 @@ if [ "$PY" = 1 ]; then
   if python3 - "$E/e.json" "$E" >"$T/py" 2>&1 <<'PYEOF'
 import json, os, sys
 j = json.load(open(sys.argv[1]))
-for k in ("scene", "env", "width", "height", "reference", "parts", "paths"):
+for k in ("schema", "lutra", "width", "height", "reference", "parts", "paths"):
     assert k in j, k
+assert j["schema"] == "lutra-error/2" and j["lutra"]["scene"] == "chart" and j["lutra"]["machine"]["threads"] == 2
 assert j["reference"]["cached"] is True and j["reference"]["spp"] == 2
 parts = {p["part"] for p in j["parts"]}
 assert {"split-sum", "quantization", "reduction", "ref-noise"} <= parts, parts
