@@ -48,11 +48,28 @@ int lt_cmd_env_studio(int argc, char **argv)
         return 1;
     }
     lt_exr_write_opts o = {comp, 0};
-    rc = lt_io_write_exr_image(out, &img, half ? LT_EXR_HALF : LT_EXR_FLOAT, 0, &o, err, sizeof err);
+    lt_exr_type t = half ? LT_EXR_HALF : LT_EXR_FLOAT;
+    size_t ls = 12 * (size_t)img.w;
+    const lt_exr_channel ch[3] = {{"R", t, 0, img.rgb + 0, 12, ls}, {"G", t, 0, img.rgb + 1, 12, ls},
+                                  {"B", t, 0, img.rgb + 2, 12, ls}};
+    char software[96];
+    snprintf(software, sizeof software, "lutra %s (%s)", LT_VERSION, LT_GITREV);
+    /* envmap latlong: OpenEXR's latitude-longitude map, whose centre is +z where lutra's is -z
+     * (DESIGN.md Conventions): the same image read by an OpenEXR tool is turned 180 degrees about
+     * +y, which lutra:envmapConvention says (docs/outputs.md) */
+    const lt_exr_attr attrs[] = {
+        {.name = "software", .kind = LT_EXR_ATTR_STRING, .s = software},
+        {.name = "envmap", .kind = LT_EXR_ATTR_ENVMAP, .i = 0},
+        {.name = "lutra:envmapConvention", .kind = LT_EXR_ATTR_STRING,
+         .s = "centre -z, +x right of it, top row +y: OpenEXR's latlong turned 180 degrees about +y"},
+        {.name = "lutra:environment", .kind = LT_EXR_ATTR_STRING, .s = "studio"},
+    };
+    rc = lt_io_write_exr_attrs(out, img.w, img.h, ch, 3, &o, attrs, (int)(sizeof attrs / sizeof attrs[0]), err, sizeof err);
     lt_image_free(&img);
     if (rc != 0) {
         lt_cli_error(argv[0], "%s", err);
         return 1;
     }
+    printf("wrote %s (%dx%d, %s)\n", out, w, h, half ? "half" : "float");
     return 0;
 }

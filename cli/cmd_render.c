@@ -10,6 +10,7 @@
 
 #include "cli/cmd_model.h"
 #include "cli/common.h"
+#include "cli/render_exr.h"
 #include "cli/session.h"
 #include "platform/clock.h"
 #include "platform/mem.h"
@@ -78,27 +79,6 @@ static int parse_aovs(const char *s, int *aovs)
     return 0;
 }
 
-static int write_exr(const char *path, const lt_frame *f, int aovs, int as_float, char *err, size_t errn)
-{
-    int w = lt_frame_width(f), h = lt_frame_height(f);
-    lt_exr_type t = as_float ? LT_EXR_FLOAT : LT_EXR_HALF;
-    const float *rgba = lt_frame_rgba(f);
-    lt_exr_channel ch[12];
-    int n = 0;
-    static const char *const rgbaname[4] = {"R", "G", "B", "A"};
-    for (int k = 0; k < 4; k++) ch[n++] = (lt_exr_channel){rgbaname[k], t, 0, rgba + k, 16, 0};
-    if (aovs & LT_AOV_DEPTH) ch[n++] = (lt_exr_channel){"depth", LT_EXR_FLOAT, 0, lt_frame_depth(f), 4, 0};
-    if (aovs & LT_AOV_NORMAL) {
-        static const char *const nn[3] = {"N.x", "N.y", "N.z"};
-        for (int k = 0; k < 3; k++) ch[n++] = (lt_exr_channel){nn[k], t, 0, lt_frame_normal(f) + k, 12, 0};
-    }
-    if (aovs & LT_AOV_ID) ch[n++] = (lt_exr_channel){"id", LT_EXR_UINT, 1, lt_frame_id(f), 4, 0};
-    if ((aovs & LT_AOV_OVERDRAW) && lt_frame_overdraw(f))
-        ch[n++] = (lt_exr_channel){"overdraw", LT_EXR_UINT, 1, lt_frame_overdraw(f), 4, 0};
-    lt_exr_write_opts o = {"zip", 0};
-    return lt_io_write_exr(path, w, h, ch, n, &o, err, errn);
-}
-
 /* Bytes of the frame's buffers, for checking that a change leaves every image as it was. */
 static void print_hashes(const lt_frame *f, int aovs)
 {
@@ -126,6 +106,7 @@ int lt_cmd_render(int argc, char **argv)
     const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
     const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "dominant";
     int tile = 0;
+    int alpha = 0;
     int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0, hash = 0;
     double exposure = 0.0;
     lt_cli_common c = {0};
@@ -142,8 +123,10 @@ int lt_cmd_render(int argc, char **argv)
          .max = 64},
         {"output", LT_OPT_STRING, &out, "F.exr", "EXR output (half; --float for float)", .shortname = 'o'},
         {"float", LT_OPT_FLAG, &as_float, NULL, "store the EXR as float", .dst2 = NULL},
+        {"alpha", LT_OPT_FLAG, &alpha, NULL, "EXR alpha = coverage: 0 and black on the background (premultiplied)",
+         .dst2 = NULL},
         {"hash", LT_OPT_FLAG, &hash, NULL, "print the FNV-1a 64 of the float framebuffer and of each AOV", .dst2 = NULL},
-        {"aov", LT_OPT_STRING, &aov_s, "LIST", "extra EXR layers: depth,normal,id,overdraw", .dst2 = NULL},
+        {"aov", LT_OPT_STRING, &aov_s, "LIST", "extra EXR layers: depth (Z, windowDepth), normal (N.X/Y/Z), id (instanceId, triangleId), overdraw", .dst2 = NULL},
         {"png", LT_OPT_STRING, &png, "F.png", "tone-mapped PNG output", .dst2 = NULL},
         {"dump", LT_OPT_STRING, &dump, "F.raw", "framebuffer dump as a device holds it (+ F.raw.json)", .dst2 = NULL},
         {"dump-format", LT_OPT_CHOICE, &dump_fmt, "F", "rgb565|rgba8888 (default)|rgba16f",
@@ -169,8 +152,8 @@ int lt_cmd_render(int argc, char **argv)
         lt_cli_error(VERB, "--model original: the si paths render the reduced model only (use --path is or fis)");
         return 2;
     }
-    if (aovs && !out && (png || dump)) {
-        lt_cli_error(VERB, "--aov adds EXR layers: name the EXR with -o");
+    if ((aovs || alpha) && !out && (png || dump)) {
+        lt_cli_error(VERB, "%s: name the EXR with -o", aovs ? "--aov adds EXR layers" : "--alpha is the EXR's alpha");
         return 2;
     }
 
@@ -186,7 +169,7 @@ int lt_cmd_render(int argc, char **argv)
     /* the frame writes float colour only for what reads it (the EXR, a dump, --hash); a PNG alone
      * takes the 8-bit display buffer the tiles write */
     const int png_only = png && !out && !dump && !hash;
-    lt_session_opts so = {scene_s, env_s, w, h, segments, lt_cli_threads(&c), aovs, lspec, NULL, lt_cli_reflect(reflect_s),
+    lt_session_opts so = {scene_s, env_s, w, h, segments, lt_cli_threads(&c), lt_cli_render_exr_aovs(aovs, alpha), lspec, NULL, lt_cli_reflect(reflect_s),
                           tile, png_only ? LT_COLOR_NONE : LT_COLOR_F32, 1};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) {
@@ -272,7 +255,9 @@ int lt_cmd_render(int argc, char **argv)
     /* each output timed apart: they can cost more than the frame */
     double exr_ms = 0, png_ms = 0, dump_ms = 0;
     uint64_t to = lt_clock_ns();
-    if (out && write_exr(out, fr, aovs, as_float, err, sizeof err) != 0) {
+    lt_cli_render_meta meta = {sc, lt_session_env_spec(s), lt_render_path_name(path), model_s,
+                               lt_render_path_is_si(path) ? 0 : spp, (uint32_t)seed, exposure};
+    if (out && lt_cli_render_write_exr(out, fr, aovs, as_float, alpha, &meta, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }

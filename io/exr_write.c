@@ -53,8 +53,34 @@ static void convert(const lt_exr_channel *c, int w, int x0, int y0, int cw, int 
         }
 }
 
+static exr_result_t set_attr(exr_context_t ctxt, int part, const lt_exr_attr *a)
+{
+    switch (a->kind) {
+    case LT_EXR_ATTR_STRING: return exr_attr_set_string(ctxt, part, a->name, a->s ? a->s : "");
+    case LT_EXR_ATTR_INT: return exr_attr_set_int(ctxt, part, a->name, a->i);
+    case LT_EXR_ATTR_FLOAT: return exr_attr_set_float(ctxt, part, a->name, a->f);
+    case LT_EXR_ATTR_V3F: {
+        exr_attr_v3f_t v = {.x = a->m[0], .y = a->m[1], .z = a->m[2]};
+        return exr_attr_set_v3f(ctxt, part, a->name, &v);
+    }
+    case LT_EXR_ATTR_M44F: {
+        exr_attr_m44f_t m;
+        memcpy(m.m, a->m, sizeof m.m);
+        return exr_attr_set_m44f(ctxt, part, a->name, &m);
+    }
+    case LT_EXR_ATTR_ENVMAP: return exr_attr_set_envmap(ctxt, part, a->name, (exr_envmap_t)a->i);
+    }
+    return EXR_ERR_INVALID_ARGUMENT;
+}
+
 int lt_io_write_exr(const char *path, int w, int h, const lt_exr_channel *ch, int nch, const lt_exr_write_opts *o,
                     char *err, size_t errn)
+{
+    return lt_io_write_exr_attrs(path, w, h, ch, nch, o, NULL, 0, err, errn);
+}
+
+int lt_io_write_exr_attrs(const char *path, int w, int h, const lt_exr_channel *ch, int nch, const lt_exr_write_opts *o,
+                          const lt_exr_attr *attrs, int nattrs, char *err, size_t errn)
 {
     lt_exr_write_opts dflt = {0};
     if (!o) o = &dflt;
@@ -65,6 +91,10 @@ int lt_io_write_exr(const char *path, int w, int h, const lt_exr_channel *ch, in
     }
     if (comp == EXR_COMPRESSION_DWAA || comp == EXR_COMPRESSION_DWAB) {
         snprintf(err, errn, "%s: OpenEXRCore 3.1 cannot encode %s; use lt_io_write_exr_rgba_half", path, comp_names[comp]);
+        return -1;
+    }
+    if (nattrs < 0 || (nattrs > 0 && !attrs)) {
+        snprintf(err, errn, "%s: bad attribute list (%d attributes)", path, nattrs);
         return -1;
     }
     if (w <= 0 || h <= 0 || nch <= 0 || nch > 64) {
@@ -96,6 +126,9 @@ int lt_io_write_exr(const char *path, int w, int h, const lt_exr_channel *ch, in
         rc = exr_set_zip_compression_level(ctxt, part, LT_IO_EXR_ZIP_LEVEL);
     if (rc == EXR_ERR_SUCCESS && o->tile > 0)
         rc = exr_set_tile_descriptor(ctxt, part, (uint32_t)o->tile, (uint32_t)o->tile, EXR_TILE_ONE_LEVEL, EXR_TILE_ROUND_DOWN);
+    if (rc == EXR_ERR_SUCCESS) stage = "attribute";
+    for (int a = 0; a < nattrs && rc == EXR_ERR_SUCCESS; a++) rc = set_attr(ctxt, part, &attrs[a]);
+    if (rc == EXR_ERR_SUCCESS) stage = "header";
     for (int c = 0; c < nch && rc == EXR_ERR_SUCCESS; c++)
         rc = exr_add_channel(ctxt, part, ch[c].name, ptype(ch[c].stored), EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1);
     if (rc == EXR_ERR_SUCCESS) rc = exr_write_header(ctxt);

@@ -27,6 +27,28 @@ typedef struct lt_exr_channel {
  * every compression and level). */
 #define LT_IO_EXR_ZIP_LEVEL 1
 
+/* A header attribute beyond the required ones: metadata such as "software", "lutra:spp", the
+ * standard worldToCamera / worldToNDC matrices (m44f) and envmap. */
+typedef enum lt_exr_attr_kind {
+    LT_EXR_ATTR_STRING = 1, /* .s */
+    LT_EXR_ATTR_INT,        /* .i */
+    LT_EXR_ATTR_FLOAT,      /* .f */
+    LT_EXR_ATTR_V3F,        /* .m[0..2] */
+    LT_EXR_ATTR_M44F,       /* .m[0..15], stored as given: OpenEXR (Imath) matrices act on row vectors,
+                               so a column-major, column-vector matrix (raster/raster.h) is already
+                               in the order OpenEXR stores */
+    LT_EXR_ATTR_ENVMAP,     /* .i: 0 latlong, 1 cube (OpenEXR's envmap attribute) */
+} lt_exr_attr_kind;
+
+typedef struct lt_exr_attr {
+    const char *name;
+    lt_exr_attr_kind kind;
+    const char *s;
+    int i;
+    float f;
+    float m[16];
+} lt_exr_attr;
+
 typedef struct lt_exr_write_opts {
     const char *compression; /* NULL or "zip"; none|rle|zips|zip|piz|pxr24|b44|b44a (dwaa|dwab: see below) */
     int tile;                /* 0: scanline; N: tiled N x N, one level */
@@ -35,6 +57,9 @@ typedef struct lt_exr_write_opts {
 /* Returns 0 or -1 with what/where/why in err. */
 int lt_io_write_exr(const char *path, int w, int h, const lt_exr_channel *ch, int nch, const lt_exr_write_opts *o,
                     char *err, size_t errn);
+/* The same with extra header attributes (attrs may be NULL when nattrs is 0). */
+int lt_io_write_exr_attrs(const char *path, int w, int h, const lt_exr_channel *ch, int nch, const lt_exr_write_opts *o,
+                          const lt_exr_attr *attrs, int nattrs, char *err, size_t errn);
 /* R, G, B (+ A = 1 when with_alpha) from an lt_image, half or float. */
 int lt_io_write_exr_image(const char *path, const lt_image *img, lt_exr_type stored, int with_alpha,
                           const lt_exr_write_opts *o, char *err, size_t errn);

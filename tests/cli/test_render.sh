@@ -36,7 +36,7 @@ expect_out "tables bytes reported" "tables: [0-9.]+ KB \\(D slices" "$LUTRA" ren
 expect_ok "aov layers" "$LUTRA" render $F --size 96x64 --quiet --aov depth,normal,id,overdraw --float -o "$T/aov.exr"
 if command -v exrheader >/dev/null 2>&1; then
   exrheader "$T/aov.exr" >"$T/aovh" 2>&1
-  ok=1; for c in depth N.x N.y N.z id overdraw; do grep -q "^ *$c," "$T/aovh" || ok=0; done
+  ok=1; for c in Z windowDepth N.X N.Y N.Z instanceId triangleId overdraw; do grep -q "^ *$c," "$T/aovh" || ok=0; done
   [ $ok = 1 ] && pass "aov layers in the EXR" || fail "aov layers in the EXR" "$(grep -E '^ +[A-Za-z.]+,' "$T/aovh" | tr '\n' ' ')"
   grep -q "R, 32-bit floating-point" "$T/aovh" && pass "--float stores float" || fail "--float stores float"
 else skip "aov layers in the EXR" "exrheader not installed"; fi
