@@ -75,6 +75,7 @@ static int cmd_convert(int argc, char **argv)
         lt_cli_error(argv[0], "%s", err);
         return 1;
     }
+    printf("wrote %s\n", out);
     return 0;
 }
 
@@ -95,9 +96,12 @@ static int cmd_info(int argc, char **argv)
         return 1;
     }
     lt_free(data);
-    printf("format:       %s\n", lt_fb_format_name(in.format));
+    const lt_fb_layout *l = lt_fb_format_layout(in.format);
+    printf("format:       %s (DRM fourcc %s, %s)\n", lt_fb_format_name(in.format), l->fourcc,
+           l->is_half ? "float16 channels" : "unorm channels");
     printf("size:         %dx%d\n", in.width, in.height);
     printf("stride:       %zu bytes (%d bytes per pixel)\n", in.stride, lt_fb_format_bpp(in.format));
+    printf("row order:    %s\n", in.bottom_up ? "bottom-up" : "top-down");
     printf("colour space: %s\n", lt_fb_colour_space(in.format));
     printf("exposure:     %g\n", in.exposure);
     printf("written by:   lutra %s\n", in.version);
@@ -108,18 +112,20 @@ static int cmd_info(int argc, char **argv)
  * top to bottom, blue a 16-pixel checker of 0 and 0.18 (mid grey). */
 static int cmd_pattern(int argc, char **argv)
 {
-    const char *out = NULL, *format = "rgb565";
+    const char *out = NULL, *format = "rgb565", *rows = "top-down";
     int w = 320, h = 240, stride = 0;
     double exposure = 0;
     static const lt_verb_info v = {
-        "dump pattern", "-o FILE.raw [--format F] [--size WxH] [--stride BYTES] [--exposure E]",
+        "dump pattern", "-o FILE.raw [--format F] [--size WxH] [--stride BYTES] [--row-order R] [--exposure E]",
         "Writes a test pattern as a framebuffer dump with its sidecar: red ramps 0..8 (HDR) left to\n"
         "right, green 0..1 top to bottom, blue a 16-pixel checker of 0 and 0.18.",
         "lutra dump pattern --format rgba16f -o p.raw && lutra dump convert p.raw -o p.png"};
     const lt_opt opts[] = {{"output", LT_OPT_STRING, &out, "FILE", "output .raw (FILE.raw.json is written beside it)",
                             .shortname = 'o'},
-                           {"format", LT_OPT_CHOICE, &format, "F", "rgb565|rgba8888|rgba16f (default rgb565)",
-                            .choices = "rgb565|rgba8888|rgba16f"},
+                           {"format", LT_OPT_CHOICE, &format, "F", LT_FB_FORMAT_CHOICES " (default rgb565)",
+                            .choices = LT_FB_FORMAT_CHOICES},
+                           {"row-order", LT_OPT_CHOICE, &rows, "R", "top-down (default) or bottom-up (OpenGL's)",
+                            .choices = "top-down|bottom-up"},
                            {"size", LT_OPT_SIZE, &w, "WxH", "size (default 320x240)", .dst2 = &h, .max = LT_FB_MAX_DIM},
                            {"stride", LT_OPT_INT, &stride, "BYTES", "row stride (default: tight)", .min = 0,
                             .max = 1 << 20},
@@ -146,12 +152,14 @@ static int cmd_pattern(int argc, char **argv)
             p[3] = 1;
         }
     char err[1024];
-    rc = lt_fb_dump_write(out, lt_fb_format_parse(format), px, w, h, 0, exposure, (size_t)stride, err, sizeof err);
+    lt_fb_write_opts o = {lt_fb_format_parse(format), exposure, (size_t)stride, strcmp(rows, "bottom-up") == 0, NULL};
+    rc = lt_fb_dump_write_opts(out, px, w, h, 0, &o, err, sizeof err);
     lt_free(px);
     if (rc != 0) {
         lt_cli_error(argv[0], "%s", err);
         return 1;
     }
+    printf("wrote %s (+ %s.json)\n", out, out);
     return 0;
 }
 
@@ -221,6 +229,7 @@ static int cmd_scene(int argc, char **argv)
         lt_cli_error(argv[0], "%s", err);
         return 1;
     }
+    printf("wrote %s\n", out);
     return 0;
 }
 
@@ -229,7 +238,7 @@ int lt_cmd_dump(int argc, char **argv)
     static const lt_subverb subs[] = {
         {"convert", cmd_convert, "framebuffer dump (.raw + .raw.json) -> PNG or EXR"},
         {"info", cmd_info, "validate a framebuffer dump against its sidecar and print its layout"},
-        {"pattern", cmd_pattern, "write a test pattern as a framebuffer dump (rgb565, rgba8888, rgba16f)"},
+        {"pattern", cmd_pattern, "write a test pattern as a framebuffer dump (" LT_FB_FORMAT_LIST ")"},
         {"scene", cmd_scene, "validate a scene (built-in or file) and print it in the scene-file format"},
         {0, 0, 0}};
     return lt_cli_subverbs("dump", subs, argc, argv);

@@ -16,6 +16,7 @@
 #include "platform/mem.h"
 #include "io/exr_write.h"
 #include "io/fb_dump.h"
+#include "io/json.h"
 #include "io/file.h"
 #include "io/png.h"
 #include "io/lmap_file.h"
@@ -104,6 +105,7 @@ int lt_cmd_render(int argc, char **argv)
         "docs/render.md has the pipeline, the tables and the timings.",
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
     const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
+    const char *dump_rows = "top-down";
     const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "dominant";
     int tile = 0;
     int alpha = 0;
@@ -129,8 +131,10 @@ int lt_cmd_render(int argc, char **argv)
         {"aov", LT_OPT_STRING, &aov_s, "LIST", "extra EXR layers: depth (Z, windowDepth), normal (N.X/Y/Z), id (instanceId, triangleId), overdraw", .dst2 = NULL},
         {"png", LT_OPT_STRING, &png, "F.png", "tone-mapped PNG output", .dst2 = NULL},
         {"dump", LT_OPT_STRING, &dump, "F.raw", "framebuffer dump as a device holds it (+ F.raw.json)", .dst2 = NULL},
-        {"dump-format", LT_OPT_CHOICE, &dump_fmt, "F", "rgb565|rgba8888 (default)|rgba16f",
-         .choices = "rgb565|rgba8888|rgba16f"},
+        {"dump-format", LT_OPT_CHOICE, &dump_fmt, "F", LT_FB_FORMAT_CHOICES " (default rgba8888)",
+         .choices = LT_FB_FORMAT_CHOICES},
+        {"dump-row-order", LT_OPT_CHOICE, &dump_rows, "R", "top-down (default) or bottom-up (OpenGL's)",
+         .choices = "top-down|bottom-up"},
         {"frames", LT_OPT_INT, &frames, "N", "render N frames and report the median ms (default 1)", .min = 1, .max = 10000},
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096,
          .multiple = 2},
@@ -269,8 +273,9 @@ int lt_cmd_render(int argc, char **argv)
     }
     png_ms = lt_clock_ms_since(to);
     to = lt_clock_ns();
-    if (dump && lt_fb_dump_write(dump, lt_fb_format_parse(dump_fmt), lt_frame_rgba(fr), sc->width, sc->height, 0, exposure,
-                                 0, err, sizeof err) != 0) {
+    lt_json_meta_info dmeta = {sc->name, sc->source, lt_session_env_spec(s), lt_session_threads(s), NULL};
+    lt_fb_write_opts dopt = {lt_fb_format_parse(dump_fmt), exposure, 0, strcmp(dump_rows, "bottom-up") == 0, &dmeta};
+    if (dump && lt_fb_dump_write_opts(dump, lt_frame_rgba(fr), sc->width, sc->height, 0, &dopt, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         goto done;
     }

@@ -206,7 +206,15 @@ void lt_json_numf(lt_json *j, const char *key, double v, int digits)
     member(j, key);
     if (!isfinite(v)) puts_(j, "null");
     else if (v == 0) puts_(j, "0"); /* -0 as 0: some readers reject "-0" as an integer */
-    else putf(j, "%.*g", digits < 1 ? 1 : digits > 17 ? 17 : digits, v);
+    else if (digits >= 17) { /* the shortest of %.15g..%.17g that reads back as v: 0.15, not 0.14999999999999999 */
+        char b[40];
+        for (int d = 15; d <= 17; d++) {
+            snprintf(b, sizeof b, "%.*g", d, v);
+            if (strtod(b, NULL) == v) break;
+        }
+        puts_(j, b);
+    } else
+        putf(j, "%.*g", digits < 1 ? 1 : digits, v);
 }
 
 void lt_json_int(lt_json *j, const char *key, long long v)
@@ -263,7 +271,7 @@ void lt_json_meta(lt_json *j, const char *schema, const lt_json_meta_info *m)
     static const lt_json_meta_info none = {0};
     if (!m) m = &none;
     const lt_cpu_features *cpu = lt_cpu_get();
-    lt_json_str(j, "schema", schema);
+    if (schema) lt_json_str(j, "schema", schema);
     lt_json_object(j, "lutra");
     lt_json_str(j, "version", LT_VERSION);
     lt_json_str(j, "revision", LT_GITREV);

@@ -41,7 +41,7 @@ void lt_json_object(lt_json *j, const char *key);
 void lt_json_array(lt_json *j, const char *key);
 void lt_json_end(lt_json *j); /* closes the innermost object or array */
 void lt_json_str(lt_json *j, const char *key, const char *v); /* v NULL: null */
-void lt_json_num(lt_json *j, const char *key, double v);      /* %.17g round trip; not finite: null */
+void lt_json_num(lt_json *j, const char *key, double v);      /* the shortest %.15g..%.17g that round-trips; not finite: null */
 void lt_json_numf(lt_json *j, const char *key, double v, int digits); /* %.<digits>g, for tables of figures */
 void lt_json_int(lt_json *j, const char *key, long long v);
 void lt_json_uint(lt_json *j, const char *key, uint64_t v);
@@ -67,7 +67,7 @@ typedef struct lt_json_meta_info {
     const char *simd;   /* SIMD backend name (NULL: the active one) */
 } lt_json_meta_info;
 
-/* Writes "schema": schema and a "lutra" object: version (LT_VERSION), revision (LT_GITREV), the
+/* Writes "schema": schema (unless NULL: the caller wrote it) and a "lutra" object: version (LT_VERSION), revision (LT_GITREV), the
  * machine (CPU brand and vendor, architecture, online cores, SIMD backend, threads), the scene
  * and the environment. Inside the top-level object. */
 void lt_json_meta(lt_json *j, const char *schema, const lt_json_meta_info *m);

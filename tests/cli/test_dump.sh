@@ -38,7 +38,7 @@ expect_fail "unknown output type" "expected a .png or .exr" "$LUTRA" dump conver
 expect_fail "convert without -o" "missing -o" "$LUTRA" dump convert "$T/p_rgb565.raw"
 expect_fail "convert without input" "missing the FILE.raw" "$LUTRA" dump convert -o "$T/x.png"
 expect_fail "unknown subverb" "unknown subverb 'frobnicate'" "$LUTRA" dump frobnicate
-expect_fail "bad format choice" "rgb888" "$LUTRA" dump pattern --format rgb888 -o "$T/x.raw"
+expect_fail "bad format choice" "rgb999" "$LUTRA" dump pattern --format rgb999 -o "$T/x.raw"
 
 # scenes
 expect_out "dump scene chart" "camera eye 0 0 25.5 target 0 0 0 up 0 1 0 fov 40 near 0.100000001 far 100" \

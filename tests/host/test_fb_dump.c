@@ -205,6 +205,90 @@ static void fill_pattern(void)
         }
 }
 
+/* The byte order of every format for one pixel of known 8-bit values, as the DRM fourcc reads
+ * it: a little-endian word, "[31:0] A:B:G:R" for AB24 and so on (drm_fourcc.h). */
+static void test_format_bytes(void **state)
+{
+    (void)state;
+    /* linear values whose tone-mapped q are distinct: found by inverting the chain for q = 200, 100, 30 */
+    float px[4] = {0, 0, 0, 1};
+    const uint8_t want_q[3] = {200, 100, 30};
+    for (int c = 0; c < 3; c++) {
+        float lo = 0, hi = 1000;
+        for (int it = 0; it < 200; it++) {
+            float mid = 0.5f * (lo + hi);
+            if (lt_tonemap_to_srgb8(mid, 0) < want_q[c]) lo = mid;
+            else hi = mid;
+        }
+        px[c] = hi;
+        assert_int_equal(lt_tonemap_to_srgb8(hi, 0), want_q[c]);
+    }
+    static const struct {
+        lt_fb_format f;
+        const char *fourcc;
+        int n;
+        uint8_t bytes[4];
+    } cases[] = {
+        {LT_FB_RGBA8888, "AB24", 4, {200, 100, 30, 255}},
+        {LT_FB_BGRA8888, "AR24", 4, {30, 100, 200, 255}},
+        {LT_FB_ARGB8888, "BA24", 4, {255, 200, 100, 30}},
+        {LT_FB_RGB888, "BG24", 3, {200, 100, 30}},
+        {LT_FB_BGR888, "RG24", 3, {30, 100, 200}},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        uint8_t out[8] = {0};
+        lt_fb_encode(cases[i].f, px, 1, 1, 0, 0, out, 0);
+        assert_int_equal(lt_fb_format_bpp(cases[i].f), cases[i].n);
+        assert_memory_equal(out, cases[i].bytes, (size_t)cases[i].n);
+        assert_string_equal(lt_fb_format_layout(cases[i].f)->fourcc, cases[i].fourcc);
+        /* and back */
+        lt_fb_info in = {cases[i].f, 1, 1, (size_t)cases[i].n, 0, 0, "x"};
+        uint8_t back[4];
+        lt_fb_decode_srgb8(&in, out, 0, back);
+        assert_int_equal(back[0], 200);
+        assert_int_equal(back[1], 100);
+        assert_int_equal(back[2], 30);
+        assert_int_equal(back[3], 255);
+    }
+    /* rgb565: one little-endian word R:G:B 5:6:5 */
+    uint8_t w565[2];
+    lt_fb_encode(LT_FB_RGB565, px, 1, 1, 0, 0, w565, 0);
+    uint16_t v = (uint16_t)(w565[0] | w565[1] << 8);
+    assert_int_equal(v, lt_fb_pack565(200, 100, 30));
+    assert_string_equal(lt_fb_format_layout(LT_FB_RGB565)->fourcc, "RG16");
+    assert_string_equal(lt_fb_format_layout(LT_FB_RGBA16F)->fourcc, "AB4H");
+}
+
+/* Bottom-up rows: the file's first row is the image's last, and reading undoes it. */
+static void test_bottom_up(void **state)
+{
+    (void)state;
+    fill_pattern();
+    const char *raw = in_dir("bu.raw");
+    lt_fb_write_opts o = {LT_FB_BGR888, 0.5, 52, 1, NULL};
+    assert_int_equal(lt_fb_dump_write_opts(raw, pattern, 16, 9, 0, &o, err, sizeof err), 0);
+    lt_fb_info in;
+    uint8_t *data;
+    if (lt_fb_dump_read(raw, &in, &data, err, sizeof err) != 0) fail_msg("%s", err);
+    assert_int_equal(in.bottom_up, 1);
+    assert_int_equal(in.stride, 52);
+    uint8_t *top = calloc(52, 9);
+    lt_fb_encode(LT_FB_BGR888, pattern, 16, 9, 0, 0.5, top, 52);
+    for (int y = 0; y < 9; y++) assert_memory_equal(data + (size_t)y * 52, top + (size_t)(8 - y) * 52, 52);
+    uint8_t a[16 * 9 * 4], b[16 * 9 * 4];
+    lt_fb_decode_srgb8(&in, data, 0, a);
+    in.bottom_up = 0;
+    lt_fb_decode_srgb8(&in, top, 0, b);
+    assert_memory_equal(a, b, sizeof a);
+    size_t jn;
+    char *js = (char *)read_all(in_dir("bu.raw.json"), &jn);
+    assert_non_null(strstr(js, "\"row_order\": \"bottom-up\""));
+    assert_non_null(strstr(js, "\"drm_fourcc\": \"RG24\""));
+    free(js);
+    free(top);
+    lt_free(data);
+}
+
 static void test_write_read(void **state)
 {
     (void)state;
@@ -264,7 +348,7 @@ static void test_sidecar_errors(void **state)
         {"[1]", "s.json: byte 1: expected '{'"},
         {"{\"format\": \"rgb565\", " OK_FIELDS ", \"colour_space\": \"srgb\"}", "s.json: missing field 'stride'"},
         {"{\"format\": \"rgb999\", \"stride\": 8, \"colour_space\": \"srgb\", " OK_FIELDS "}",
-         "s.json: unknown format 'rgb999' (expected rgb565, rgba8888 or rgba16f)"},
+         "s.json: unknown format 'rgb999' (expected rgb565, rgba8888, bgra8888, argb8888, rgb888, bgr888 or rgba16f)"},
         {"{\"format\": \"rgb565\", \"stride\": 7, \"colour_space\": \"srgb\", " OK_FIELDS "}",
          "s.json: stride 7 is outside 8..4104"},
         {"{\"format\": \"rgb565\", \"stride\": 8.5, \"colour_space\": \"srgb\", " OK_FIELDS "}",
@@ -284,9 +368,21 @@ static void test_sidecar_errors(void **state)
         {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"width\": 4, \"height\": 2, "
          "\"byte_order\": \"big-endian\", \"lutra_version\": \"0.1.0\"}",
          "s.json: byte_order 'big-endian' is not supported (expected little-endian)"},
-        {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"row_order\": \"bottom-up\", " OK_FIELDS
+        {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"row_order\": \"sideways\", " OK_FIELDS
          "}",
-         "s.json: row_order 'bottom-up' is not supported"},
+         "s.json: row_order 'sideways' is not supported (expected top-down or bottom-up)"},
+        {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"drm_fourcc\": \"AB24\", " OK_FIELDS "}",
+         "s.json: drm_fourcc 'AB24' disagrees with format rgb565 (expected RG16)"},
+        {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"schema\": \"lutra-fb-dump/9\", " OK_FIELDS "}",
+         "s.json: schema 'lutra-fb-dump/9' is not one this lutra reads (lutra-fb-dump/2)"},
+        {"{\"format\": \"rgba16f\", \"stride\": 32, \"colour_space\": \"linear\", \"component_type\": \"unorm\", " OK_FIELDS "}",
+         "s.json: component_type 'unorm' disagrees with format rgba16f (expected float16)"},
+        {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"lutra\": {\"a\": [1, }, " OK_FIELDS "}",
+         "s.json: byte 78: expected a value"},
+        {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"lutra\": {1: 2}, " OK_FIELDS "}",
+         "s.json: byte 69: expected a string"},
+        {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"lutra\": \"\\x\", " OK_FIELDS "}",
+         "s.json: byte 69: unsupported escape '\\x' in a string"},
         {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"tone_map\": \"none\", " OK_FIELDS "}",
          "s.json: tone_map 'none' disagrees with format rgb565 (expected lutra-filmic)"},
         {"{\"format\": \"rgb565\", \"stride\": 8, \"colour_space\": \"srgb\", \"gamma\": 2.2, " OK_FIELDS "}",
@@ -328,7 +424,7 @@ static void test_sidecar_errors(void **state)
     assert_int_equal(in.stride, 40);
     assert_true(in.exposure == -1.5);
     /* the writer's text parses back */
-    char buf[1024];
+    char buf[4096];
     assert_true(lt_fb_sidecar_format(&in, buf, sizeof buf) > 0);
     lt_fb_info back;
     assert_int_equal(lt_fb_sidecar_parse("s.json", buf, strlen(buf), &back, err, sizeof err), 0);
@@ -461,6 +557,7 @@ int main(void)
         cmocka_unit_test(test_8888_and_stride), cmocka_unit_test(test_write_read),
         cmocka_unit_test(test_sidecar_errors), cmocka_unit_test(test_file_errors),
         cmocka_unit_test(test_convert_png),    cmocka_unit_test(test_convert_exr),
+        cmocka_unit_test(test_format_bytes),   cmocka_unit_test(test_bottom_up),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
