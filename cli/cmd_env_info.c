@@ -5,6 +5,7 @@
 
 #include "cli/cmd_env.h"
 #include "cli/common.h"
+#include "io/env.h"
 #include "io/image.h"
 
 int lt_cmd_env_info(int argc, char **argv)
@@ -41,6 +42,12 @@ int lt_cmd_env_info(int argc, char **argv)
     printf("file:        %s\n", pos.args[0]);
     printf("format:      %s (decoded by %s)\n", in.format, in.decoder);
     printf("size:        %dx%d\n", in.w, in.h);
+    char warn[1400];
+    if (lt_io_env_shape_warning(pos.args[0], in.w, in.h, warn, sizeof warn)) {
+        printf("projection:  not 2:1: lutra would read it as a stretched equirect\n");
+        fprintf(stderr, "lutra env info: warning: %s\n", warn);
+    } else
+        printf("projection:  2:1, read as an equirectangular map (DESIGN.md Conventions)\n");
     printf("channels:    %d: %s%s\n", in.nchannels, in.channels, in.grey ? " (Y read as grey)" : "");
     printf("compression: %s\n", in.compression);
     if (in.tiled) printf("tiling:      tiled %dx%d\n", in.tile_w, in.tile_h);

@@ -14,7 +14,7 @@
 #define LT_MODEL_COMMON_OPTS(c)                                                                               \
     {"simd", LT_OPT_CHOICE, &(c)->simd, "B", "SIMD backend: scalar|sse2|avx2|neon (default: best)",           \
      .choices = "scalar|sse2|avx2|neon"},                                                                     \
-        {"threads", LT_OPT_INT, &(c)->threads, "N", "worker threads (default: online cores)", .min = 1, .max = 256}, \
+        {"threads", LT_OPT_INT, &(c)->threads, "N", "worker threads (default: LUTRA_THREADS, else online cores)", .min = 1, .max = 256}, \
         {"quiet", LT_OPT_FLAG, &(c)->quiet, NULL, "no progress output", .dst2 = NULL}
 
 int lt_cmd_tables_build(int argc, char **argv);

@@ -1,8 +1,10 @@
 /* cli/common.c: shared verb plumbing. */
 #include "cli/common.h"
 
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "platform/simd_backend.h"
@@ -19,9 +21,28 @@ void lt_cli_error(const char *verb, const char *fmt, ...)
     va_end(ap);
 }
 
+int lt_cli_env_threads(char *err, size_t errn)
+{
+    const char *e = getenv("LUTRA_THREADS");
+    if (!e || !*e) return 0;
+    char *end;
+    errno = 0;
+    long v = strtol(e, &end, 10);
+    if (errno || end == e || *end || v < 1 || v > LT_CLI_MAX_THREADS) {
+        snprintf(err, errn, "LUTRA_THREADS='%.40s': expected a whole number of threads in 1..%d (or leave it unset)", e,
+                 LT_CLI_MAX_THREADS);
+        return -1;
+    }
+    return (int)v;
+}
+
 int lt_cli_apply_common(const char *verb, const lt_cli_common *c)
 {
     char err[256];
+    if (lt_cli_env_threads(err, sizeof err) < 0) {
+        lt_cli_error(verb, "%s", err);
+        return -1;
+    }
     if (lt_simd_init_from_env(err, sizeof err) != 0) {
         lt_cli_error(verb, "%s", err);
         return -1;
@@ -33,7 +54,13 @@ int lt_cli_apply_common(const char *verb, const lt_cli_common *c)
     return 0;
 }
 
-int lt_cli_threads(const lt_cli_common *c) { return c && c->threads > 0 ? c->threads : lt_cpu_online(); }
+int lt_cli_threads(const lt_cli_common *c)
+{
+    if (c && c->threads > 0) return c->threads;
+    char err[160];
+    int e = lt_cli_env_threads(err, sizeof err); /* a bad value was refused by lt_cli_apply_common */
+    return e > 0 ? e : lt_cpu_online();
+}
 
 int lt_cli_subverbs(const char *verb, const lt_subverb *subs, int argc, char **argv)
 {

@@ -3,6 +3,8 @@
 #ifndef LT_CLI_COMMON_H
 #define LT_CLI_COMMON_H
 
+#include <stddef.h>
+
 #include "cli/opts.h"
 
 #define LT_VERB(name, fn, summary) int fn(int argc, char **argv);
@@ -21,7 +23,7 @@ typedef struct lt_cli_common {
     {.name = "simd", .kind = LT_OPT_CHOICE, .dst = &(c)->simd, .metavar = "B",                  \
      .help = "SIMD backend: scalar|sse2|avx2|neon (default: best)", .choices = "scalar|sse2|avx2|neon"}, \
     {.name = "threads", .kind = LT_OPT_INT, .dst = &(c)->threads, .metavar = "N",               \
-     .help = "worker threads (default: online cores)", .min = 1, .max = 256},                   \
+     .help = "worker threads (default: LUTRA_THREADS, else online cores)", .min = 1, .max = 256},                   \
     {.name = "quiet", .kind = LT_OPT_FLAG, .dst = &(c)->quiet, .help = "no progress output"}
 
 /* The --reflect option of the verbs that build si tables (render, error, budget): the direction
@@ -32,10 +34,15 @@ typedef struct lt_cli_common {
 /* lt_si_reflect of that option's value (NULL: the default, dominant). */
 int lt_cli_reflect(const char *s);
 
-/* Applies --simd (or LUTRA_SIMD). Returns 0, or prints why to stderr and returns -1. */
+/* Applies --simd (or LUTRA_SIMD) and checks LUTRA_THREADS. Returns 0, or prints why to stderr and
+ * returns -1 (a usage error: exit 2). */
 int lt_cli_apply_common(const char *verb, const lt_cli_common *c);
-/* Threads to use: --threads or the online core count. */
+/* Threads to use: --threads, else LUTRA_THREADS, else the online core count. */
 int lt_cli_threads(const lt_cli_common *c);
+#define LT_CLI_MAX_THREADS 256
+/* LUTRA_THREADS: 0 when unset or empty, the count when it is a whole number in
+ * 1..LT_CLI_MAX_THREADS, else -1 with why in err. */
+int lt_cli_env_threads(char *err, size_t errn);
 
 /* Prints "lutra VERB: message" to stderr. */
 void lt_cli_error(const char *verb, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -6,6 +6,19 @@
 
 #include "tables/env_studio.h"
 
+int lt_io_env_shape_warning(const char *path, int w, int h, char *buf, size_t n)
+{
+    if (n) buf[0] = 0;
+    if ((long long)w == 2LL * h) return 0;
+    /* an equirect spans 360 x 180 degrees: a texel is square only at 2:1 */
+    snprintf(buf, n,
+             "%s is %dx%d, not 2:1: it is read as an equirectangular map (360 x 180 degrees), so each texel spans "
+             "%.3g x %.3g degrees instead of a square and what it shows is distorted; if it is a cube map, a cross or "
+             "a photograph, convert it to a 2:1 latitude-longitude map first",
+             path, w, h, 360.0 / w, 180.0 / h);
+    return 1;
+}
+
 int lt_io_env_load(const char *spec, lt_image *img, lt_io_image_info *info, char *err, size_t errn)
 {
     int w = LT_STUDIO_DEFAULT_W, h = LT_STUDIO_DEFAULT_H;
@@ -18,7 +31,12 @@ int lt_io_env_load(const char *spec, lt_image *img, lt_io_image_info *info, char
         }
         studio = 1;
     }
-    if (!studio) return lt_io_load_image(spec, img, info, err, errn);
+    if (!studio) {
+        if (lt_io_load_image(spec, img, info, err, errn) != 0) return -1;
+        char warn[1400];
+        if (lt_io_env_shape_warning(spec, img->w, img->h, warn, sizeof warn)) fprintf(stderr, "lutra: warning: %s\n", warn);
+        return 0;
+    }
     if (lt_env_studio_make(img, w, h) != 0) {
         snprintf(err, errn, "studio %dx%d: too large or out of memory", w, h);
         return -1;

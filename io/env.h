@@ -7,7 +7,13 @@
 #include "io/image.h"
 
 /* spec: NULL, "" or "studio" (the built-in studio at 1024x512), "studio:WxH", or a file path
- * (EXR or .hdr). info is filled for files and, with format "studio", for the built-in one. */
+ * (EXR or .hdr). info is filled for files and, with format "studio", for the built-in one. A file
+ * that is not 2:1 is loaded, and the warning of lt_io_env_shape_warning goes to stderr. */
 int lt_io_env_load(const char *spec, lt_image *img, lt_io_image_info *info, char *err, size_t errn);
+
+/* lutra reads every environment as an equirectangular map (DESIGN.md Conventions), which is 2:1.
+ * Returns 1 and a one-line warning in buf (naming the file, its size and how a 2:1 reading
+ * stretches it) when w:h is not 2:1, else 0 (buf ""). */
+int lt_io_env_shape_warning(const char *path, int w, int h, char *buf, size_t n);
 
 #endif
