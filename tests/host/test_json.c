@@ -180,7 +180,7 @@ static void test_meta(void **state)
     lt_json_end(&j);
     const char *t = lt_json_text(&j, NULL);
     assert_non_null(t);
-    const char *must[] = {"\"schema\": \"lutra-test/1\"", "\"version\": \"" LT_VERSION "\"", "\"revision\": \"" LT_GITREV "\"",
+    const char *must[] = {"\"schema\": \"lutra-test/1\"", "\"version\": \"" LT_VERSION "\"", "\"revision\": \"", /* not LT_GITREV: objects keep the revision they were built at */
                           "\"machine\": {", "\"arch\": \"" LT_ARCH "\"", "\"cores_online\": ", "\"simd\": \"",
                           "\"threads\": 3", "\"scene\": \"my \\\"scene\\\"\"", "\"environment\": \"dir\\\\x.hdr\""};
     for (size_t i = 0; i < sizeof must / sizeof must[0]; i++)
