@@ -135,7 +135,7 @@ int lt_cmd_error(int argc, char **argv)
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     int W = lt_session_width(s), H = lt_session_height(s);
-    size_t npx = (size_t)W * H;
+    size_t npx = (size_t)W * (size_t)H;
     int status = 1, nimg = 0;
     img imgs[24];
     memset(imgs, 0, sizeof imgs);

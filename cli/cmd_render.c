@@ -245,8 +245,8 @@ int lt_cmd_render(int argc, char **argv)
     /* the same check the tests make: nothing non-finite reaches the framebuffer */
     {
         const float *px = lt_frame_rgba(fr);
-        size_t n = px ? (size_t)sc->width * sc->height * 4 : 0, bad = 0;
-        for (size_t i = 0; i < n; i++) bad += !isfinite(px[i]);
+        size_t n = px ? (size_t)sc->width * (size_t)sc->height * 4 : 0, bad = 0;
+        for (size_t i = 0; i < n; i++) bad += (size_t)!isfinite(px[i]);
         if (bad) {
             lt_cli_error(VERB, "internal error: %zu non-finite framebuffer values", bad);
             goto done;
@@ -304,11 +304,11 @@ int lt_cmd_render(int argc, char **argv)
         const lt_si_tables *si = lt_session_si(s);
         if (si) {
             printf("tables: %.1f KB (D slices %.1f KB %s, L_spec %.1f KB %s x %d levels, SH %.1f KB), lobes%s%s%s",
-                   lt_si_bytes(si) / 1024.0, si->d_bytes / 1024.0, lt_tab_format_name(si->dfmt), si->lspec.bytes / 1024.0,
-                   lt_lfmt_name(si->lspec.fmt), si->lspec.levels, si->sh_bytes / 1024.0,
+                   (double)lt_si_bytes(si) / 1024.0, (double)si->d_bytes / 1024.0, lt_tab_format_name(si->dfmt), (double)si->lspec.bytes / 1024.0,
+                   lt_lfmt_name(si->lspec.fmt), si->lspec.levels, (double)si->sh_bytes / 1024.0,
                    (si->lobes & LT_SI_LOBE_SS) ? " ss" : "", (si->lobes & LT_SI_LOBE_MS) ? " ms" : "",
                    (si->lobes & LT_SI_LOBE_D) ? " d" : "");
-            if (path == LT_PATH_SI_FIXED) printf("; si-fixed reads its integer set of %.1f KB", lt_session_table_bytes(s) / 1024.0);
+            if (path == LT_PATH_SI_FIXED) printf("; si-fixed reads its integer set of %.1f KB", (double)lt_session_table_bytes(s) / 1024.0);
             printf("; built in %.0f ms\n", prep_ms);
         } else
             printf("%s: %d spp, %s model; prepared in %.0f ms\n", lt_render_path_name(path), spp, model_s, prep_ms);
@@ -316,7 +316,7 @@ int lt_cmd_render(int argc, char **argv)
         printf("memory: frame %.1f MB (colour, AOVs; display buffer %.1f MB), tables %.1f KB; "
                "peak of all lutra's allocations %.1f MB\n",
                (double)lt_frame_bytes(&fcfg) / 1048576.0, lt_frame_srgb8(fr) ? sc->width * (double)sc->height * 4 / 1048576.0 : 0.0,
-               lt_session_table_bytes(s) / 1024.0, (double)lt_mem_get_stats().peak / 1048576.0);
+               (double)lt_session_table_bytes(s) / 1024.0, (double)lt_mem_get_stats().peak / 1048576.0);
         if (out) printf("wrote %s\n", out);
         if (png) printf("wrote %s\n", png);
         if (dump) printf("wrote %s (+ %s.json)\n", dump, dump);
