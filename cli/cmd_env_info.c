@@ -11,7 +11,8 @@
 int lt_cmd_env_info(int argc, char **argv)
 {
     static const lt_verb_info v = {"env info", "FILE",
-                                   "Loads an environment map (OpenEXR or Radiance .hdr) as lutra does and prints its\n"
+                                   "Loads an environment map (OpenEXR or Radiance .hdr; cross:FILE or cube:PX,NX,PY,NY,PZ,NZ\n"
+                                   "for a cube map) as lutra does and prints its\n"
                                    "size, channels, compression, tiling and levels, the mean and max of R, G and B over\n"
                                    "all pixels of level 0 (after sanitizing), and how many NaN, Inf and negative values\n"
                                    "were replaced.",
@@ -27,7 +28,9 @@ int lt_cmd_env_info(int argc, char **argv)
     lt_image img;
     lt_io_image_info in;
     char err[1024];
-    if (lt_io_load_image(pos.args[0], &img, &in, err, sizeof err) != 0) {
+    const char *arg = pos.args[0];
+    int cube = strncmp(arg, "cross:", 6) == 0 || strncmp(arg, "cube:", 5) == 0;
+    if ((cube ? lt_io_env_load(arg, &img, &in, err, sizeof err) : lt_io_load_image(arg, &img, &in, err, sizeof err)) != 0) {
         lt_cli_error(argv[0], "%s", err);
         return 1;
     }
@@ -43,7 +46,9 @@ int lt_cmd_env_info(int argc, char **argv)
     printf("format:      %s (decoded by %s)\n", in.format, in.decoder);
     printf("size:        %dx%d\n", in.w, in.h);
     char warn[1400];
-    if (lt_io_env_shape_warning(pos.args[0], in.w, in.h, warn, sizeof warn)) {
+    if (cube)
+        printf("projection:  cube map, resampled into this %dx%d equirect (io/env_cube.h)\n", in.w, in.h);
+    else if (lt_io_env_shape_warning(pos.args[0], in.w, in.h, warn, sizeof warn)) {
         printf("projection:  not 2:1: lutra would read it as a stretched equirect\n");
         fprintf(stderr, "lutra env info: warning: %s\n", warn);
     } else

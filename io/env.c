@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "io/env_cube.h"
 #include "tables/env_studio.h"
 
 int lt_io_env_shape_warning(const char *path, int w, int h, char *buf, size_t n)
@@ -32,6 +33,20 @@ int lt_io_env_load(const char *spec, lt_image *img, lt_io_image_info *info, char
         studio = 1;
     }
     if (!studio) {
+        int cube = lt_io_env_load_cube(spec, img, err, errn);
+        if (cube < 0) return -1;
+        if (cube == 0) { /* resampled into a 2:1 equirect: no shape to warn about */
+            if (info) {
+                memset(info, 0, sizeof *info);
+                snprintf(info->format, sizeof info->format, "%s", spec[1] == 'r' ? "cross" : "cube");
+                snprintf(info->decoder, sizeof info->decoder, "lutra cube");
+                snprintf(info->compression, sizeof info->compression, "none");
+                snprintf(info->level_mode, sizeof info->level_mode, "single");
+                snprintf(info->channels, sizeof info->channels, "R:float G:float B:float");
+                info->w = img->w, info->h = img->h, info->nchannels = 3, info->levels = 1, info->parts = 1;
+            }
+            return 0;
+        }
         if (lt_io_load_image(spec, img, info, err, errn) != 0) return -1;
         char warn[1400];
         if (lt_io_env_shape_warning(spec, img->w, img->h, warn, sizeof warn)) fprintf(stderr, "lutra: warning: %s\n", warn);

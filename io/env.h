@@ -6,9 +6,11 @@
 
 #include "io/image.h"
 
-/* spec: NULL, "" or "studio" (the built-in studio at 1024x512), "studio:WxH", or a file path
- * (EXR or .hdr). info is filled for files and, with format "studio", for the built-in one. A file
- * that is not 2:1 is loaded, and the warning of lt_io_env_shape_warning goes to stderr. */
+/* spec: NULL, "" or "studio" (the built-in studio at 1024x512), "studio:WxH", "cross:FILE" (a
+ * cube-map cross), "cube:PX,NX,PY,NY,PZ,NZ" (six face files; io/env_cube.h: both resampled into a
+ * 4n x 2n equirect), or a file path (EXR or .hdr, an equirect). info is filled for files, with
+ * format "studio" for the built-in one and "cross" or "cube" for cube maps. A file that is not 2:1
+ * is loaded, and the warning of lt_io_env_shape_warning goes to stderr. */
 int lt_io_env_load(const char *spec, lt_image *img, lt_io_image_info *info, char *err, size_t errn);
 
 /* lutra reads every environment as an equirectangular map (DESIGN.md Conventions), which is 2:1.

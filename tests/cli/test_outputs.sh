@@ -151,6 +151,26 @@ else fail "bench --peer builds in <exe dir>/peer, not ./build" "$(ls "$T/cwd" "$
 grep -q "not 2:1" "$T/we" && fail "a 2:1 environment gets no warning" || pass "a 2:1 environment gets no warning"
 expect_out "env info prints the projection" "projection: +not 2:1" "$LUTRA" env info "$T/wide.exr"
 
+# ---- cube maps: a cross read as an environment ----
+if [ "$PY" = 1 ]; then
+  python3 "$HERE/cube_cross.py" "$T/cross.hdr"
+  expect_out "env info reads a cross" "projection: +cube map, resampled into this 64x32 equirect" "$LUTRA" env info "cross:$T/cross.hdr"
+  expect_ok "render under a cross" "$LUTRA" render --env "cross:$T/cross.hdr" --lspec-size 32 --size 64x36 --quiet \
+    --dump "$T/cube.raw" --dump-format rgba16f
+  # the corners look along -z (inside the +Z face, the cross's centre: 0.2 0.4 0.8) and are background
+  if python3 - "$T/cube.raw" >"$T/py" 2>&1 <<'PYEOF'
+import json, struct, sys
+s = json.load(open(sys.argv[1] + ".json")); d = open(sys.argv[1], "rb").read()
+for x, y in ((0, 0), (63, 0), (0, 35), (63, 35)):
+    o = y * s["stride"] + x * 8
+    r, g, b, a = struct.unpack("<4e", d[o:o + 8])
+    assert abs(r - 0.2) < 0.01 and abs(g - 0.4) < 0.01 and abs(b - 0.8) < 0.01, (x, y, r, g, b)
+PYEOF
+  then pass "the default camera sees the cross's +Z face"; else fail "the default camera sees the cross's +Z face" "$(cat "$T/py")"; fi
+else
+  skip "cube maps" "no python3 to write a cross"
+fi
+
 # ---- every verb that writes a file names it ----
 expect_out "env studio names its file" "^wrote .*s2.exr \\(64x32, float\\)" "$LUTRA" env studio --size 64x32 -o "$T/s2.exr"
 expect_out "dump scene -o names its file" "^wrote .*e.scene" "$LUTRA" dump scene extremes -o "$T/e.scene"
