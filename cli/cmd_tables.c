@@ -278,5 +278,7 @@ int lt_cmd_tables_dump(int argc, char **argv)
         lt_text_printf(&o, "%.9g\n", (double)lt_tab_get(&t, i));
     }
     lt_tab_free(&t);
-    return lt_text_write("tables dump", &o, out) == 0 ? 0 : 1;
+    if (lt_text_write("tables dump", &o, out) != 0) return 1;
+    if (strcmp(out, "-") != 0) printf("wrote %s\n", out);
+    return 0;
 }

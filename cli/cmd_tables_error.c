@@ -327,6 +327,7 @@ int lt_cmd_tables_error(int argc, char **argv)
     lt_pool_destroy(pool);
     if (csv_path && !status) {
         if (lt_text_write("tables error", &csv, csv_path) != 0) status = 1;
+        else if (strcmp(csv_path, "-") != 0) printf("wrote %s\n", csv_path);
     } else lt_text_free(&csv);
     printf("LSB: 1/255 (u8), 1/65535 (u16), 2^-11 (f16) and 2^-24 (f32): the code step in [0.5, 1)\n");
     return status;

@@ -174,5 +174,8 @@ fi
 # ---- every verb that writes a file names it ----
 expect_out "env studio names its file" "^wrote .*s2.exr \\(64x32, float\\)" "$LUTRA" env studio --size 64x32 -o "$T/s2.exr"
 expect_out "dump scene -o names its file" "^wrote .*e.scene" "$LUTRA" dump scene extremes -o "$T/e.scene"
+expect_out "tables dump -o names its file" "^wrote .*d.csv" "$LUTRA" tables dump E --res 4 -o "$T/d.csv"
+expect_out "tables error --csv names its file" "^wrote .*te.csv" "$LUTRA" tables error --res-list 4 --only E --format u8 \
+  --samples 10 --csv "$T/te.csv" --threads 1
 expect_out "bench --json FILE names its file" "^wrote .*bb.json" "$LUTRA" bench --paths si-u16 --threads 1 --simd scalar \
   --frames 1 --rounds 1 --warmup 0 --size 16x9 --json "$T/bb.json"
