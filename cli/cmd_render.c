@@ -312,7 +312,7 @@ int lt_cmd_render(int argc, char **argv)
             printf("; built in %.0f ms\n", prep_ms);
         } else
             printf("%s: %d spp, %s model; prepared in %.0f ms\n", lt_render_path_name(path), spp, model_s, prep_ms);
-        lt_frame_config fcfg = {sc->width, sc->height, 0, threads, aovs, so.color};
+        lt_frame_config fcfg = {sc->width, sc->height, 0, threads, so.aovs, so.color};
         printf("memory: frame %.1f MB (colour, AOVs; display buffer %.1f MB), tables %.1f KB; "
                "peak of all lutra's allocations %.1f MB\n",
                (double)lt_frame_bytes(&fcfg) / 1048576.0, lt_frame_srgb8(fr) ? sc->width * (double)sc->height * 4 / 1048576.0 : 0.0,
