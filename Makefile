@@ -58,6 +58,11 @@ BFLAGS_neon   :=
 
 VERSION := $(shell cat VERSION 2>/dev/null || echo 0.0.0)
 GITREV  := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
+# The units that print the revision rebuild when it changes (the stamp is rewritten only then),
+# so a binary never reports the commit of an older build.
+GITREV_STAMP := $(BUILD)/gitrev.stamp
+$(shell mkdir -p $(BUILD) && [ "$$(cat $(GITREV_STAMP) 2>/dev/null)" = "$(GITREV)" ] || echo "$(GITREV)" > $(GITREV_STAMP))
+GITREV_USERS := $(shell grep -l LT_GITREV $(wildcard cli/*.c io/*.c tests/host/*.c) 2>/dev/null)
 
 WARN := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wvla
 ifeq ($(WERROR),1)
@@ -120,6 +125,8 @@ wconv = $(if $(filter $(WCONV_DIRS),$(firstword $(subst /, ,$(1)))),-Wconversion
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS_ALL) $(CFLAGS_ALL) $(call wconv,$<) -MMD -MP -c $< -o $@
+
+$(GITREV_USERS:%.c=$(BUILD)/obj/%.o): $(GITREV_STAMP)
 
 $(BUILD)/obj/%.nofp.o: %.nofp.c
 	@mkdir -p $(dir $@)
