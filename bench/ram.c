@@ -6,7 +6,7 @@
  *
  * At --size (default 320x240): current-bytes deltas around each step: the source
  * environment (studio 1024x512, float), lt_si_build (si-u16: D slices, f16 L_spec, SH), the frame
- * (colour, depth-free visibility buffer, raster tiles, worker scratch), the first si-fixed frame
+ * (colour, the per-worker tile buffers: visibility, colour, scratch), the first si-fixed frame
  * (raster bins, the integer tables, integer vertices, per-worker integer scratch) and the peak. */
 #include <stdint.h>
 #include <stdio.h>
@@ -80,8 +80,9 @@ int main(int argc, char **argv)
     printf("  source environment (studio 1024x512 float RGB)       %10zu  (build input only)\n", c_env);
     printf("  si-u16 build (D slices %zu, f16 L_spec %zu, SH %zu)  %10zu  (build peak %zu)\n", si.d_bytes, si.lspec.bytes,
            si.sh_bytes, c_si, p_si);
-    printf("  frame: lt_frame_create                               %10zu  (float RGBA colour %zu, visibility buffer %zu)\n",
-           c_frame, px * 16, px * 20);
+    printf("  frame: lt_frame_create                               %10zu  (float RGBA colour %zu; the visibility buffer is "
+           "per tile: %d per worker)\n",
+           c_frame, px * 16, 20 * LT_RASTER_DEFAULT_TILE * LT_RASTER_DEFAULT_TILE);
     printf("  first frame: raster bins/setup + world vertices      %10zu  (%d triangles)\n", c_raster, 49 * (int)ch.nt);
     printf("  first si-fixed frame: integer tables, vertices, scratch %7zu  (peak during it %zu; later frames +%zu)\n", c_first,
            p_render, p_second);
