@@ -18,7 +18,7 @@ san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-poin
 echo "== fuzz: building the libraries with $CC (libFuzzer instrumentation, ASan, UBSan)"
 make --no-print-directory -j2 BUILD=$B CC="$CC" SAN="-fsanitize=fuzzer-no-link $san" OPT="-O1" WERROR=0 EXTRA_CFLAGS=-DLT_FUZZING \
   $B/liblutra.a $B/liblutra_io.a $B/liblutra_cli.a $B/lutra >$B.log 2>&1 || { tail -30 $B.log; exit 1; }
-pkg=$(pkg-config --cflags --libs OpenEXR)
+pkg=$(pkg-config --cflags --libs OpenEXR zlib)
 targets=${*:-$(ls tests/fuzz/fuzz_*.c | sed 's#.*/fuzz_\(.*\)\.c#\1#')}
 for t in $targets; do
   $CC -std=c11 -g -O1 -Wall -Wextra -I. -D_GNU_SOURCE -fsanitize=fuzzer $san tests/fuzz/fuzz_$t.c -o $B/fuzz_$t \
