@@ -308,8 +308,9 @@ static int tile_background(lt_frame *f, worker *w, int x0, int y0, int x1, int y
     return f->path->ops->background(f->path->made.state, &br, w->scratch);
 }
 
-/* The tile's covered pixels into w->pix, grouped into runs of one draw (a draw has one material,
- * and the attributes of a run come from one vertex array): w->distinct[0..nd) the draws in order
+/* For a tile of several draws (the raster hands a tile of one over as it is): the tile's covered
+ * pixels into w->pix, grouped into runs of one draw (a draw has one material, and the attributes
+ * of a run come from one vertex array): w->distinct[0..nd) the draws in order
  * of first appearance, w->count[d] their pixels. Returns the covered pixel count. */
 static int tile_runs(worker *w, int T, int nx, int ny, int *ndraws)
 {
@@ -318,25 +319,19 @@ static int tile_runs(worker *w, int T, int nx, int ny, int *ndraws)
     int32_t *const order = w->order, *const start = w->start, *const pix = w->pix;
     uint32_t one;
     int nc = lt_tile_collect(vdraw, T, 0, 0, nx, ny, order, &one), nd = 0;
-    if (one != LT_RASTER_NONE) { /* one draw in the tile (the usual case): tile order is sorted */
-        memcpy(pix, order, (size_t)nc * sizeof *pix);
-        count[one] = (uint32_t)nc;
-        distinct[nd++] = one;
-    } else if (nc > 0) {
-        for (int i = 0; i < nc; i++) {
-            uint32_t d = vdraw[order[i]];
-            if (count[d]++ == 0) distinct[nd++] = d;
-        }
-        int32_t s = 0;
-        for (int k = 0; k < nd; k++) {
-            uint32_t d = distinct[k];
-            start[d] = s;
-            s += (int32_t)count[d];
-        }
-        for (int i = 0; i < nc; i++) {
-            int p = order[i];
-            pix[start[vdraw[p]]++] = p;
-        }
+    for (int i = 0; i < nc; i++) {
+        uint32_t d = vdraw[order[i]];
+        if (count[d]++ == 0) distinct[nd++] = d;
+    }
+    int32_t s = 0;
+    for (int k = 0; k < nd; k++) {
+        uint32_t d = distinct[k];
+        start[d] = s;
+        s += (int32_t)count[d];
+    }
+    for (int i = 0; i < nc; i++) {
+        int p = order[i];
+        pix[start[vdraw[p]]++] = p;
     }
     *ndraws = nd;
     return nc;

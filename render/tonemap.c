@@ -112,34 +112,22 @@ void lt_tonemap_lut_make(lt_tonemap_lut *t, double exposure)
     }
 }
 
-/* One step past the bucket, inlined, with the table's pointers in locals: the byte stores could
- * alias them, and reloading them per value cost more than the lookup (callgrind). */
-static inline unsigned apply1(const uint8_t *bucket, const float *thr, float x)
+/* Rows of pixels: one step (every exposure tried) as a constant the compiler unrolls, else the
+ * table's count. */
+static inline void rgba8_rows(const uint8_t *bucket, const float *thr, int steps, const float *rgba, int n, uint8_t *dst)
 {
-    uint32_t b;
-    memcpy(&b, &x, sizeof b);
-    const unsigned ok = b - 1u < 0x7f800000u;
-    unsigned c = bucket[(b >> 16) & 0x7fffu];
-    c += x >= thr[c + 1];
-    return ok ? c : 0u;
+    for (int i = 0; i < n; i++) {
+        const uint8_t px[4] = {(uint8_t)lt_tonemap_lut_lookup(bucket, thr, steps, rgba[4 * i]),
+                               (uint8_t)lt_tonemap_lut_lookup(bucket, thr, steps, rgba[4 * i + 1]),
+                               (uint8_t)lt_tonemap_lut_lookup(bucket, thr, steps, rgba[4 * i + 2]), 255};
+        memcpy(dst + 4 * i, px, 4);
+    }
 }
 
 void lt_tonemap_lut_rgba8(const lt_tonemap_lut *t, const float *rgba, int n, uint8_t *dst)
 {
-    if (t->steps != 1) {
-        for (int i = 0; i < n; i++) {
-            for (int k = 0; k < 3; k++) dst[4 * i + k] = lt_tonemap_lut_apply(t, rgba[4 * i + k]);
-            dst[4 * i + 3] = 255;
-        }
-        return;
-    }
-    const uint8_t *bucket = t->bucket;
-    const float *thr = t->thr;
-    for (int i = 0; i < n; i++) {
-        const unsigned r = apply1(bucket, thr, rgba[4 * i]), g = apply1(bucket, thr, rgba[4 * i + 1]);
-        const unsigned b = apply1(bucket, thr, rgba[4 * i + 2]);
-        const uint32_t px = r | g << 8 | b << 16 | 0xff000000u; /* little-endian bytes R G B A */
-        const uint8_t out[4] = {(uint8_t)px, (uint8_t)(px >> 8), (uint8_t)(px >> 16), 255};
-        memcpy(dst + 4 * i, out, 4);
-    }
+    if (t->steps == 1)
+        rgba8_rows(t->bucket, t->thr, 1, rgba, n, dst);
+    else
+        rgba8_rows(t->bucket, t->thr, t->steps, rgba, n, dst);
 }

@@ -37,19 +37,27 @@ typedef struct lt_tonemap_lut {
     int steps;                   /* the most thresholds inside one bucket (1 for every exposure tried) */
 } lt_tonemap_lut;
 void lt_tonemap_lut_make(lt_tonemap_lut *t, double exposure);
-/* Inline: the display buffer applies it to every channel of every pixel. Branch-free but for a
- * loop of a fixed count (t->steps): a data-dependent loop mispredicted often enough to cost more
- * than the arithmetic (docs/render.md). */
-static inline uint8_t lt_tonemap_lut_apply(const lt_tonemap_lut *t, float x)
+/* The lookup with the table's pieces as arguments: lt_tonemap_lut_rgba8 passes them in locals
+ * and a constant step count (the byte stores it makes could alias t's fields, and reloading them
+ * per value cost more than the lookup). Branch-free but for a loop of a fixed count: a
+ * data-dependent loop mispredicted often enough to cost more than the arithmetic
+ * (docs/render.md). */
+static inline unsigned lt_tonemap_lut_lookup(const uint8_t *bucket, const float *thr, int steps, float x)
 {
     uint32_t b;
     memcpy(&b, &x, sizeof b);
     /* positive, +Inf included; zero, negatives and NaN give 0 */
     const unsigned ok = b - 1u < 0x7f800000u;
-    unsigned c = t->bucket[(b >> 16) & 0x7fffu];
-    for (int k = 0; k < t->steps; k++) c += x >= t->thr[c + 1]; /* thr[256] is NaN: stops at 255 */
-    return (uint8_t)(ok ? c : 0u);
+    unsigned c = bucket[(b >> 16) & 0x7fffu];
+    for (int k = 0; k < steps; k++) c += x >= thr[c + 1]; /* thr[256] is NaN: stops at 255 */
+    return ok ? c : 0u;
 }
+/* Inline: the display buffer applies it to every channel of every pixel. */
+static inline uint8_t lt_tonemap_lut_apply(const lt_tonemap_lut *t, float x)
+{
+    return (uint8_t)lt_tonemap_lut_lookup(t->bucket, t->thr, t->steps, x);
+}
+
 /* n RGBA float pixels to 8-bit sRGB RGBA (alpha 255), each channel lt_tonemap_lut_apply. */
 void lt_tonemap_lut_rgba8(const lt_tonemap_lut *t, const float *rgba, int n, uint8_t *dst);
 
