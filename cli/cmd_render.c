@@ -116,8 +116,8 @@ int lt_cmd_render(int argc, char **argv)
         {"scene", LT_OPT_STRING, &scene_s, "NAME|FILE", "chart (default), bunny, dragon, extremes, or a scene file", .dst2 = NULL},
         {"path", LT_OPT_CHOICE, &path_s, "P", "shading path (default si-u16)", .choices = lt_render_path_choices(), .dst2 = NULL},
         {"spp", LT_OPT_INT, &spp, "N", "samples per pixel for is and fis (default 16)", .min = 1, .max = 1 << 20},
-        {"model", LT_OPT_CHOICE, &model_s, "M", "diffuse lobe: reduced (default) or original (is, fis)",
-         .choices = "reduced|original"},
+        {"model", LT_OPT_CHOICE, &model_s, "M", "diffuse lobe: reduced (default), bound, albedo or original (docs/model.md)",
+         .choices = LT_MODEL_CHOICES},
         {"env", LT_OPT_STRING, &env_s, "FILE|studio", "environment (default: the scene's, else studio)", .dst2 = NULL},
         {"size", LT_OPT_SIZE, &w, "WxH", "image size (default: the scene's, chart 1280x720)", .dst2 = &h},
         {"seed", LT_OPT_INT, &seed, "S", "random seed for is/fis (default 1)", .min = 0, .max = 2147483647},
@@ -151,11 +151,7 @@ int lt_cmd_render(int argc, char **argv)
     int aovs;
     if (parse_aovs(aov_s, &aovs) != 0) return 2;
     lt_render_path path = (lt_render_path)lt_render_path_parse(path_s);
-    lt_model_kind model = strcmp(model_s, "original") == 0 ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED;
-    if (lt_render_path_is_si(path) && model == LT_MODEL_ORIGINAL) {
-        lt_cli_error(VERB, "--model original: the si paths render the reduced model only (use --path is or fis)");
-        return 2;
-    }
+    lt_model_kind model = (lt_model_kind)lt_model_kind_parse(model_s);
     if ((aovs || alpha) && !out && (png || dump)) {
         lt_cli_error(VERB, "%s: name the EXR with -o", aovs ? "--aov adds EXR layers" : "--alpha is the EXR's alpha");
         return 2;

@@ -17,6 +17,7 @@ int lt_cmd_tables(int argc, char **argv)
         {"dump", lt_cmd_tables_dump, "print a table (a file, or baked on the fly) as CSV"},
         {"error", lt_cmd_tables_error, "measure table error per table x format x resolution against double quadrature"},
         {"fg", lt_cmd_tables_fg, "compute f(g) of the paper's diffuse reduction, check 1-g <= f(g), plot figure 2"},
+        {"fbound", lt_cmd_tables_fbound, "compute the bound variant's f(r, g) table and check the compiled-in one"},
         {0, 0, 0}};
     return lt_cli_subverbs("tables", subs, argc, argv);
 }

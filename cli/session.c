@@ -421,7 +421,7 @@ int lt_session_reference(lt_session *s, const char *dir, int spp, uint32_t seed,
     snprintf(key, sizeof key, "scene=%s source=%s segments=%d env=%s %dx%d spp=%d seed=%u model=%s size=%dx%d lspec=%d "
              "version=%s+%s",
              s->sc.name, s->sc.source, s->o.segments > 0 ? s->o.segments : 32, envid, s->env.w, s->env.h, spp, seed,
-             model == LT_MODEL_ORIGINAL ? "original" : "reduced", s->sc.width, s->sc.height, s->o.lspec_size,
+             lt_model_kind_name(model), s->sc.width, s->sc.height, s->o.lspec_size,
              LT_VERSION, LT_GITREV);
     if (lt_session_mkdirs(dir, err, errn) != 0) return -1;
     char path[4200];

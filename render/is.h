@@ -37,15 +37,16 @@
 typedef struct lt_is_mat {
     int model;          /* lt_model_kind rendered by lt_is_shade / lt_fis_shade */
     float rho[3], s, r[3], g[3];
+    float wd[3];        /* the model's diffuse weight, lt_model_kind_weight(model, r, g) */
     double alpha;       /* s^2; 0 is the exact mirror */
     lt_nk nk[3];        /* artist-friendly (n, k) per channel */
     float Eavg;         /* E_avg(s) */
     float Fms[3];       /* F_ms(r, g, s), the multiple-scattering lobe's colour */
-    float Esd_avg[2][3]; /* [lt_model_kind]: E_spec,avg at the diffuse's g: 0 (reduced) or g (original) */
+    float Esd_avg[2][3]; /* [at g]: E_spec,avg at the diffuse's g: [0] g = 0, [1] the material's g */
     float mu[LT_IS_MU_N];      /* ascending, mu[0] = 0, mu[LT_IS_MU_N - 1] = 1 */
     float E[LT_IS_MU_N];       /* E(mu, s) */
     float Ess[3][LT_IS_MU_N];  /* E_ss^F(mu, s, r, g), the single-scatter albedo */
-    float Esd[2][3][LT_IS_MU_N]; /* [lt_model_kind]: E_spec(mu, s, r, g_d) of the diffuse */
+    float Esd[2][3][LT_IS_MU_N]; /* [at g]: E_spec(mu, s, r, g_d) of the diffuse, g_d = 0 or g */
     /* d/dmu of the curves at the nodes (3-point parabolic estimates): run time interpolates by
      * cubic Hermite, within ~1e-5 of the model where linear interpolation is off by 5e-4. */
     float dE[LT_IS_MU_N], dEss[3][LT_IS_MU_N], dEsd[2][3][LT_IS_MU_N];

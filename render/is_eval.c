@@ -32,8 +32,10 @@ static float curve_at(const lt_is_mat *m, const float *v, const float *dv, int i
     return y > 0.0f ? (y < 1.0f ? y : 1.0f) : 0.0f; /* every curve is an albedo; no overshoot */
 }
 
-static void albedo_md(const lt_is_mat *m, int md, float mu, lt_is_albedo *a)
+/* The albedos at mu for the diffuse variant `kind` (render/material.h). */
+static void albedo_md(const lt_is_mat *m, int kind, float mu, lt_is_albedo *a)
 {
+    const int md = lt_model_kind_out_g((lt_model_kind)kind);
     int i;
     float t;
     lt_isx_seg(m, mu, &i, &t);
@@ -43,21 +45,20 @@ static void albedo_md(const lt_is_mat *m, int md, float mu, lt_is_albedo *a)
         a->Esd[c] = curve_at(m, m->Esd[md][c], m->dEsd[md][c], i, t);
         a->ss[c] = a->Ess[c];
         a->ms[c] = m->s > 0.0f ? m->Fms[c] * (1.0f - a->E) : 0.0f;
-        float w = md == LT_MODEL_REDUCED ? lt_model_diffuse_weight(m->g[c]) : 1.0f;
         float dp = 1.0f - a->Esd[c];
-        a->d[c] = m->rho[c] * w * (dp > 0.0f ? dp : 0.0f);
+        a->d[c] = m->rho[c] * m->wd[c] * (dp > 0.0f ? dp : 0.0f);
     }
 }
 
 void lt_is_mat_albedo(const lt_is_mat *m, float mu, lt_is_albedo *a)
 {
-    albedo_md(m, m->model == LT_MODEL_ORIGINAL ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED, mu, a);
+    albedo_md(m, m->model, mu, a);
 }
 
 int lt_isx_setup(lt_isx_px *p, const lt_is_mat *m, lt_model_kind model, const float n[3], const float v[3], int lobes)
 {
     p->m = m;
-    p->model = model == LT_MODEL_ORIGINAL ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED;
+    p->model = (unsigned)model < LT_MODEL_COUNT ? model : LT_MODEL_REDUCED;
     p->lobes = lobes ? (lobes & LT_IS_LOBE_ALL) : LT_IS_LOBE_ALL;
     double nn[3] = {n[0], n[1], n[2]}, vv[3] = {v[0], v[1], v[2]};
     double ln = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
@@ -165,11 +166,9 @@ void lt_isx_eval(const lt_isx_px *p, const double wi[3], double fss[3], double f
             float f = 0.0f;
             if ((p->lobes & LT_IS_LOBE_MS) && m->s > 0.0f) f += lt_model_fms(m->Fms[c], p->E_o, Ei, m->Eavg);
             if (p->lobes & LT_IS_LOBE_D) {
-                int md = p->model;
+                int md = lt_model_kind_in_g((lt_model_kind)p->model);
                 float Esi = curve_at(m, m->Esd[md][c], m->dEsd[md][c], i, t);
-                f += md == LT_MODEL_REDUCED
-                         ? lt_model_fd_reduced(m->rho[c], m->g[c], p->Esd_o[c], Esi, m->Esd_avg[md][c])
-                         : lt_model_fd(m->rho[c], p->Esd_o[c], Esi, m->Esd_avg[md][c]);
+                f += lt_model_fd(m->rho[c] * m->wd[c], p->Esd_o[c], Esi, m->Esd_avg[md][c]);
             }
             fcos[c] = f;
         }

@@ -14,7 +14,6 @@ static float clamp01f(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;
 static void prep_consts(const lt_material *mi, lt_model_kind model, lt_is_mat *o)
 {
     memset(o, 0, sizeof *o);
-    o->model = model == LT_MODEL_ORIGINAL ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED;
     o->s = clamp01f(mi->s);
     o->alpha = (double)o->s * (double)o->s;
     for (int c = 0; c < 3; c++) {
@@ -23,6 +22,7 @@ static void prep_consts(const lt_material *mi, lt_model_kind model, lt_is_mat *o
         o->g[c] = clamp01f(mi->g[c]);
         o->nk[c] = lt_fresnel_nk(o->r[c], o->g[c]);
     }
+    lt_is_mat_set_model(o, model);
     double mu[LT_MODEL_AVG_NODES], w[LT_MODEL_AVG_NODES];
     lt_model_avg_nodes(mu, w, LT_MODEL_AVG_NODES);
     o->mu[0] = 0.0f;
@@ -84,7 +84,7 @@ static void prep_finish(lt_is_mat *o)
     for (int ch = 0; ch < 3; ch++) {
         o->Fms[ch] = (float)lt_model_Fms_ex(lt_model_Favg(o->r[ch], o->g[ch]), Eavg);
         for (int md = 0; md < 2; md++) {
-            double gd = md == LT_MODEL_ORIGINAL ? (double)o->g[ch] : 0.0;
+            double gd = md ? (double)o->g[ch] : 0.0; /* [1]: at the material's g */
             double fmsd = lt_model_Fms_ex(lt_model_Favg(o->r[ch], gd), Eavg);
             double avg = 0.0;
             float *es_row = o->Esd[md][ch];
@@ -143,7 +143,8 @@ int lt_is_mat_prepare(const lt_material *m, lt_model_kind model, lt_is_mat *out)
 
 void lt_is_mat_set_model(lt_is_mat *m, lt_model_kind model)
 {
-    m->model = model == LT_MODEL_ORIGINAL ? LT_MODEL_ORIGINAL : LT_MODEL_REDUCED;
+    m->model = (unsigned)model < LT_MODEL_COUNT ? model : LT_MODEL_REDUCED;
+    for (int c = 0; c < 3; c++) m->wd[c] = (float)lt_model_kind_weight((lt_model_kind)m->model, m->r[c], m->g[c]);
 }
 
 void lt_is_mat_set_rho(lt_is_mat *m, const float rho[3])

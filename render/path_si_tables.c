@@ -13,10 +13,10 @@ static int fail(char *err, size_t errn, const char *msg)
 int lt_path_si_tables(lt_path_si_own *s, const lt_path_opts *o, lt_tab_format dfmt, char *err, size_t errn)
 {
     memset(s, 0, sizeof *s);
-    if (o->model != LT_MODEL_REDUCED)
-        return fail(err, errn, "the si paths render the reduced model only (original: is or fis)");
+    if ((unsigned)o->model >= LT_MODEL_COUNT) return fail(err, errn, "unknown diffuse model");
     if (o->si) {
         if (o->si->dfmt != dfmt) return fail(err, errn, "the lent si tables are in another D format than the path's");
+        if (o->si->model != o->model) return fail(err, errn, "the lent si tables are for another diffuse model");
         s->si = o->si;
         return 0;
     }
@@ -26,6 +26,7 @@ int lt_path_si_tables(lt_path_si_own *s, const lt_path_opts *o, lt_tab_format df
     if (L < 8 || L > 4096) return fail(err, errn, "L_spec size out of 8..4096");
     if (o->si_base) {
         if (o->si_base->dfmt != dfmt) return fail(err, errn, "the lent si base is in another D format than the path's");
+        if (o->si_base->model != o->model) return fail(err, errn, "the lent si base is for another diffuse model");
         if (N == o->si_base->mu_res) {
             s->si = o->si_base;
             return 0;
@@ -36,7 +37,7 @@ int lt_path_si_tables(lt_path_si_own *s, const lt_path_opts *o, lt_tab_format df
         return 0;
     }
     if (!o->env) return fail(err, errn, "the si paths need an environment");
-    lt_si_opts so = {dfmt, o->lfmt > 0 ? (lt_lfmt)(o->lfmt - 1) : (lt_lfmt)-1, L, 0, 0, o->pool, o->reflect};
+    lt_si_opts so = {dfmt, o->lfmt > 0 ? (lt_lfmt)(o->lfmt - 1) : (lt_lfmt)-1, L, 0, 0, o->pool, o->reflect, o->model};
     if (lt_si_build(&s->base, o->env, o->mats, o->nmat, &so, err, errn) != 0) return -1;
     s->own_base = 1;
     s->si = &s->base;

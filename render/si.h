@@ -5,7 +5,8 @@
  *   L = L_spec(R, s) Ess_c(mu) + L_ms(n, s) MS_c(mu) + L_d(n, s, r_c) DF_c(mu)
  *   Ess_c(mu) = E_ss^F(mu, s, r_c, g_c)
  *   MS_c(mu)  = F_ms(r_c, g_c, s) (1 - E(mu, s))
- *   DF_c(mu)  = rho_c (1 - g_c) D0(mu, s, r_c)            (the reduced diffuse)
+ *   DF_c(mu)  = rho_c (1 - g_c) D0(mu, s, r_c)            (the reduced diffuse; render/material.h
+ *               has the other variants: rho f(r, g) D0, rho D')
  *
  * "Model only what a scene requires": a material fixes (s, r, g, rho), so every D term above is a
  * function of mu alone. The builder bakes, per material, these 9 mu slices (3 lobes x RGB) straight
@@ -63,6 +64,7 @@ typedef struct lt_si_lmap {
 
 typedef struct lt_si_tables {
     lt_tab_format dfmt;
+    lt_model_kind model; /* the diffuse variant the slices and kernels were baked for */
     int mu_res;
     int nmat;
     lt_si_mat *mat;   /* nmat */
@@ -94,6 +96,7 @@ typedef struct lt_si_opts {
     int lspec_levels;  /* 0: chosen from the materials' roughness */
     lt_pool *pool;
     lt_si_reflect reflect; /* 0: dominant direction */
+    lt_model_kind model;   /* the diffuse variant (0: the paper's reduced) */
 } lt_si_opts;
 
 lt_lfmt lt_si_default_lfmt(lt_tab_format dfmt);

@@ -94,6 +94,7 @@ typedef struct {
     double *A;           /* nmat * 2 lobes * 3 channels * 3 bands */
     int mu_res;
     int failed;
+    lt_model_kind model; /* the diffuse variant */
 } bake_ctx;
 
 static double clamp01(double x) { return x > 0 ? (x < 1 ? x : 1) : 0; }
@@ -101,7 +102,7 @@ static double mat_s(const lt_material *m) { return clamp01(m->s); }
 
 /* Per material, per channel: what the bake needs besides the node sets. */
 typedef struct {
-    lt_nk nk[3], nk0[3];
+    lt_nk nk[3], nk0[3]; /* nk0: the L_d kernel's (at g = 0, or at g for the original model) */
     double favg[3], favg0[3], wd[3], rho[3];
     double ess0_gl[LT_GL_N][3];
 } mat_prep;
@@ -132,11 +133,12 @@ static void bake_roughness(void *vctx, int si, int worker)
             double r = lt_fresnel_clamp_r(mt->r[k]), g = clamp01(mt->g[k]);
             p->rho[k] = clamp01(mt->rho[k]);
             p->nk[k] = lt_fresnel_nk(r, g);
-            p->nk0[k] = lt_fresnel_nk(r, 0.0);
+            double gk = lt_model_kind_in_g(bc->model) ? g : 0.0;
+            p->nk0[k] = lt_fresnel_nk(r, gk);
             int same = k > 0 && mt->r[k] == mt->r[k - 1] && mt->g[k] == mt->g[k - 1];
             p->favg[k] = same ? p->favg[k - 1] : lt_model_Favg(r, g);
-            p->favg0[k] = same ? p->favg0[k - 1] : lt_model_Favg(r, 0.0);
-            p->wd[k] = lt_model_diffuse_weight_d(g);
+            p->favg0[k] = same ? p->favg0[k - 1] : lt_model_Favg(r, gk);
+            p->wd[k] = lt_model_kind_weight(bc->model, r, g);
         }
     }
     double gx[LT_GL_N], gw[LT_GL_N], Egl[LT_GL_N], Emsgl[LT_GL_N];
@@ -194,6 +196,7 @@ static void bake_roughness(void *vctx, int si, int worker)
                 for (int l = 0; l < 3; l++) A[(lobe * 3 + k) * 3 + l] = n0 > 1e-12 ? sum[lobe][k][l] / n0 : cosA[l];
             }
     }
+    const int out_g = lt_model_kind_out_g(bc->model);
     for (int t = 0; t < N; t++) {
         double mu = (double)t / (N - 1);
         size_t n = lt_tab_nodes(mu, s, &c, &w, &cap);
@@ -211,7 +214,8 @@ static void bake_roughness(void *vctx, int si, int worker)
                     ess0 += w[q] * lt_fresnel_conductor(p->nk0[k], c[q]);
                 }
                 double fms = lt_model_Fms_ex(p->favg[k], eavg), fms0 = lt_model_Fms_ex(p->favg0[k], eavg);
-                double d0 = clamp01(1.0 - ess0 - fms0 * oneE);
+                /* D0 at g = 0, or D' = 1 - E_spec at g for the variants whose albedo is exact */
+                double d0 = out_g ? clamp01(1.0 - ess - fms * oneE) : clamp01(1.0 - ess0 - fms0 * oneE);
                 v[(0 * 3 + k) * N + t] = clamp01(ess);
                 v[(1 * 3 + k) * N + t] = clamp01(fms * oneE);
                 v[(2 * 3 + k) * N + t] = p->rho[k] * p->wd[k] * d0;
@@ -233,7 +237,7 @@ oom:
 
 /* Bakes every material's slices at N mu nodes into vals ([m][q][N]) and, when A is not NULL,
  * the zonal coefficients of K_ms and K_d: one pool task per distinct roughness. */
-static int bake_slices(const lt_material *mats, int nmat, int N, double *vals, double *A, lt_pool *pool)
+static int bake_slices(const lt_material *mats, int nmat, int N, double *vals, double *A, lt_model_kind model, lt_pool *pool)
 {
     double *svals = lt_malloc((size_t)nmat * sizeof *svals);
     if (!svals) return -1;
@@ -244,7 +248,7 @@ static int bake_slices(const lt_material *mats, int nmat, int N, double *vals, d
         for (int k = 0; k < ns && !seen; k++) seen = svals[k] == sm;
         if (!seen) svals[ns++] = sm;
     }
-    bake_ctx bc = {mats, nmat, svals, vals, A, N, 0};
+    bake_ctx bc = {mats, nmat, svals, vals, A, N, 0, model};
     if (pool)
         lt_pool_for(pool, ns, bake_roughness, &bc);
     else
@@ -350,6 +354,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
     lt_lfmt lfmt = (int)o->lfmt < 0 ? lt_si_default_lfmt(o->dfmt) : o->lfmt;
     int N = LT_SI_MU_RES;
     t->dfmt = o->dfmt;
+    t->model = (unsigned)o->model < LT_MODEL_COUNT ? o->model : LT_MODEL_REDUCED;
     t->mu_res = N;
     t->nmat = nmat;
     t->mat = lt_calloc((size_t)nmat, sizeof *t->mat);
@@ -361,7 +366,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         lt_si_free(t);
         return fail(err, errn, "out of memory");
     }
-    if (bake_slices(mats, nmat, N, vals, A, o->pool) != 0) {
+    if (bake_slices(mats, nmat, N, vals, A, o->model, o->pool) != 0) {
         lt_free(vals);
         lt_free(A);
         lt_si_free(t);
@@ -471,7 +476,7 @@ int lt_si_rebuild_d(lt_si_tables *out, const lt_si_tables *base, const lt_materi
     out->mat = lt_malloc((size_t)base->nmat * sizeof *out->mat);
     double *vals = lt_malloc((size_t)base->nmat * LT_SI_Q * (size_t)mu_res * sizeof *vals);
     if (out->mat) memcpy(out->mat, base->mat, (size_t)base->nmat * sizeof *out->mat);
-    if (!out->mat || !vals || bake_slices(mats, base->nmat, mu_res, vals, NULL, pool) != 0 ||
+    if (!out->mat || !vals || bake_slices(mats, base->nmat, mu_res, vals, NULL, base->model, pool) != 0 ||
         quantize_slices(out, vals, base->dfmt) != 0) {
         lt_free(vals);
         lt_si_free_d(out);

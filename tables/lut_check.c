@@ -54,6 +54,7 @@ typedef struct fgctx {
     lt_nk *nk;      /* per (r, g) */
     double *fmin;   /* per item x g */
     int *argr;      /* per item x g */
+    double *frg;    /* optional: per item x (r, g), r fastest */
     atomic_int fail;
 } fgctx;
 
@@ -78,6 +79,8 @@ static void fg_item(void *ctx, int index, int worker)
     double *fm = c->fmin + (size_t)index * ng;
     int *ar = c->argr + (size_t)index * ng;
     for (int ig = 0; ig < ng; ig++) fm[ig] = INFINITY, ar[ig] = -1;
+    if (c->frg)
+        for (int k = 0; k < nr * ng; k++) c->frg[(size_t)index * nr * ng + (size_t)k] = INFINITY;
     if (!n) {
         atomic_store(&c->fail, 1);
         lt_free(cc), lt_free(ww);
@@ -97,38 +100,63 @@ static void fg_item(void *ctx, int index, int worker)
             if (!(d0 >= 1e-9)) continue; /* mirror at grazing: D' = D0 = 0, no constraint */
             double ratio = dp / d0;
             if (ratio < fm[ig]) fm[ig] = ratio, ar[ig] = ir;
+            if (c->frg) c->frg[((size_t)index * ng + ig) * nr + ir] = ratio;
         }
     }
     lt_free(cc), lt_free(ww);
 }
 
+/* Runs the ratio D'/D0 over the sweep; c->fmin/argr per item and, when frg_out is set, the
+ * minimum over (mu, s) per (r, g) into frg_out[r + nr g]. */
+static int fg_run(fgctx *c, const lt_sweep *sw, double *frg_out, lt_pool *pool)
+{
+    memset(c, 0, sizeof *c);
+    c->sw = sw;
+    atomic_init(&c->fail, 0);
+    int nm = sw->n[LT_P_MU], ns = sw->n[LT_P_S], nr = sw->n[LT_P_R], ng = sw->n[LT_P_G], items = nm * ns;
+    /* g must start at 0: D0 is the g = 0 column */
+    if (ng < 1 || sw->v[LT_P_G][0] != 0.0) return -1;
+    c->eavg = lt_malloc((size_t)ns * sizeof *c->eavg);
+    c->favg = lt_malloc((size_t)nr * ng * sizeof *c->favg);
+    c->nk = lt_malloc((size_t)nr * ng * sizeof *c->nk);
+    c->fmin = lt_malloc((size_t)items * ng * sizeof *c->fmin);
+    c->argr = lt_malloc((size_t)items * ng * sizeof *c->argr);
+    if (frg_out) c->frg = lt_malloc((size_t)items * ng * nr * sizeof *c->frg);
+    if (!c->eavg || !c->favg || !c->nk || !c->fmin || !c->argr || (frg_out && !c->frg)) return -1;
+    for (int ig = 0; ig < ng; ig++)
+        for (int ir = 0; ir < nr; ir++) {
+            c->nk[ir + nr * ig] = lt_fresnel_nk(sw->v[LT_P_R][ir], sw->v[LT_P_G][ig]);
+            c->favg[ir + nr * ig] = lt_model_Favg(sw->v[LT_P_R][ir], sw->v[LT_P_G][ig]);
+        }
+    if (pool) lt_pool_for(pool, ns, fg_eavg, c);
+    else
+        for (int i = 0; i < ns; i++) fg_eavg(c, i, 0);
+    if (pool) lt_pool_for(pool, items, fg_item, c);
+    else
+        for (int i = 0; i < items; i++) fg_item(c, i, 0);
+    if (atomic_load(&c->fail)) return -1;
+    for (int k = 0; frg_out && k < nr * ng; k++) {
+        double m = INFINITY;
+        for (int it = 0; it < items; it++) {
+            double v = c->frg[(size_t)it * nr * ng + (size_t)k];
+            m = v < m ? v : m;
+        }
+        frg_out[k] = m;
+    }
+    return 0;
+}
+
+static void fg_free(fgctx *c)
+{
+    lt_free(c->eavg), lt_free(c->favg), lt_free(c->nk), lt_free(c->fmin), lt_free(c->argr), lt_free(c->frg);
+}
+
 int lt_fg_compute(const lt_sweep *sw, lt_fg_row *rows, lt_pool *pool)
 {
     fgctx c;
-    memset(&c, 0, sizeof c);
-    c.sw = sw;
-    atomic_init(&c.fail, 0);
-    int nm = sw->n[LT_P_MU], ns = sw->n[LT_P_S], nr = sw->n[LT_P_R], ng = sw->n[LT_P_G], items = nm * ns, rc = -1;
-    /* g must start at 0: D0 is the g = 0 column */
-    if (ng < 1 || sw->v[LT_P_G][0] != 0.0) return -1;
-    c.eavg = lt_malloc((size_t)ns * sizeof *c.eavg);
-    c.favg = lt_malloc((size_t)nr * ng * sizeof *c.favg);
-    c.nk = lt_malloc((size_t)nr * ng * sizeof *c.nk);
-    c.fmin = lt_malloc((size_t)items * ng * sizeof *c.fmin);
-    c.argr = lt_malloc((size_t)items * ng * sizeof *c.argr);
-    if (!c.eavg || !c.favg || !c.nk || !c.fmin || !c.argr) goto done;
-    for (int ig = 0; ig < ng; ig++)
-        for (int ir = 0; ir < nr; ir++) {
-            c.nk[ir + nr * ig] = lt_fresnel_nk(sw->v[LT_P_R][ir], sw->v[LT_P_G][ig]);
-            c.favg[ir + nr * ig] = lt_model_Favg(sw->v[LT_P_R][ir], sw->v[LT_P_G][ig]);
-        }
-    if (pool) lt_pool_for(pool, ns, fg_eavg, &c);
-    else
-        for (int i = 0; i < ns; i++) fg_eavg(&c, i, 0);
-    if (pool) lt_pool_for(pool, items, fg_item, &c);
-    else
-        for (int i = 0; i < items; i++) fg_item(&c, i, 0);
-    if (atomic_load(&c.fail)) goto done;
+    int rc = -1;
+    if (fg_run(&c, sw, NULL, pool) != 0) goto done;
+    int nm = sw->n[LT_P_MU], items = nm * sw->n[LT_P_S], ng = sw->n[LT_P_G];
     for (int ig = 0; ig < ng; ig++) {
         lt_fg_row *r = &rows[ig];
         memset(r, 0, sizeof *r);
@@ -147,7 +175,15 @@ int lt_fg_compute(const lt_sweep *sw, lt_fg_row *rows, lt_pool *pool)
     }
     rc = 0;
 done:
-    lt_free(c.eavg), lt_free(c.favg), lt_free(c.nk), lt_free(c.fmin), lt_free(c.argr);
+    fg_free(&c);
+    return rc;
+}
+
+int lt_fg_compute_rg(const lt_sweep *sw, double *f_rg, lt_pool *pool)
+{
+    fgctx c;
+    int rc = fg_run(&c, sw, f_rg, pool);
+    fg_free(&c);
     return rc;
 }
 

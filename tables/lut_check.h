@@ -28,6 +28,11 @@ typedef struct lt_fg_row {
  * constraint and are skipped. Returns 0 or -1 (out of memory). */
 int lt_fg_compute(const lt_sweep *sw, lt_fg_row *rows, lt_pool *pool);
 
+/* The per-(r, g) bound: f_rg[ir + n_r ig] = min over the sweep's (mu, s) of D'/D0 at the sweep's
+ * r and g nodes (the points lt_fg_compute skips are skipped; +Inf where nothing constrains). This
+ * is what the `bound` diffuse variant scales D0 by (tables/fbound.h). Returns 0 or -1. */
+int lt_fg_compute_rg(const lt_sweep *sw, double *f_rg, lt_pool *pool);
+
 /* Least-squares cubic c0 + c1 g + c2 g^2 + c3 g^3 through (g, f). */
 void lt_fg_cubic(const lt_fg_row *rows, int n, double c[4]);
 
