@@ -16,12 +16,18 @@ double lt_fbound(double r, double g)
     if (j > LT_FBOUND_NG - 2) j = LT_FBOUND_NG - 2;
     /* On a node line the cell beside it adds nothing: read the line alone. */
     int i1 = x > i ? i + 1 : i, j1 = y > j ? j + 1 : j;
+    /* The smallest margin f - (1 - g) of the cell's corners, added to 1 - g: never below the
+     * paper's 1 - g (itself proven safe, docs/model.md section 3), and exact on the nodes. */
     const float *t = lt_fbound_table;
-    float a = t[j * LT_FBOUND_NR + i], b = t[j * LT_FBOUND_NR + i1];
-    float c = t[j1 * LT_FBOUND_NR + i], d = t[j1 * LT_FBOUND_NR + i1];
-    float m = a < b ? a : b;
-    m = c < m ? c : m;
-    return d < m ? d : m;
+    const int ii[4] = {i, i1, i, i1}, jj[4] = {j, j, j1, j1};
+    double m = INFINITY;
+    for (int k = 0; k < 4; k++) {
+        double gk = (double)jj[k] / (LT_FBOUND_NG - 1);
+        double mk = (double)t[jj[k] * LT_FBOUND_NR + ii[k]] - (1.0 - gk);
+        m = mk < m ? mk : m;
+    }
+    double w = (1.0 - clampd(g, 1.0)) + (m > 0.0 ? m : 0.0);
+    return w < 1.0 ? w : 1.0;
 }
 
 void lt_fbound_sweep(lt_sweep *sw, double *st[LT_P_COUNT])

@@ -6,8 +6,9 @@
  * A 17 x 17 table over r in [0, LT_R_MAX] and g in [0, 1] (1,156 bytes), shipped as constants in
  * tables/fbound_table.c: computing it takes seconds (1,156 E node sets x 289 Fresnel sums), too
  * slow for every render, and a device ships it anyway. `lutra tables fbound` regenerates and
- * checks it. Nodes are rounded down to float, and a lookup takes the smallest of the enclosing
- * cell's four corners, so w stays at or below the bound wherever f is monotone within a cell;
+ * checks it. Nodes are rounded down to float, and a lookup adds to 1 - g the smallest margin
+ * f - (1 - g) of the enclosing cell's four corners, so w stays at or below the bound wherever the
+ * margin is monotone within a cell, and never falls below the paper's 1 - g;
  * `lutra furnace --model bound` measures it off the grid. */
 #ifndef LT_TABLES_FBOUND_H
 #define LT_TABLES_FBOUND_H

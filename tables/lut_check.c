@@ -7,6 +7,7 @@
 
 #include "platform/mem.h"
 #include "shading/model.h"
+#include "tables/fbound.h"
 #include "tables/lut_bake.h"
 
 static int cmp_d(const void *a, const void *b)
@@ -233,6 +234,7 @@ static void stat_init(lt_furnace_stat *s)
 {
     memset(s, 0, sizeof *s);
     s->max_total = -INFINITY;
+    s->min_total = INFINITY;
     s->min_total_g0 = INFINITY;
     s->max_loss = -INFINITY;
     s->max_loss_ss = -INFINITY;
@@ -246,7 +248,9 @@ static void at(double dst[LT_P_COUNT], double mu, double s, double r, double g)
 static void stat_add(lt_furnace_stat *st, double total, double spec, double ess, double mu, double s, double r, double g)
 {
     st->points++;
+    st->mean_total += total;
     if (total > st->max_total) st->max_total = total, at(st->max_at, mu, s, r, g);
+    if (total < st->min_total) st->min_total = total, at(st->min_all_at, mu, s, r, g);
     if (g == 0.0 && total < st->min_total_g0) st->min_total_g0 = total, at(st->min_at, mu, s, r, g);
     if (g >= 0.5 && r >= 0.5) {
         double loss = 1.0 - spec;
@@ -266,6 +270,8 @@ static void furnace_s(void *ctx, int is, int worker)
     lt_furnace *o = &c->part[is];
     stat_init(&o->orig);
     stat_init(&o->reduced);
+    stat_init(&o->bound);
+    stat_init(&o->albedo);
     float s = (float)sw->v[LT_P_S][is];
     float xs[1] = {s};
     float eavg = lt_tab_sample(&t[LT_TQ_EAVG], xs, LT_TAB_LINEAR);
@@ -275,6 +281,7 @@ static void furnace_s(void *ctx, int is, int worker)
             float xrg[2] = {r, g};
             float favg = lt_tab_sample(&t[LT_TQ_FAVG], xrg, LT_TAB_LINEAR);
             float fms = lt_model_Fmsf(favg, eavg), w = lt_model_diffuse_weight(g);
+            double wb = lt_fbound(r, g);
             for (int im = 0; im < sw->n[LT_P_MU]; im++) {
                 float mu = (float)sw->v[LT_P_MU][im];
                 float x2[2] = {mu, s}, x3[3] = {mu, s, r}, x4[4] = {mu, s, r, g};
@@ -286,6 +293,8 @@ static void furnace_s(void *ctx, int is, int worker)
                 double dorig = 1.0 - spec > 0.0 ? 1.0 - spec : 0.0; /* rho D', never negative */
                 stat_add(&o->orig, spec + dorig, spec, ess, mu, s, r, g);
                 stat_add(&o->reduced, spec + (double)w * (double)d0, spec, ess, mu, s, r, g);
+                stat_add(&o->bound, spec + wb * (double)d0, spec, ess, mu, s, r, g);
+                stat_add(&o->albedo, spec + dorig, spec, ess, mu, s, r, g);
             }
         }
 }
@@ -293,6 +302,8 @@ static void furnace_s(void *ctx, int is, int worker)
 static void stat_merge(lt_furnace_stat *a, const lt_furnace_stat *b)
 {
     if (b->max_total > a->max_total) a->max_total = b->max_total, memcpy(a->max_at, b->max_at, sizeof a->max_at);
+    if (b->min_total < a->min_total) a->min_total = b->min_total, memcpy(a->min_all_at, b->min_all_at, sizeof a->min_all_at);
+    a->mean_total += b->mean_total;
     if (b->min_total_g0 < a->min_total_g0) a->min_total_g0 = b->min_total_g0, memcpy(a->min_at, b->min_at, sizeof a->min_at);
     if (b->max_loss > a->max_loss) a->max_loss = b->max_loss, memcpy(a->loss_at, b->loss_at, sizeof a->loss_at);
     if (b->max_loss_ss > a->max_loss_ss) a->max_loss_ss = b->max_loss_ss;
@@ -310,14 +321,17 @@ int lt_furnace_run(const lt_sweep *sw, const lt_tab *t, lt_furnace *out, lt_pool
     if (pool) lt_pool_for(pool, ns, furnace_s, &c);
     else
         for (int i = 0; i < ns; i++) furnace_s(&c, i, 0);
-    stat_init(&out->orig);
-    stat_init(&out->reduced);
-    for (int i = 0; i < ns; i++) { /* in order: deterministic */
-        stat_merge(&out->orig, &c.part[i].orig);
-        stat_merge(&out->reduced, &c.part[i].reduced);
+    lt_furnace_stat *dst[4] = {&out->orig, &out->reduced, &out->bound, &out->albedo};
+    for (int v = 0; v < 4; v++) {
+        stat_init(dst[v]);
+        for (int i = 0; i < ns; i++) { /* in order: deterministic */
+            const lt_furnace *p = &c.part[i];
+            const lt_furnace_stat *src[4] = {&p->orig, &p->reduced, &p->bound, &p->albedo};
+            stat_merge(dst[v], src[v]);
+        }
+        if (dst[v]->nloss > 0) dst[v]->mean_loss /= (double)dst[v]->nloss;
+        if (dst[v]->points > 0) dst[v]->mean_total /= (double)dst[v]->points;
     }
-    if (out->orig.nloss > 0) out->orig.mean_loss /= (double)out->orig.nloss;
-    if (out->reduced.nloss > 0) out->reduced.mean_loss /= (double)out->reduced.nloss;
     lt_free(c.part);
     return 0;
 }

@@ -38,6 +38,8 @@ void lt_fg_cubic(const lt_fg_row *rows, int n, double c[4]);
 
 typedef struct lt_furnace_stat {
     double max_total, max_at[LT_P_COUNT];  /* rho = 1 */
+    double min_total, min_all_at[LT_P_COUNT]; /* rho = 1, every g */
+    double mean_total;                     /* rho = 1, over every point */
     double min_total_g0, min_at[LT_P_COUNT]; /* rho = 1, g = 0 */
     double max_loss, loss_at[LT_P_COUNT];  /* rho = 0, conductors (r >= 0.5, g >= 0.5): 1 - E_spec */
     double mean_loss;
@@ -45,8 +47,11 @@ typedef struct lt_furnace_stat {
     long points, nloss;
 } lt_furnace_stat;
 
+/* The diffuse variants of render/material.h: the original and `albedo` have the same albedo
+ * rho D' (they differ in the incoming side's shape, which no albedo sees); `bound` scales D0 by
+ * f(r, g) from tables/fbound.h. */
 typedef struct lt_furnace {
-    lt_furnace_stat orig, reduced;
+    lt_furnace_stat orig, reduced, bound, albedo;
 } lt_furnace;
 
 /* The furnace as the Split Integral renderer sees it: every albedo read from the tables
@@ -55,6 +60,8 @@ typedef struct lt_furnace {
  *   spec = E_ss^F + F_ms(F_avg, E_avg) (1 - E)
  *   original: spec + max(0, 1 - spec)      (rho D', D' = 1 - E_spec)
  *   reduced:  spec + w(g) D0               (w = lt_model_diffuse_weight)
+ *   bound:    spec + f(r, g) D0            (f = lt_fbound)
+ *   albedo:   as original
  * Loss (rho = 0, conductors: r >= 0.5 and g >= 0.5) = 1 - spec. Returns 0 or -1. */
 int lt_furnace_run(const lt_sweep *sw, const lt_tab *t, lt_furnace *out, lt_pool *pool);
 

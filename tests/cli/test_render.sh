@@ -55,7 +55,14 @@ expect_fail "unknown path" "path" "$LUTRA" render $F --path si-u4 --size 8x8
 expect_fail "bad size" "size" "$LUTRA" render $F --size 0x10
 expect_fail "bad spp" "spp" "$LUTRA" render $F --path is --spp 0
 expect_fail "unknown aov" "unknown layer 'colour'" "$LUTRA" render $F --aov depth,colour -o "$T/x.exr"
-expect_fail "si with original model" "reduced model only" "$LUTRA" render $F --model original
+expect_fail "unknown diffuse model" "bad value 'exact' for --model" "$LUTRA" render $F --model exact
+# every si path renders every diffuse variant (issue 19), and they differ where the chart has g > 0
+for m in reduced bound albedo original; do
+  "$LUTRA" render $F --path si-u16 --model $m --size 64x36 --hash --quiet -o "$T/m_$m.exr" 2>/dev/null | sed -n 's/^hash rgba //p' > "$T/m_$m.hash"
+done
+[ -s "$T/m_reduced.hash" ] && [ "$(cat "$T"/m_*.hash | sort -u | wc -l)" -eq 4 ] && pass "si-u16 renders 4 distinct diffuse variants" \
+  || fail "si-u16 renders 4 distinct diffuse variants"
+expect_out "si-fixed renders the bound variant" "^chart 48x27 si-fixed " "$LUTRA" render $F --path si-fixed --model bound --size 48x27 --quiet -o "$T/fxb.exr"
 expect_fail "unknown scene" "nosuchscene" "$LUTRA" render $F --scene nosuchscene.lutra --size 8x8
 expect_fail "missing env file" "nosuch.exr" "$LUTRA" render --env "$T/nosuch.exr" --size 8x8
 expect_fail "unknown flag" "--bogus" "$LUTRA" render --bogus

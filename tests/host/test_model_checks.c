@@ -15,6 +15,7 @@
 #include "platform/mem.h"
 #include "platform/threads.h"
 #include "shading/model.h"
+#include "tables/fbound.h"
 #include "tables/lut.h"
 #include "tables/lut_bake.h"
 #include "tables/lut_check.h"
@@ -82,6 +83,13 @@ static void test_furnace(void **state)
     assert_true(f.orig.min_total_g0 >= 1.0 - 1e-6);
     assert_true(f.reduced.max_loss <= f.reduced.max_loss_ss + 1e-6); /* multiple scattering only adds */
     assert_true(f.reduced.points == (long)sw.n[0] * sw.n[1] * sw.n[2] * sw.n[3]);
+    /* the variants: bound conserves and keeps more than reduced; the exact albedos total 1 */
+    assert_true(f.bound.max_total <= 1.0 + tol);
+    assert_true(f.bound.mean_total > f.reduced.mean_total + 0.02);
+    assert_true(f.bound.min_total > f.reduced.min_total);
+    assert_true(f.albedo.min_total >= 1.0 - 1e-6 && f.albedo.max_total <= 1.0 + 1e-6);
+    assert_true(fabs(f.orig.mean_total - 1.0) < 1e-6);
+    assert_true(f.reduced.min_total <= f.reduced.min_total_g0);
     for (int q = 0; q < LT_TQ_COUNT; q++) lt_tab_free(&t[q]);
     /* the exact model: E_spec + (1 - g) D0 <= 1 at a few corners */
     static const double pts[][4] = {{1e-7, 1e-6, LT_R_MAX, 0.95}, {0.0, 0.3, LT_R_MAX, 0.5}, {0.5, 1.0, 0.9, 0.8}, {1.0, 0.0, 0.5, 0.2}};
@@ -90,6 +98,37 @@ static void test_furnace(void **state)
         double spec = lt_model_Espec_ex(pts[i][0], pts[i][1], pts[i][2], pts[i][3], eavg);
         double d0 = 1.0 - lt_model_Espec_ex(pts[i][0], pts[i][1], pts[i][2], 0.0, eavg);
         assert_true(spec + lt_model_diffuse_weight_d(pts[i][3]) * d0 <= 1.0 + 1e-9);
+    }
+}
+
+/* The shipped f(r, g) table (tables/fbound_table.c) at three nodes, recomputed here directly:
+ * min over the table's (mu, s) sweep of D'/D0 from lt_model_Espec_ex, not from the node sums of
+ * tables/lut_check.c. Within float rounding (the table rounds down). */
+static void test_fbound_nodes(void **state)
+{
+    (void)state;
+    double st[4][40];
+    double *stp[4] = {st[0], st[1], st[2], st[3]};
+    lt_sweep sw;
+    lt_fbound_sweep(&sw, stp);
+    const int ir = 8, gs[3] = {4, 8, 16};
+    double r = sw.v[LT_P_R][ir], fmin[3] = {INFINITY, INFINITY, INFINITY};
+    for (int is = 0; is < sw.n[LT_P_S]; is++) {
+        double s = sw.v[LT_P_S][is], eavg = lt_model_Eavg(s);
+        for (int im = 0; im < sw.n[LT_P_MU]; im++) {
+            double mu = sw.v[LT_P_MU][im], d0 = 1.0 - lt_model_Espec_ex(mu, s, r, 0.0, eavg);
+            if (!(d0 >= 1e-9)) continue;
+            for (int k = 0; k < 3; k++) {
+                double ratio = (1.0 - lt_model_Espec_ex(mu, s, r, sw.v[LT_P_G][gs[k]], eavg)) / d0;
+                fmin[k] = ratio < fmin[k] ? ratio : fmin[k];
+            }
+        }
+    }
+    for (int k = 0; k < 3; k++) {
+        double have = lt_fbound_table[gs[k] * LT_FBOUND_NR + ir];
+        if (!(fabs(have - fmin[k]) < 2e-6)) fprintf(stderr, "f(r %g, g %g): table %.8f, direct %.8f\n", r, sw.v[LT_P_G][gs[k]], have, fmin[k]);
+        assert_true(fabs(have - fmin[k]) < 2e-6);
+        assert_true(have <= fmin[k] + 1e-7);
     }
 }
 
@@ -200,6 +239,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fg_bound),
         cmocka_unit_test(test_furnace),
+        cmocka_unit_test(test_fbound_nodes),
         cmocka_unit_test(test_bake_averaged_vs_direct),
         cmocka_unit_test(test_baked_quantization),
         cmocka_unit_test(test_table_files),
