@@ -1,5 +1,6 @@
 /* cli/cmd_furnace.c: `lutra furnace`: the white furnace of every diffuse variant,
  * every albedo read from the baked tables as the Split Integral renderer reads them. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -88,6 +89,30 @@ static void points_table(double pts[][4], int n)
     }
 }
 
+/* The `albedo` variant's f_d(o, i) ~ (1 - E_spec,o)(1 - E_spec0,i) is not symmetric: its largest
+ * relative asymmetry |f(o,i) - f(i,o)| / max(f(o,i), f(i,o)) over mu_o, mu_i at each point's
+ * (s, r, g), from the double model. The original is symmetric by construction. */
+static void reciprocity(double pts[][4], int n)
+{
+    static const double mus[] = {0.02, 0.1, 0.3, 0.5, 0.7, 0.9, 1.0};
+    enum { NM = sizeof mus / sizeof *mus };
+    printf("\nalbedo variant, reciprocity: max |f(o,i) - f(i,o)| / max over mu_o, mu_i in {0.02 .. 1} (original: 0)\n");
+    for (int p = 0; p < n; p++) {
+        double s = pts[p][1], r = pts[p][2], g = pts[p][3], eavg = lt_model_Eavg(s), dg[NM], d0[NM], worst = 0, wo = 0, wi = 0;
+        for (int k = 0; k < NM; k++) {
+            dg[k] = 1.0 - lt_model_Espec_ex(mus[k], s, r, g, eavg);
+            d0[k] = 1.0 - lt_model_Espec_ex(mus[k], s, r, 0.0, eavg);
+        }
+        for (int a = 0; a < NM; a++)
+            for (int b = 0; b < NM; b++) {
+                double f1 = dg[a] * d0[b], f2 = dg[b] * d0[a], m = f1 > f2 ? f1 : f2;
+                double rel = m > 1e-12 ? fabs(f1 - f2) / m : 0.0;
+                if (rel > worst) worst = rel, wo = mus[a], wi = mus[b];
+            }
+        printf("  s %.3g r %.3g g %.3g: %.4f at (mu_o %.2g, mu_i %.2g)\n", s, r, g, worst, wo, wi);
+    }
+}
+
 int lt_cmd_furnace(int argc, char **argv)
 {
     static const lt_verb_info v = {
@@ -157,6 +182,7 @@ int lt_cmd_furnace(int argc, char **argv)
            fr.reduced.max_loss, fr.reduced.loss_at[0], fr.reduced.loss_at[1], fr.reduced.loss_at[2], fr.reduced.loss_at[3],
            fr.reduced.mean_loss, fr.reduced.max_loss_ss);
     points_table(pts, npts);
+    reciprocity(pts, npts);
     if (!bad) printf("ok: every total albedo <= 1 + %.3g\n", tol);
     return bad;
 }
