@@ -8,6 +8,7 @@
 
 #include "cli/cmd_model.h"
 #include "cli/common.h"
+#include "cli/display.h"
 #include "cli/gate.h"
 #include "cli/session.h"
 #include "io/json.h"
@@ -48,11 +49,13 @@ typedef struct part {
 typedef struct cmp_row {
     char what[64], a[48], b[48];
     lt_metrics m;
+    lt_cli_display d; /* as a viewer sees it */
 } cmp_row;
 
 static void print_row(FILE *tx, const cmp_row *r)
 {
-    fprintf(tx, "%-14s %-18s %-18s %10.3e %8.2f %10.3e %10.3e\n", r->what, r->a, r->b, r->m.rmse, r->m.psnr, r->m.max, r->m.p99);
+    fprintf(tx, "%-14s %-18s %-18s %10.3e %8.2f %10.3e %10.3e %8.2f %7.2f\n", r->what, r->a, r->b, r->m.rmse, r->m.psnr,
+            r->m.max, r->m.p99, r->d.all.psnr, 100.0 * r->d.all.mre);
 }
 
 static void json_metrics(lt_json *j, const lt_metrics *m)
@@ -62,6 +65,15 @@ static void json_metrics(lt_json *j, const lt_metrics *m)
     lt_json_numf(j, "psnr", m->psnr, 6); /* +Inf (identical images) is null */
     lt_json_numf(j, "max", m->max, 6);
     lt_json_numf(j, "p99", m->p99, 6);
+}
+
+/* The row's linear figures, then its display figures ("display": overall, rows, cols, cells). */
+static void json_row(lt_json *j, const cmp_row *r)
+{
+    json_metrics(j, &r->m);
+    lt_json_numf(j, "display_psnr", r->d.all.psnr, 6);
+    lt_json_numf(j, "mean_rel_error", r->d.all.mre, 6);
+    lt_cli_display_json(j, "display", &r->d);
 }
 
 int lt_cmd_error(int argc, char **argv)
@@ -75,7 +87,12 @@ int lt_cmd_error(int argc, char **argv)
         "percentile absolute error. The parts: si-f32 vs reference (split-sum error); si-f16, si-u16,\n"
         "si-u8 vs si-f32 (quantization); si-fixed vs si-u16 (arithmetic, once that path exists);\n"
         "is --model original vs reduced at the reference spp (the paper's table reduction); the\n"
-        "reference against a second seed (its own noise). Heat maps of |error| (mean over RGB) per\n"
+        "reference against a second seed (its own noise). Beside the linear figures, as a viewer sees\n"
+        "them: display PSNR (the 8-bit sRGB bytes of the PNG, after its tone map) and the mean relative\n"
+        "error, over covered pixels; --by-sphere prints them per chart sphere, roughness row and\n"
+        "material column (JSON always has them). The reference's own noise is estimated from the\n"
+        "second seed (one reference: PSNR(seed1, seed2) + 3.01 dB; docs/measuring.md); figures at or\n"
+        "above it are marked '*': the reference cannot tell them from better. Heat maps of |error| (mean over RGB) per\n"
         "path: DIR/<path>-err.exr and a false-colour DIR/<path>-err.png with a scale bar.\n"
         "--fail-below DB gates a CI job: when any path of --paths is below DB dB PSNR against the\n"
         "reference it prints the path, its PSNR and its worst pixel (x, y, channel, both values) and\n"
@@ -83,14 +100,14 @@ int lt_cmd_error(int argc, char **argv)
         "lutra error --env ../shared/data/envmaps/venice_sunset_1k.hdr --json out/error/error.json"};
     const char *scene = "chart", *env = NULL, *paths_s = NULL, *out = "out/error";
     const char *json = NULL, *cache = NULL;
-    int refspp = 256, spp = 16, w = 640, h = 360, no_noise = 0, segments = 0, lspec = 0;
+    int refspp = LT_CLI_REFERENCE_SPP, spp = 16, w = 640, h = 360, no_noise = 0, segments = 0, lspec = 0, by_sphere = 0;
     double fail_below = NAN;
     const char *reflect_s = "dominant";
     lt_cli_common c = {0};
     const lt_opt opts[] = {
         {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
         {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
-        {"reference-spp", LT_OPT_INT, &refspp, "N", "samples per pixel of the is reference (default 256)", .min = 1,
+        {"reference-spp", LT_OPT_INT, &refspp, "N", "samples per pixel of the is reference (default " LT_CLI_STR(LT_CLI_REFERENCE_SPP) ")", .min = 1,
          .max = 1 << 20},
         {"paths", LT_OPT_STRING, &paths_s, "LIST", "paths compared with the reference (default every path)", .dst2 = NULL},
         {"spp", LT_OPT_INT, &spp, "N", "samples per pixel of is and fis in --paths (default 16)", .min = 1, .max = 1 << 20},
@@ -105,6 +122,8 @@ int lt_cmd_error(int argc, char **argv)
         {"fail-below", LT_OPT_DOUBLE, &fail_below, "DB", "exit 3 when a path's PSNR against the reference is below DB",
          .min = -1000, .max = 1000},
         {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
+        {"by-sphere", LT_OPT_FLAG, &by_sphere, NULL, "print display PSNR and relative error per chart sphere, row, column",
+         .dst2 = NULL},
         LT_CLI_REFLECT_OPT(&reflect_s),
         LT_CLI_COMMON_OPTS(&c),
         {0}};
@@ -198,7 +217,8 @@ int lt_cmd_error(int argc, char **argv)
         parts[npart++] = (part){"arithmetic", IMG(fixed), IMG(LT_PATH_SI_U16), "si-fixed", "si-u16"};
     parts[npart++] = (part){"reduction", orig, ref, origname, refname};
     if (ref2) parts[npart++] = (part){"ref-noise", ref2, ref, ref2name, refname};
-    fprintf(tx, "\n%-14s %-18s %-18s %10s %8s %10s %10s\n", "part", "image", "against", "RMSE", "PSNR", "max", "p99");
+    fprintf(tx, "\n%-14s %-18s %-18s %10s %8s %10s %10s %8s %7s\n", "part", "image", "against", "RMSE", "PSNR", "max", "p99",
+            "dispPSNR", "MRE%");
     for (int i = 0; i < npart; i++) {
         cmp_row *r = &rows[nrows];
         snprintf(r->what, sizeof r->what, "%s", parts[i].what);
@@ -208,6 +228,7 @@ int lt_cmd_error(int argc, char **argv)
             snprintf(err, sizeof err, "%s vs %s: a compared value is not finite", r->a, r->b);
             goto fail;
         }
+        if (lt_cli_display_measure(s, parts[i].a, parts[i].b, &r->d, err, sizeof err) != 0) goto fail;
         char pe[4200], pp[4200];
         snprintf(pe, sizeof pe, "%s/part-%s-vs-%s.exr", out, r->a, r->b);
         snprintf(pp, sizeof pp, "%s/part-%s-vs-%s.png", out, r->a, r->b);
@@ -217,9 +238,17 @@ int lt_cmd_error(int argc, char **argv)
         print_row(tx, r);
         nrows++;
     }
-    if (ref2)
-        fprintf(tx, "reference noise: the two seeds differ by RMSE %.3e, so one reference carries about %.3e (RMSE / sqrt 2)\n",
-               rows[nrows - 1].m.rmse, rows[nrows - 1].m.rmse / sqrt(2.0));
+    lt_cli_display noise;
+    if (ref2) {
+        const cmp_row *nr = &rows[nrows - 1];
+        if (lt_cli_display_noise(s, ref2, ref, &noise, err, sizeof err) != 0) goto fail;
+        fprintf(tx, "reference noise: the two seeds differ by RMSE %.3e, so one reference carries about %.3e (RMSE / sqrt 2):\n"
+                    "  linear %.2f dB, display %.2f dB, mean relative error %.2f %% (docs/measuring.md: PSNR(seed1, seed2) "
+                    "+ 3.01 dB, MRE / sqrt 2)\n",
+                nr->m.rmse, nr->m.rmse / sqrt(2.0), lt_metrics_noise_psnr(nr->m.psnr), noise.all.psnr, 100.0 * noise.all.mre);
+    }
+    const lt_cli_display *noisep = ref2 ? &noise : NULL;
+    const double dcap = ref2 ? noise.all.psnr : NAN, lcap = ref2 ? lt_metrics_noise_psnr(rows[nrows - 1].m.psnr) : NAN;
     /* each path vs the reference, on one common heat scale (the largest p99) */
     int first_path_row = nrows;
     float vmax = 0;
@@ -233,9 +262,11 @@ int lt_cmd_error(int argc, char **argv)
             snprintf(err, sizeof err, "%s: a compared value is not finite", im->name);
             goto fail;
         }
+        if (lt_cli_display_measure(s, im->px, ref, &r->d, err, sizeof err) != 0) goto fail;
         if (r->m.p99 > vmax) vmax = (float)r->m.p99;
     }
-    fprintf(tx, "\n%-8s %5s %10s %10s %8s %10s %10s %10s\n", "path", "spp", "ms", "bytes", "PSNR", "RMSE", "max", "p99");
+    fprintf(tx, "\n%-8s %5s %10s %10s %9s %10s %10s %10s %9s %7s\n", "path", "spp", "ms", "bytes", "PSNR", "RMSE", "max", "p99",
+            "dispPSNR", "MRE%");
     for (int i = 0; i < np; i++) {
         cmp_row *r = &rows[first_path_row + i];
         const img *im = &imgs[idx[paths[i]]];
@@ -247,9 +278,21 @@ int lt_cmd_error(int argc, char **argv)
         if (lt_session_write_heat(pe, pp, heat, W, H, vmax, err, sizeof err) != 0 ||
             lt_tonemap_write_png(pi, im->px, W, H, 0, 0.0, err, sizeof err) != 0)
             goto fail;
-        fprintf(tx, "%-8s %5d %10.2f %10zu %8.2f %10.3e %10.3e %10.3e\n", im->name,
-               lt_render_path_is_si((lt_render_path)paths[i]) ? 0 : spp, im->ms, im->bytes, r->m.psnr, r->m.rmse, r->m.max,
-               r->m.p99);
+        fprintf(tx, "%-8s %5d %10.2f %10zu %8.2f%s %10.3e %10.3e %10.3e %8.2f%s %7.2f\n", im->name,
+               lt_render_path_is_si((lt_render_path)paths[i]) ? 0 : spp, im->ms, im->bytes, r->m.psnr,
+               lt_cli_display_capped(r->m.psnr, lcap) ? "*" : " ", r->m.rmse, r->m.max, r->m.p99, r->d.all.psnr,
+               lt_cli_display_capped(r->d.all.psnr, dcap) ? "*" : " ", 100.0 * r->d.all.mre);
+    }
+    if (ref2)
+        fprintf(tx, "(* at or above the reference's own noise, linear %.2f dB / display %.2f dB: not measurably better)\n",
+                lcap, dcap);
+    if (by_sphere) {
+        for (int i = 0; i < np; i++) {
+            char t[128];
+            snprintf(t, sizeof t, "%s against %s", imgs[idx[paths[i]]].name, refname);
+            lt_cli_display_print_grid(tx, t, &rows[first_path_row + i].d, noisep);
+        }
+        if (noisep) lt_cli_display_print_grid(tx, "the reference's own noise (from the second seed)", noisep, NULL);
     }
     {
         char pi[4200];
@@ -272,6 +315,12 @@ int lt_cmd_error(int argc, char **argv)
         lt_json_int(&js, "seed", 1);
         lt_json_bool(&js, "cached", cached);
         lt_json_str(&js, "file", refpath);
+        if (ref2) {
+            lt_json_numf(&js, "noise_psnr", lcap, 6);
+            lt_json_numf(&js, "noise_display_psnr", dcap, 6);
+            lt_json_numf(&js, "noise_mean_rel_error", noise.all.mre, 6);
+            lt_cli_display_json(&js, "noise_display", &noise);
+        }
         lt_json_end(&js);
         lt_json_array(&js, "parts");
         for (int i = 0; i < first_path_row; i++) {
@@ -279,7 +328,7 @@ int lt_cmd_error(int argc, char **argv)
             lt_json_str(&js, "part", rows[i].what);
             lt_json_str(&js, "image", rows[i].a);
             lt_json_str(&js, "against", rows[i].b);
-            json_metrics(&js, &rows[i].m);
+            json_row(&js, &rows[i]);
             lt_json_end(&js);
         }
         lt_json_end(&js);
@@ -295,7 +344,8 @@ int lt_cmd_error(int argc, char **argv)
             lt_json_int(&js, "spp", lt_render_path_is_si((lt_render_path)paths[i]) ? 0 : spp);
             lt_json_numf(&js, "ms", im->ms, 6);
             lt_json_uint(&js, "table_bytes", im->bytes);
-            json_metrics(&js, &rows[first_path_row + i].m);
+            json_row(&js, &rows[first_path_row + i]);
+            if (ref2) lt_json_bool(&js, "within_reference_noise", lt_cli_display_capped(rows[first_path_row + i].d.all.psnr, dcap));
             lt_json_str(&js, "heat_exr", f[0]);
             lt_json_str(&js, "heat_png", f[1]);
             lt_json_str(&js, "image", f[2]);
