@@ -11,6 +11,7 @@
 
 #include "cli/cmd_model.h"
 #include "cli/common.h"
+#include "cli/display.h"
 #include "cli/gate.h"
 #include "cli/session.h"
 #include "platform/mem.h"
@@ -25,6 +26,7 @@ typedef struct row {
     int path, lspec, res;
     size_t bytes;
     lt_metrics vs_ref, vs_conv;
+    lt_display_metrics d_ref, d_conv; /* as a viewer sees it */
 } row;
 
 typedef struct sweep {
@@ -33,6 +35,7 @@ typedef struct sweep {
     int res[MAXL], nr;
     int conv_lspec, conv_res;
     double clamp; /* compare radiance clamped to [0, clamp] (INFINITY: as it is) */
+    double dcap;  /* the reference's display noise (NAN: not measured): figures at or above it get '*' */
 } sweep;
 
 /* Renders the selected configuration once into a copy (lt_malloc). */
@@ -84,13 +87,17 @@ static int run_sweep(lt_session *s, const sweep *w, const float *ref, const floa
                 if (!img) return -1;
                 o->bytes = lt_session_table_bytes(s);
                 int bad = lt_metrics_compare_clamped(img, ref, W, H, 4, mask, w->clamp, &o->vs_ref, NULL) != 0 ||
-                          lt_metrics_compare_clamped(img, conv, W, H, 4, mask, w->clamp, &o->vs_conv, NULL) != 0;
+                          lt_metrics_compare_clamped(img, conv, W, H, 4, mask, w->clamp, &o->vs_conv, NULL) != 0 ||
+                          lt_metrics_display(img, ref, W, H, 4, mask, 0.0, &o->d_ref) != 0 ||
+                          lt_metrics_display(img, conv, W, H, 4, mask, 0.0, &o->d_conv) != 0;
                 lt_free(img);
                 if (bad) return snprintf(err, errn, "non-finite pixels or out of memory comparing images"), -1;
                 if (!quiet) {
                     char nm[64];
                     row_name(o, nm, sizeof nm);
-                    printf("%-22s %10zu %9.2f %9.2f %10.3e\n", nm, o->bytes, o->vs_ref.psnr, o->vs_conv.psnr, o->vs_ref.p99);
+                    printf("%-22s %10zu %9.2f %9.2f %10.3e %8.2f%s %7.2f %8.2f\n", nm, o->bytes, o->vs_ref.psnr, o->vs_conv.psnr,
+                           o->vs_ref.p99, o->d_ref.psnr, lt_cli_display_capped(o->d_ref.psnr, w->dcap) ? "*" : " ",
+                           100.0 * o->d_ref.mre, o->d_conv.psnr);
                     fflush(stdout);
                 }
             }
@@ -142,31 +149,39 @@ static void summary(const row *rows, int n, const sweep *w, double target, doubl
 static int write_csv(const char *path, const row *rows, int n)
 {
     lt_text t = {0};
-    lt_text_printf(&t, "path,lspec,mu_res,bytes,psnr_ref,rmse_ref,p99_ref,psnr_conv,rmse_conv,p99_conv\n");
+    lt_text_printf(&t, "path,lspec,mu_res,bytes,psnr_ref,rmse_ref,p99_ref,psnr_conv,rmse_conv,p99_conv,display_psnr_ref,"
+                       "mean_rel_error_ref,display_psnr_conv,mean_rel_error_conv\n");
     for (int i = 0; i < n; i++) {
         const row *r = &rows[i];
-        lt_text_printf(&t, "%s,%d,%d,%zu,%.4f,%.6e,%.6e,%.4f,%.6e,%.6e\n", lt_render_path_name((lt_render_path)r->path),
-                       r->lspec, r->res, r->bytes, r->vs_ref.psnr, r->vs_ref.rmse, r->vs_ref.p99, r->vs_conv.psnr,
-                       r->vs_conv.rmse, r->vs_conv.p99);
+        lt_text_printf(&t, "%s,%d,%d,%zu,%.4f,%.6e,%.6e,%.4f,%.6e,%.6e,%.4f,%.6e,%.4f,%.6e\n",
+                       lt_render_path_name((lt_render_path)r->path), r->lspec, r->res, r->bytes, r->vs_ref.psnr,
+                       r->vs_ref.rmse, r->vs_ref.p99, r->vs_conv.psnr, r->vs_conv.rmse, r->vs_conv.p99, r->d_ref.psnr,
+                       r->d_ref.mre, r->d_conv.psnr, r->d_conv.mre);
     }
     return lt_text_write(VERB, &t, path);
 }
 
-/* The reference against a second seed: no image can be measured closer to the model than this. */
-static int reference_noise(lt_session *s, const char *cache, int spp, double clamp, const float *ref, char *err,
-                           size_t errn)
+/* The reference against a second seed: no image can be measured closer to the model than this.
+ * *dcap: one reference's display noise PSNR (lt_metrics_noise_psnr). */
+static int reference_noise(lt_session *s, const char *cache, int spp, double clamp, const float *ref, double *dcap,
+                           char *err, size_t errn)
 {
     float *ref2 = NULL;
     int cached = 0;
     char path[4300];
     lt_metrics m;
     if (lt_session_reference(s, cache, spp, 2, LT_MODEL_REDUCED, &ref2, &cached, path, sizeof path, err, errn) != 0) return -1;
+    lt_display_metrics d;
     int bad = lt_metrics_compare_clamped(ref2, ref, lt_session_width(s), lt_session_height(s), 4, lt_session_mask(s),
-                                         clamp, &m, NULL);
+                                         clamp, &m, NULL) != 0 ||
+              lt_metrics_display(ref2, ref, lt_session_width(s), lt_session_height(s), 4, lt_session_mask(s), 0.0, &d) != 0;
     lt_free(ref2);
     if (bad) return snprintf(err, errn, "non-finite pixels or out of memory comparing the references"), -1;
+    *dcap = lt_metrics_noise_psnr(d.psnr);
     printf("reference noise: seed 2 against seed 1 %.2f dB (RMSE %.3e), %s %s\n", m.psnr, m.rmse,
            cached ? "cached" : "rendered", path);
+    printf("  one reference's own noise (docs/measuring.md): linear %.2f dB, display %.2f dB, mean relative error %.2f %%\n",
+           lt_metrics_noise_psnr(m.psnr), *dcap, 100.0 * lt_metrics_noise_mre(d.mre));
     return 0;
 }
 
@@ -229,7 +244,7 @@ int lt_cmd_budget(int argc, char **argv)
         "lutra budget --env ../shared/data/envmaps/venice_sunset_1k.hdr --csv out/budget.csv"};
     const char *scene = "chart", *env = NULL, *cache = "out/cache", *csv = NULL;
     const char *paths_s = "si-u8,si-u16,si-f16,si-f32,si-fixed", *lspec_s = "16,32,64,128,256,512,1024", *res_s = "8,16,32,64";
-    int w = 320, h = 180, refspp = 256, segments = 0, conv_l = 0, conv_r = 0, no_noise = 0;
+    int w = 320, h = 180, refspp = LT_CLI_REFERENCE_SPP, segments = 0, conv_l = 0, conv_r = 0, no_noise = 0;
     double target = 40, clamp = 0, fail_below = NAN;
     const char *fail_against = "converged";
     const char *reflect_s = "dominant";
@@ -240,7 +255,7 @@ int lt_cmd_budget(int argc, char **argv)
         {"size", LT_OPT_SIZE, &w, "WxH", "image size (default 320x180)", .dst2 = &h},
         {"segments", LT_OPT_INT, &segments, "N", "chart sphere segments (default 32)", .min = 4, .max = 4096,
          .multiple = 2},
-        {"reference-spp", LT_OPT_INT, &refspp, "N", "is reference samples (default 256)", .min = 1, .max = 1 << 20},
+        {"reference-spp", LT_OPT_INT, &refspp, "N", "is reference samples (default " LT_CLI_STR(LT_CLI_REFERENCE_SPP) ")", .min = 1, .max = 1 << 20},
         {"target-db", LT_OPT_DOUBLE, &target, "DB", "the PSNR to keep (default 40)", .min = 0, .max = 200},
         {"paths", LT_OPT_STRING, &paths_s, "LIST", "si paths (default si-u8,si-u16,si-f16,si-f32,si-fixed)", .dst2 = NULL},
         {"lspec-list", LT_OPT_STRING, &lspec_s, "LIST", "L_spec level-0 sizes (default 16,32,...,1024)", .dst2 = NULL},
@@ -269,6 +284,7 @@ int lt_cmd_budget(int argc, char **argv)
     sw.conv_lspec = conv_l ? conv_l : max_of(sw.lspec, sw.nl);
     sw.conv_res = conv_r ? conv_r : max_of(sw.res, sw.nr);
     sw.clamp = clamp > 0 ? clamp : INFINITY;
+    sw.dcap = NAN;
 
     char err[2048], refpath[4300];
     int reflect = lt_cli_reflect(reflect_s);
@@ -291,12 +307,22 @@ int lt_cmd_budget(int argc, char **argv)
     lt_session_shade cs = {.path = LT_PATH_SI_F32, .model = LT_MODEL_REDUCED, .mu_res = sw.conv_res, .lspec_size = sw.conv_lspec};
     if (!(conv = render_copy(s, &cs, err, sizeof err))) goto fail;
     lt_metrics floor_m;
-    if (lt_metrics_compare_clamped(conv, ref, W, H, 4, lt_session_mask(s), sw.clamp, &floor_m, NULL) != 0) goto fail_oom;
-    if (!no_noise && reference_noise(s, cache, refspp, sw.clamp, ref, err, sizeof err) != 0) goto fail;
+    lt_display_metrics floor_d;
+    if (lt_metrics_compare_clamped(conv, ref, W, H, 4, lt_session_mask(s), sw.clamp, &floor_m, NULL) != 0 ||
+        lt_metrics_display(conv, ref, W, H, 4, lt_session_mask(s), 0.0, &floor_d) != 0)
+        goto fail_oom;
+    if (!no_noise && reference_noise(s, cache, refspp, sw.clamp, ref, &sw.dcap, err, sizeof err) != 0) goto fail;
     lt_session_drop_si(s);
-    printf("converged split-sum: si-f32 L_spec %d, %d mu nodes; against the reference %.2f dB (RMSE %.3e, p99 %.3e)\n\n",
+    printf("converged split-sum: si-f32 L_spec %d, %d mu nodes; against the reference %.2f dB (RMSE %.3e, p99 %.3e)\n",
            sw.conv_lspec, sw.conv_res, floor_m.psnr, floor_m.rmse, floor_m.p99);
-    if (!c.quiet) printf("%-22s %10s %9s %9s %10s\n", "configuration", "bytes", "vs ref", "vs conv", "p99 ref");
+    printf("  as a viewer sees it: display PSNR %.2f dB, mean relative error %.2f %%", floor_d.psnr, 100.0 * floor_d.mre);
+    if (!isnan(sw.dcap))
+        printf("; the reference's noise is %.2f dB above it (%s)", sw.dcap - floor_d.psnr,
+               sw.dcap - floor_d.psnr >= 10 ? "at least 10: the floor is measured" : "below 10 dB: raise --reference-spp");
+    printf("\n\n");
+    if (!c.quiet)
+        printf("%-22s %10s %9s %9s %10s %9s %7s %8s\n", "configuration", "bytes", "vs ref", "vs conv", "p99 ref", "disp ref",
+               "MRE%", "disp conv");
     if (run_sweep(s, &sw, ref, conv, rows, &nrows, c.quiet, err, sizeof err) != 0) goto fail;
     summary(rows, nrows, &sw, target, floor_m.psnr);
     if (csv && write_csv(csv, rows, nrows) != 0) goto done;
