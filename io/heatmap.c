@@ -67,7 +67,9 @@ int lt_io_write_heatmap_png(const char *path, const float *heat, int w, int h, f
     if (vmax <= 0)
         for (size_t i = 0; i < n; i++)
             if (heat[i] > vmax) vmax = heat[i];
-    int scale = w >= 480 ? 2 : 1, bar = 10 * scale, text = 7 * scale, pad = 3 * scale;
+    /* the 3x5 glyphs scaled to 9x15 pixels from 300 pixels wide up (the report's 480x270 maps):
+     * at 100 % zoom 6x10 was hard to read; three labels of up to 9 characters still fit */
+    int scale = w >= 300 ? 3 : w >= 160 ? 2 : 1, bar = 10 * scale, text = 7 * scale, pad = 3 * scale;
     int H = h + pad + bar + pad + text + pad;
     unsigned char *img = lt_calloc((size_t)w * (size_t)H, 4);
     if (!img) {

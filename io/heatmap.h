@@ -1,6 +1,7 @@
 /* io/heatmap.h: error heat maps for people: a false-colour PNG (the "inferno"-like ramp of
  * io/heatmap.c) with a scale bar underneath, labelled with the values at its ends and middle in
- * a built-in 3x5 pixel font (so no font library is needed). */
+ * a built-in 3x5 pixel font (so no font library is needed), drawn 3x (9x15 pixels) on maps 300 pixels
+ * wide or more, 2x from 160, so they read at 100 % zoom. */
 #ifndef LT_IO_HEATMAP_H
 #define LT_IO_HEATMAP_H
 

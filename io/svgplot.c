@@ -37,7 +37,37 @@ static void esc(sbuf *s, const char *t)
     }
 }
 
-typedef struct { double x0, x1, y0, y1; int L, R, T, B, W, H, logx; } frame;
+typedef struct { double x0, x1, y0, y1; int L, R, T, B, W, H, logx; double cap; } frame;
+
+static double nice_step(double range, int target)
+{
+    double raw = range / (target < 2 ? 2 : target), mag = pow(10, floor(log10(raw))), n = raw / mag;
+    return (n < 1.5 ? 1 : n < 3 ? 2 : n < 7 ? 5 : 10) * mag;
+}
+
+int lt_svg_nice_ticks(double lo, double hi, int target, double *ticks, int max, double *step)
+{
+    if (!isfinite(lo) || !isfinite(hi) || hi < lo) return 0;
+    if (hi == lo) lo -= 0.5, hi += 0.5;
+    double st = nice_step(hi - lo, target);
+    *step = st;
+    /* ticks as integer multiples k * st (no accumulated sums), within a hair of the ends */
+    double k0 = ceil(lo / st - 1e-9), k1 = floor(hi / st + 1e-9);
+    int n = 0;
+    for (double k = k0; k <= k1 && n < max; k++) {
+        double t = k * st;
+        ticks[n++] = fabs(t) < st * 1e-9 ? 0.0 : t;
+    }
+    return n;
+}
+
+/* Widens [*lo, *hi] to the enclosing multiples of its nice step, so the ends carry ticks. */
+static void nice_bounds(double *lo, double *hi, int target)
+{
+    double st = nice_step(*hi - *lo, target);
+    *lo = floor(*lo / st + 1e-9) * st;
+    *hi = ceil(*hi / st - 1e-9) * st;
+}
 
 static double fx(const frame *f, double x)
 {
@@ -56,6 +86,7 @@ static void bounds(const lt_svg_plot *p, frame *f)
         for (int i = 0; i < p->series[s].n; i++) {
             double x = p->series[s].x[i], y = p->series[s].y[i];
             if (!usable(f, x, y)) continue;
+            if (y > f->cap) y = f->cap;
             f->x0 = fmin(f->x0, x), f->x1 = fmax(f->x1, x), f->y0 = fmin(f->y0, y), f->y1 = fmax(f->y1, y);
         }
     if (!isfinite(f->x0)) f->x0 = f->logx ? 1 : 0, f->x1 = f->logx ? 10 : 1, f->y0 = 0, f->y1 = 1;
@@ -67,20 +98,25 @@ static void bounds(const lt_svg_plot *p, frame *f)
         double dx = f->x1 - f->x0;
         if (dx <= 0) dx = fabs(f->x0) + 1;
         f->x0 -= 0.05 * dx, f->x1 += 0.05 * dx;
+        nice_bounds(&f->x0, &f->x1, 5);
     }
+    if (isfinite(f->cap) && f->cap > f->y1) f->y1 = f->cap; /* the noise line stays in view */
     double dy = f->y1 - f->y0;
     if (dy <= 0) dy = fabs(f->y0) + 1;
-    f->y0 -= 0.08 * dy, f->y1 += 0.08 * dy;
+    f->y0 -= 0.04 * dy, f->y1 += 0.04 * dy;
+    nice_bounds(&f->y0, &f->y1, 6);
 }
 
 static void axes(sbuf *s, const lt_svg_plot *p, const frame *f)
 {
     out(s, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" stroke=\"#333\"/>\n", f->L, f->T,
         f->W - f->L - f->R, f->H - f->T - f->B);
-    for (int i = 0; i <= 5; i++) {
-        double y = f->y0 + (f->y1 - f->y0) * i / 5.0, py = fy(f, y);
+    double t[64], st;
+    int nt = lt_svg_nice_ticks(f->y0, f->y1, 6, t, 64, &st);
+    for (int i = 0; i < nt; i++) {
+        double py = fy(f, t[i]);
         out(s, "<line x1=\"%d\" x2=\"%d\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>", f->L, f->W - f->R, py, py);
-        out(s, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\" font-size=\"11\">%.3g</text>\n", f->L - 5, py + 4, y);
+        out(s, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\" font-size=\"12\">%g</text>\n", f->L - 5, py + 4, t[i]);
     }
     if (f->logx) {
         for (double x = f->x0; x <= f->x1 * 1.0001; x *= 10) {
@@ -89,11 +125,20 @@ static void axes(sbuf *s, const lt_svg_plot *p, const frame *f)
             out(s, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\" font-size=\"11\">%g</text>\n", px, f->H - f->B + 15, x);
         }
     } else {
-        for (int i = 0; i <= 5; i++) {
-            double x = f->x0 + (f->x1 - f->x0) * i / 5.0, px = fx(f, x);
+        nt = lt_svg_nice_ticks(f->x0, f->x1, 5, t, 64, &st);
+        for (int i = 0; i < nt; i++) {
+            double px = fx(f, t[i]);
             out(s, "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%d\" y2=\"%d\" stroke=\"#ddd\"/>", px, px, f->T, f->H - f->B);
-            out(s, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\" font-size=\"11\">%.3g</text>\n", px, f->H - f->B + 15, x);
+            out(s, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\" font-size=\"12\">%g</text>\n", px, f->H - f->B + 15, t[i]);
         }
+    }
+    if (p->has_cap && isfinite(p->y_cap)) {
+        double py = fy(f, p->y_cap);
+        out(s, "<line x1=\"%d\" x2=\"%d\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#555\" stroke-dasharray=\"6,4\"/>", f->L,
+            f->W - f->R, py, py);
+        out(s, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\" font-size=\"11\" fill=\"#555\">", f->W - f->R - 4, py - 4);
+        esc(s, p->cap_label);
+        out(s, " %.1f</text>\n", p->y_cap);
     }
     out(s, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\" font-size=\"13\">", (f->L + f->W - f->R) / 2, f->H - 8);
     esc(s, p->xlabel);
@@ -105,24 +150,31 @@ static void axes(sbuf *s, const lt_svg_plot *p, const frame *f)
     out(s, "</text>\n");
 }
 
-static void series(sbuf *s, const lt_svg_series *se, const frame *f, int k)
+static void series(sbuf *s, const lt_svg_plot *p, const lt_svg_series *se, const frame *f, int k)
 {
     const char *c = colours[k % 10];
     if (se->lines) {
         out(s, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\" points=\"", c);
         for (int i = 0; i < se->n; i++)
-            if (usable(f, se->x[i], se->y[i])) out(s, "%.1f,%.1f ", fx(f, se->x[i]), fy(f, se->y[i]));
+            if (usable(f, se->x[i], se->y[i])) out(s, "%.1f,%.1f ", fx(f, se->x[i]), fy(f, fmin(se->y[i], f->cap)));
         out(s, "\"/>\n");
     }
     for (int i = 0; i < se->n; i++) {
         if (!usable(f, se->x[i], se->y[i])) continue;
-        double px = fx(f, se->x[i]), py = fy(f, se->y[i]);
-        out(s, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3.5\" fill=\"%s\"><title>", px, py, c);
+        int over = se->y[i] > f->cap; /* within the reference's noise: drawn on the cap, hollow */
+        double px = fx(f, se->x[i]), py = fy(f, over ? f->cap : se->y[i]);
+        if (over)
+            out(s, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3.5\" fill=\"white\" stroke=\"%s\" stroke-width=\"1.5\"><title>",
+                px, py, c);
+        else
+            out(s, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3.5\" fill=\"%s\"><title>", px, py, c);
         esc(s, se->name);
         if (se->labels && se->labels[i]) out(s, " "), esc(s, se->labels[i]);
-        out(s, ": %.4g, %.4g</title></circle>", se->x[i], se->y[i]);
+        out(s, ": %.4g, %.4g", se->x[i], se->y[i]);
+        if (over) out(s, " (at or above "), esc(s, p->cap_label), out(s, ")");
+        out(s, "</title></circle>");
         if (se->labels && se->labels[i]) {
-            out(s, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"9\" fill=\"%s\">", px + 5, py - 4, c);
+            out(s, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" fill=\"%s\">", px + 5, py - 4, c);
             esc(s, se->labels[i]);
             out(s, "</text>");
         }
@@ -142,12 +194,13 @@ long lt_svg_render(const lt_svg_plot *p, char *buf, size_t n)
     f.W = p->width > 0 ? p->width : 720;
     f.H = p->height > 0 ? p->height : 460;
     f.L = 64, f.R = 150, f.T = 30, f.B = 44, f.logx = p->log_x;
+    f.cap = p->has_cap && isfinite(p->y_cap) ? p->y_cap : INFINITY;
     bounds(p, &f);
     out(&s, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" "
             "font-family=\"sans-serif\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
         f.W, f.H, f.W, f.H);
     axes(&s, p, &f);
-    for (int k = 0; k < p->nseries && k < LT_SVG_MAX_SERIES; k++) series(&s, &p->series[k], &f, k);
+    for (int k = 0; k < p->nseries && k < LT_SVG_MAX_SERIES; k++) series(&s, p, &p->series[k], &f, k);
     out(&s, "</svg>\n");
     return s.over ? -1 : (long)s.len;
 }

@@ -21,7 +21,19 @@ typedef struct lt_svg_plot {
     int log_x;
     lt_svg_series series[LT_SVG_MAX_SERIES];
     int nseries;
+    /* A ceiling on y (has_cap): the reference's own noise. Points above it are drawn on it, hollow,
+     * titled "at or above <cap_label>" (the reference cannot tell them from better); the line is
+     * drawn dashed and labelled. */
+    int has_cap;
+    double y_cap;
+    const char *cap_label;
 } lt_svg_plot;
+
+/* Round-number ticks for [lo, hi]: a step of 1, 2 or 5 times a power of ten, chosen so about
+ * `target` (>= 2) steps span the range; writes the multiples of the step within [lo, hi] to
+ * ticks (at most max) and the step to *step. Returns the count (0 when lo, hi are not finite or
+ * hi < lo; hi == lo is widened by one unit). */
+int lt_svg_nice_ticks(double lo, double hi, int target, double *ticks, int max, double *step);
 
 /* Renders into buf (size n). Returns the length, or -1 when it does not fit. Non-finite points
  * are skipped. */
