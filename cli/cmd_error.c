@@ -196,7 +196,9 @@ int lt_cmd_error(int argc, char **argv)
     for (int p = 0; p < LT_PATH_COUNT; p++) {
         idx[p] = -1;
         if (!need[p]) continue;
-        lt_session_shade sh = {.path = (lt_render_path)p, .spp = spp, .seed = 1, .model = LT_MODEL_REDUCED, .mu_res = 0};
+        /* seed 3: independent of both references (seeds 1 and 2); at --spp = --reference-spp, seed 1
+         * would be the reference itself, measured as +Inf */
+        lt_session_shade sh = {.path = (lt_render_path)p, .spp = spp, .seed = 3, .model = LT_MODEL_REDUCED, .mu_res = 0};
         if (render_into(s, &sh, &imgs[nimg], lt_render_path_name((lt_render_path)p), err, sizeof err) != 0) goto fail;
         idx[p] = nimg++;
     }
