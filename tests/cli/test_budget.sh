@@ -28,6 +28,15 @@ if "$LUTRA" budget --size 48x27 --reference-spp 2 --paths si-f32,si-fixed --lspe
     pass "budget prints the split-sum floor" || fail "budget floor line" "$(head -5 "$T/bo")"
   grep -q "^reference noise: seed 2 against seed 1 .* dB" "$T/bo" && pass "budget prints the reference's noise" ||
     fail "budget noise line" "$(head -5 "$T/bo")"
+  grep -q "^  one reference's own noise (docs/measuring.md): linear .* dB, display .* dB, mean relative error" "$T/bo" &&
+    grep -q "^  as a viewer sees it: display PSNR .* dB, mean relative error .*; the reference's noise is .* dB above it" "$T/bo" &&
+    pass "budget prints display figures and the noise gap" || fail "budget display lines" "$(head -8 "$T/bo")"
+  # the display columns: the converged configuration against itself is +Inf, every other row finite
+  dconv=$(awk -F, '$1 == "si-f32" && $2 == 64 && $3 == 16 { print $13 }' "$C")
+  nbad=$(awk -F, 'NR > 1 && !($1 == "si-f32" && $2 == 64 && $3 == 16) && ($11 + 0 <= 0 || $12 + 0 < 0 || $13 ~ /inf/) { n++ } END { print n + 0 }' "$C")
+  head -1 "$C" | grep -q ",display_psnr_ref,mean_rel_error_ref,display_psnr_conv,mean_rel_error_conv$" &&
+    case "$dconv" in inf|+inf|INF) true ;; *) false ;; esac && [ "$nbad" = 0 ] &&
+    pass "budget csv: display columns (converged vs itself inf)" || fail "budget csv display" "'$dconv', $nbad bad rows"
 else
   fail "budget runs" "exit $?: $(cat "$T/be")"
 fi

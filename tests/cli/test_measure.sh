@@ -58,11 +58,37 @@ for p in j["parts"] + j["paths"]:
 for p in j["paths"]:
     for f in (p["heat_exr"], p["heat_png"], p["image"]):
         assert os.path.exists(os.path.join(sys.argv[2], f)), f
+# as a viewer sees it: display PSNR and MRE on every row, the chart's grid pooled exactly
+for p in j["parts"] + j["paths"]:
+    d = p["display"]
+    assert p["display_psnr"] == d["display_psnr"] and p["mean_rel_error"] == d["mean_rel_error"]
+    assert d["pixels"] == p["pixels"], (d["pixels"], p["pixels"])  # the same covered pixels
+    assert len(d["rows"]) == 7 and len(d["cols"]) == 7 and len(d["cells"]) == 49
+    assert sum(r["pixels"] for r in d["rows"]) == d["pixels"] == sum(c["pixels"] for c in d["cols"])
+    for r in range(7):
+        assert d["rows"][r]["pixels"] == sum(d["cells"][r * 7 + c]["pixels"] for c in range(7))
+    assert p["mean_rel_error"] is None or p["mean_rel_error"] >= 0
+ref = j["reference"]
+for k in ("noise_psnr", "noise_display_psnr", "noise_mean_rel_error", "noise_display"):
+    assert k in ref, k
+assert all("within_reference_noise" in p for p in j["paths"])
+# the noise estimate is the seeds' difference + 3.01 dB
+rn = [p for p in j["parts"] if p["part"] == "ref-noise"][0]
+assert abs(ref["noise_display_psnr"] - (rn["display_psnr"] + 3.0103)) < 1e-3, (ref["noise_display_psnr"], rn["display_psnr"])
+# si-u16 and si-f32 differ by quantization only: within a few dB of each other as a viewer sees them
+ps = {p["path"]: p for p in j["paths"]}
+assert abs(ps["si-u16"]["display_psnr"] - ps["si-f32"]["display_psnr"]) < 3
 PYEOF
   then pass "error json fields and heat maps"; else fail "error json fields and heat maps" "$(cat "$T/py")"; fi
 else
   skip "error json fields and heat maps" "no python3"
 fi
+expect_out "error --by-sphere prints the grid" '^col ' \
+  "$LUTRA" error --size 48x27 --reference-spp 2 --spp 1 --out "$E" --cache "$T/cache" --threads 2 --lspec-size 32 \
+  --paths si-u16 --by-sphere
+expect_out "error --by-sphere prints the reference's noise grid" "^the reference's own noise" \
+  "$LUTRA" error --size 48x27 --reference-spp 2 --spp 1 --out "$E" --cache "$T/cache" --threads 2 --lspec-size 32 \
+  --paths si-u16 --by-sphere
 expect_fail "error bad path" "unknown path 'nope'" "$LUTRA" error --paths nope
 expect_fail "error bad spp" "reference-spp" "$LUTRA" error --reference-spp 0
 expect_fail "error bad size" "size" "$LUTRA" error --size 0x9
@@ -101,6 +127,15 @@ for r in rows:
     assert float(r["ms_median"]) > 0
     assert os.path.exists(os.path.join(d, r["image"])) and os.path.exists(os.path.join(d, r["heat"]))
 assert open(os.path.join(d, "pareto.svg")).read().lstrip().startswith("<")
+assert "pareto-si.svg" in p.refs
+for r in rows:
+    for k in ("display_psnr", "mean_rel_error", "within_reference_noise"):
+        assert k in r, k
+    assert r["within_reference_noise"] in ("0", "1")
+html = open(os.path.join(d, "index.html")).read()
+assert "reference's own noise" in html and "Where the error lives" in html
+si = open(os.path.join(d, "pareto-si.svg")).read()
+assert "<circle" in si and ">is<" not in si  # the si points alone
 assert len(open(os.path.join(d, "lut-error.csv")).read().splitlines()) > 1
 PYEOF
   then pass "report html, links, csv"; else fail "report html, links, csv" "$(cat "$T/py")"; fi
@@ -109,6 +144,7 @@ else
 fi
 if command -v xmllint >/dev/null 2>&1; then
   expect_ok "report svg is xml" xmllint --noout "$R/pareto.svg"
+  expect_ok "report si svg is xml" xmllint --noout "$R/pareto-si.svg"
 else
   skip "report svg is xml" "no xmllint"
 fi
