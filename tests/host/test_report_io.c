@@ -14,6 +14,20 @@
 #include "io/heatmap.h"
 #include "io/svgplot.h"
 
+/* Writes heat as a heat-map PNG to a temporary file and decodes it (RGBA); the file is removed. */
+static unsigned char *heat_roundtrip(const float *heat, int W, int H, float vmax, int *w, int *h)
+{
+    char path[] = "/tmp/lutra-heat-XXXXXX", err[256];
+    int fd = mkstemp(path), n;
+    assert_true(fd >= 0);
+    close(fd);
+    assert_int_equal(lt_io_write_heatmap_png(path, heat, W, H, vmax, 0, err, sizeof err), 0);
+    unsigned char *img = stbi_load(path, w, h, &n, 4);
+    assert_non_null(img);
+    unlink(path);
+    return img;
+}
+
 static void test_heatmap_png(void **state)
 {
     (void)state;
@@ -21,14 +35,8 @@ static void test_heatmap_png(void **state)
     static float heat[W * H];
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) heat[y * W + x] = (float)x / (W - 1) * 0.5f;
-    char path[] = "/tmp/lutra-heat-XXXXXX", err[256];
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    close(fd);
-    assert_int_equal(lt_io_write_heatmap_png(path, heat, W, H, 0, 0, err, sizeof err), 0);
-    int w, h, n;
-    unsigned char *img = stbi_load(path, &w, &h, &n, 4);
-    assert_non_null(img);
+    int w, h;
+    unsigned char *img = heat_roundtrip(heat, W, H, 0, &w, &h);
     assert_int_equal(w, W);
     assert_true(h > H + 10); /* the scale bar and labels sit below the image */
     unsigned char lo[3], hi[3];
@@ -43,7 +51,7 @@ static void test_heatmap_png(void **state)
         for (int x = 0; x < W; x++) white += img[(y * W + x) * 4] == 255 && img[(y * W + x) * 4 + 1] == 255;
     assert_true(white > 10);
     stbi_image_free(img);
-    unlink(path);
+    char err[256];
     assert_int_equal(lt_io_write_heatmap_png("/nonexistent-dir/x.png", heat, W, H, 1, 0, err, sizeof err), -1);
     assert_true(strlen(err) > 0);
 }
@@ -55,14 +63,8 @@ static void test_heatmap_labels_readable(void **state)
     enum { W = 480, H = 270 };
     static float heat[W * H];
     for (int i = 0; i < W * H; i++) heat[i] = (float)(i % W) / W;
-    char path[] = "/tmp/lutra-heatl-XXXXXX", err[256];
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    close(fd);
-    assert_int_equal(lt_io_write_heatmap_png(path, heat, W, H, 0.75f, 0, err, sizeof err), 0);
-    int w, h, n;
-    unsigned char *img = stbi_load(path, &w, &h, &n, 4);
-    assert_non_null(img);
+    int w, h;
+    unsigned char *img = heat_roundtrip(heat, W, H, 0.75f, &w, &h);
     int top = -1, bottom = -1;
     for (int y = H; y < h; y++)
         for (int x = 0; x < w; x++) {
@@ -74,7 +76,6 @@ static void test_heatmap_labels_readable(void **state)
         }
     assert_true(top > 0 && bottom - top + 1 >= 15);
     stbi_image_free(img);
-    unlink(path);
 }
 
 static int count(const char *s, const char *needle)
