@@ -9,6 +9,7 @@
 #include "cli/cmd_model.h"
 #include "cli/common.h"
 #include "cli/display.h"
+#include "cli/error_models.h"
 #include "cli/gate.h"
 #include "cli/session.h"
 #include "io/json.h"
@@ -100,6 +101,7 @@ int lt_cmd_error(int argc, char **argv)
         "lutra error --env ../shared/data/envmaps/venice_sunset_1k.hdr --json out/error/error.json"};
     const char *scene = "chart", *env = NULL, *paths_s = NULL, *out = "out/error";
     const char *json = NULL, *cache = NULL;
+    const char *models_s = NULL;
     int refspp = LT_CLI_REFERENCE_SPP, spp = 16, w = 640, h = 360, no_noise = 0, segments = 0, lspec = 0, by_sphere = 0;
     double fail_below = NAN;
     const char *reflect_s = "dominant";
@@ -122,6 +124,7 @@ int lt_cmd_error(int argc, char **argv)
         {"fail-below", LT_OPT_DOUBLE, &fail_below, "DB", "exit 3 when a path's PSNR against the reference is below DB",
          .min = -1000, .max = 1000},
         {"no-noise", LT_OPT_FLAG, &no_noise, NULL, "skip the second-seed reference (its noise estimate)", .dst2 = NULL},
+        {"models", LT_OPT_STRING, &models_s, "LIST", "compare diffuse variants (all or " LT_MODEL_CHOICES ") with is --model original instead", .dst2 = NULL},
         {"by-sphere", LT_OPT_FLAG, &by_sphere, NULL, "print display PSNR and relative error per chart sphere, row, column",
          .dst2 = NULL},
         LT_CLI_REFLECT_OPT(&reflect_s),
@@ -151,8 +154,15 @@ int lt_cmd_error(int argc, char **argv)
     if (lt_session_mkdirs(out, err, sizeof err) != 0) return lt_cli_error(VERB, "%s", err), 1;
     int reflect = lt_cli_reflect(reflect_s);
     lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, reflect, 0, LT_COLOR_F32, 0};
+    lt_cli_error_models_opts mo = {.cache = cache, .out = out, .refspp = refspp, .no_noise = no_noise, .by_sphere = by_sphere};
+    if (models_s && (mo.n = lt_cli_error_models_parse(models_s, mo.kinds)) < 0) return 2;
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
+    if (models_s) {
+        int rc_m = lt_cli_error_models(s, &mo, tx);
+        lt_session_close(s);
+        return rc_m;
+    }
     int W = lt_session_width(s), H = lt_session_height(s);
     size_t npx = (size_t)W * (size_t)H;
     int status = 1, nimg = 0;

@@ -151,3 +151,8 @@ fi
 expect_fail "report needs -o" "-o DIR" "$LUTRA" report
 expect_fail "report bad res" "res-list" "$LUTRA" report -o "$T/x" --res-list 1
 expect_fail "report bad spp list" "spp-list" "$LUTRA" report -o "$T/x" --spp-list a
+
+# lutra error --models: the diffuse variants against is --model original (issue 19)
+expect_out "error --models compares the diffuse variants" '^bound +[0-9.]+' "$LUTRA" error --models reduced,bound --size 48x27 --reference-spp 2 --no-noise --cache "$T/mcache" -o "$T/merr" --quiet
+[ -s "$T/merr/model-bound-si-f32.png" ] && pass "error --models writes one image per variant" || fail "error --models writes one image per variant"
+expect_fail "error --models unknown variant" "unknown diffuse model 'exact'" "$LUTRA" error --models reduced,exact
