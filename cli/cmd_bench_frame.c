@@ -12,6 +12,7 @@
 #include "cli/cmd_model.h"
 #include "cli/common.h"
 #include "cli/session.h"
+#include "cli/session_tables.h"
 #include "io/file.h"
 #include "io/json.h"
 #include "platform/mem.h"
@@ -147,7 +148,9 @@ int lt_bench_frame_main(int argc, char **argv)
     const char *stage = "frame", *scene = "chart", *paths_s = "si-f32,si-f16,si-u16,si-u8,si-fixed", *threads_s = "1,2";
     const char *simd_s = "all", *json = NULL, *env = NULL, *seg_s = NULL, *peer_dir = NULL, *color = "f32";
     int frames = 10, warmup = 2, rounds = 3, peer = 0, spp = 4, w = 0, h = 0, quiet = 0;
+    const char *tables_dir = NULL;
     const lt_opt opts[] = {
+        LT_TABLES_OPT(&tables_dir),
         {"stage", LT_OPT_CHOICE, &stage, "S", "frame (default) or raster", .choices = "frame|raster"},
         {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
         {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
@@ -240,7 +243,7 @@ int lt_bench_frame_main(int argc, char **argv)
     for (int i = 0; i < nseg; i++) {
         /* the frames write their colour and nothing else: no coverage mask, no AOV */
         lt_session_opts so = {scene, env, w, h, segs[i], thr[0], 0, 0, NULL, 0, 0,
-                              strcmp(color, "none") == 0 ? LT_COLOR_NONE : LT_COLOR_F32, 1};
+                              strcmp(color, "none") == 0 ? LT_COLOR_NONE : LT_COLOR_F32, 1, tables_dir};
         sess[i] = lt_session_open(&so, err, sizeof err);
         if (!sess[i]) {
             lt_cli_error(VERB, "%s", err);

@@ -13,6 +13,7 @@
 #include "cli/common.h"
 #include "cli/gate.h"
 #include "cli/session.h"
+#include "cli/session_tables.h"
 #include "platform/mem.h"
 #include "platform/simd_backend.h"
 #include "render/metrics.h"
@@ -234,7 +235,9 @@ int lt_cmd_budget(int argc, char **argv)
     const char *fail_against = "converged";
     const char *reflect_s = "dominant";
     lt_cli_common c = {0};
+    const char *tables_dir = NULL;
     const lt_opt opts[] = {
+        LT_TABLES_OPT(&tables_dir),
         {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
         {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
         {"size", LT_OPT_SIZE, &w, "WxH", "image size (default 320x180)", .dst2 = &h},
@@ -272,7 +275,7 @@ int lt_cmd_budget(int argc, char **argv)
 
     char err[2048], refpath[4300];
     int reflect = lt_cli_reflect(reflect_s);
-    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL, reflect, 0, LT_COLOR_F32, 0};
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, 0, NULL, reflect, 0, LT_COLOR_F32, 0, tables_dir};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     int W = lt_session_width(s), H = lt_session_height(s), cached = 0, nrows = 0, status = 1;

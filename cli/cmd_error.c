@@ -10,6 +10,7 @@
 #include "cli/common.h"
 #include "cli/gate.h"
 #include "cli/session.h"
+#include "cli/session_tables.h"
 #include "io/json.h"
 #include "io/tonemap.h"
 #include "platform/mem.h"
@@ -87,7 +88,9 @@ int lt_cmd_error(int argc, char **argv)
     double fail_below = NAN;
     const char *reflect_s = "dominant";
     lt_cli_common c = {0};
+    const char *tables_dir = NULL;
     const lt_opt opts[] = {
+        LT_TABLES_OPT(&tables_dir),
         {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
         {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
         {"reference-spp", LT_OPT_INT, &refspp, "N", "samples per pixel of the is reference (default 256)", .min = 1,
@@ -131,7 +134,7 @@ int lt_cmd_error(int argc, char **argv)
     char err[2048];
     if (lt_session_mkdirs(out, err, sizeof err) != 0) return lt_cli_error(VERB, "%s", err), 1;
     int reflect = lt_cli_reflect(reflect_s);
-    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, reflect, 0, LT_COLOR_F32, 0};
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, reflect, 0, LT_COLOR_F32, 0, tables_dir};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     int W = lt_session_width(s), H = lt_session_height(s);

@@ -12,6 +12,7 @@
 #include "cli/common.h"
 #include "cli/render_exr.h"
 #include "cli/session.h"
+#include "cli/session_tables.h"
 #include "platform/clock.h"
 #include "platform/mem.h"
 #include "io/exr_write.h"
@@ -112,7 +113,9 @@ int lt_cmd_render(int argc, char **argv)
     int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0, hash = 0;
     double exposure = 0.0;
     lt_cli_common c = {0};
+    const char *tables_dir = NULL;
     const lt_opt opts[] = {
+        LT_TABLES_OPT(&tables_dir),
         {"scene", LT_OPT_STRING, &scene_s, "NAME|FILE", "chart (default), bunny, dragon, extremes, or a scene file", .dst2 = NULL},
         {"path", LT_OPT_CHOICE, &path_s, "P", "shading path (default si-u16)", .choices = lt_render_path_choices(), .dst2 = NULL},
         {"spp", LT_OPT_INT, &spp, "N", "samples per pixel for is and fis (default 16)", .min = 1, .max = 1 << 20},
@@ -174,7 +177,7 @@ int lt_cmd_render(int argc, char **argv)
      * takes the 8-bit display buffer the tiles write */
     const int png_only = png && !out && !dump && !hash;
     lt_session_opts so = {scene_s, env_s, w, h, segments, lt_cli_threads(&c), lt_cli_render_exr_aovs(aovs, alpha), lspec, NULL, lt_cli_reflect(reflect_s),
-                          tile, png_only ? LT_COLOR_NONE : LT_COLOR_F32, 1};
+                          tile, png_only ? LT_COLOR_NONE : LT_COLOR_F32, 1, tables_dir};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) {
         lt_cli_error(VERB, "%s", err);

@@ -11,6 +11,7 @@
 #include "cli/cmd_model.h"
 #include "cli/common.h"
 #include "cli/session.h"
+#include "cli/session_tables.h"
 #include "io/svgplot.h"
 #include "io/tonemap.h"
 #include "platform/mem.h"
@@ -119,7 +120,9 @@ int lt_cmd_report(int argc, char **argv)
     const char *out = NULL, *scene = "chart", *env = NULL, *cache = NULL, *spp_s = NULL, *res_s = NULL;
     int w = 0, h = 0, frames = 3, refspp = 0, quick = 0, lut_samples = 0, no_lut = 0, segments = 0, lspec = 0;
     lt_cli_common c = {0};
+    const char *tables_dir = NULL;
     const lt_opt opts[] = {
+        LT_TABLES_OPT(&tables_dir),
         {"output", LT_OPT_STRING, &out, "DIR", "the report folder (required)", .shortname = 'o'},
         {"scene", LT_OPT_STRING, &scene, "S", "scene name or file (default chart)", .dst2 = NULL},
         {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
@@ -159,7 +162,7 @@ int lt_cmd_report(int argc, char **argv)
     char imgdir[4200];
     snprintf(imgdir, sizeof imgdir, "%s/img", out);
     if (lt_session_mkdirs(imgdir, err, sizeof err) != 0) return lt_cli_error(VERB, "%s", err), 1;
-    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, 0, 0, LT_COLOR_F32, 0};
+    lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, 0, 0, LT_COLOR_F32, 0, tables_dir};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     int W = lt_session_width(s), H = lt_session_height(s);

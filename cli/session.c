@@ -1,5 +1,6 @@
 /* cli/session.c: the set-up-and-render layer of cli/session.h, modelled on cmd_render.c's set-up. */
 #include "cli/session.h"
+#include "cli/session_tables.h"
 
 #include <errno.h>
 #include <math.h>
@@ -64,6 +65,7 @@ struct lt_session {
     int rendered; /* a frame has been rendered (the mask is defined) */
     double *times;
     int times_cap;
+    lt_baked *baked; /* --tables DIR: the sets read so far */
 };
 
 static int fail(char *err, size_t errn, const char *fmt, const char *a)
@@ -141,6 +143,8 @@ void lt_session_close(lt_session *s)
     }
     for (int i = 0; i < s->npaths; i++) lt_path_release(s->paths[i].p);
     if (s->is_ready) lt_path_is_env_free(&s->is_env);
+    if (s->baked) lt_baked_free(s->baked);
+    lt_free(s->baked);
     lt_free(s->times);
     lt_free(s->mask);
     lt_free(s->rd);
@@ -216,6 +220,24 @@ static int is_env_ready(lt_session *s, char *err, size_t errn)
     return 0;
 }
 
+void lt_session_tables_key(const lt_session *s, const lt_session_shade *sh, lt_tables_key *k)
+{
+    lt_session_shade r = resolve(s, sh);
+    lt_baked_want(k, r.path, s->mats, s->sc.nmaterials, &s->env, r.mu_res, r.lspec_size, r.lfmt, s->o.reflect);
+}
+
+/* --tables DIR: the si tables come from the baked set of the path, checked against this session. */
+static int lend_baked(lt_session *s, const lt_session_shade *k, lt_path_opts *o, char *err, size_t errn)
+{
+    if (!s->baked && !(s->baked = lt_calloc(1, sizeof *s->baked))) return fail(err, errn, "%s", "out of memory");
+    lt_tables_key want;
+    lt_session_tables_key(s, k, &want);
+    char rebake[2400];
+    snprintf(rebake, sizeof rebake, "lutra tables bake --scene %s --env %s --path %s%s -o %s", s->sc.source[0] && strcmp(s->sc.source, "builtin") ? s->sc.source : s->sc.name,
+             s->env_spec, lt_render_path_name(k->path), k->lspec_size != LT_LSPEC_DEFAULT_SIZE ? " --lspec-size N" : "", s->o.tables_dir);
+    return lt_baked_get(s->baked, s->o.tables_dir, &want, k->path, rebake, &o->si, err, errn);
+}
+
 /* What the path with this key may borrow from paths already prepared (preparing them first). */
 static int lend(lt_session *s, const lt_session_shade *k, lt_path_opts *o, char *err, size_t errn)
 {
@@ -225,6 +247,7 @@ static int lend(lt_session *s, const lt_session_shade *k, lt_path_opts *o, char 
         o->background = &s->is_env.bg;
         return 0;
     }
+    if (s->o.tables_dir) return lend_baked(s, k, o, err, errn);
     if (k->path == LT_PATH_SI_FIXED) { /* the very tables of si-u16 */
         lt_session_shade u = *k;
         u.path = LT_PATH_SI_U16;

@@ -37,6 +37,8 @@ typedef struct lt_session_opts {
     int color;           /* the frames' colour buffer, LT_COLOR_* (0: float RGBA, lt_session_rgba) */
     int no_mask;         /* the frames keep no coverage (LT_AOV_DRAW, lt_session_mask): bench's frames
                             write only what it times */
+    const char *tables_dir; /* si paths read the tables baked there (`lutra tables bake`), refusing a
+                               set baked for anything else (cli/session_tables.h); NULL: bake */
 } lt_session_opts;
 
 /* How the selected path shades. */
@@ -91,6 +93,10 @@ size_t lt_session_table_bytes(const lt_session *s);
 const lt_si_tables *lt_session_si(const lt_session *s); /* selected si tables, or NULL */
 const lt_path *lt_session_path(const lt_session *s);    /* the selected path, or NULL */
 double lt_session_prep_ms(const lt_session *s);         /* build time of the last select (0 if reused) */
+/* The key a baked set for sh must carry to be read by this session (cli/session_tables.h);
+ * `lutra tables bake` stamps its files with it. k: an lt_tables_key. */
+struct lt_tables_key;
+void lt_session_tables_key(const lt_session *s, const lt_session_shade *sh, struct lt_tables_key *k);
 
 /* Median of n values (sorts v). */
 double lt_session_median(double *v, int n);
