@@ -233,8 +233,11 @@ static int lend_baked(lt_session *s, const lt_session_shade *k, lt_path_opts *o,
     lt_tables_key want;
     lt_session_tables_key(s, k, &want);
     char rebake[2400];
-    snprintf(rebake, sizeof rebake, "lutra tables bake --scene %s --env %s --path %s%s -o %s", s->sc.source[0] && strcmp(s->sc.source, "builtin") ? s->sc.source : s->sc.name,
-             s->env_spec, lt_render_path_name(k->path), k->lspec_size != LT_LSPEC_DEFAULT_SIZE ? " --lspec-size N" : "", s->o.tables_dir);
+    char lsz[32] = "";
+    if (k->lspec_size != LT_LSPEC_DEFAULT_SIZE) snprintf(lsz, sizeof lsz, " --lspec-size %d", k->lspec_size);
+    snprintf(rebake, sizeof rebake, "lutra tables bake --scene %s --env %s --path %s%s%s -o %s",
+             s->sc.source[0] && strcmp(s->sc.source, "builtin") ? s->sc.source : s->sc.name, s->env_spec,
+             lt_render_path_name(k->path), lsz, s->o.reflect ? " --reflect mirror" : "", s->o.tables_dir);
     return lt_baked_get(s->baked, s->o.tables_dir, &want, k->path, rebake, &o->si, err, errn);
 }
 

@@ -171,7 +171,8 @@ int lt_tables_read(const char *file, lt_tables_key *k, lt_blobs *b, void **bufp,
     unsigned char *buf = lt_io_read_file(file, LT_TABLES_MAX_BYTES, "tables file", &n, err, errn);
     if (!buf) return -1;
     const char *why = NULL;
-    if (n < LT_TABLES_HEADER_SIZE || memcmp(buf, magic, 8) != 0) why = "not a lutra tables file (no LUTRASET magic)";
+    if (n < 8 || memcmp(buf, magic, 8) != 0) why = "not a lutra tables file (no LUTRASET magic)";
+    else if (n < LT_TABLES_HEADER_SIZE) why = "truncated (shorter than the 256-byte header)";
     else if (get32(buf + 8) != LT_TABLES_FILE_VERSION) why = "unsupported file version (this lutra reads version 1)";
     else if (get32(buf + 12) != 0x01020304u) why = "bad endian tag (the file is not little-endian lutra)";
     else if (get32(buf + 16) != LT_TABLES_HEADER_SIZE || get32(buf + 52) != LT_TABLES_ENTRY_SIZE) why = "bad header or entry size";
