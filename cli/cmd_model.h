@@ -24,6 +24,7 @@ int lt_cmd_tables_error(int argc, char **argv);
 int lt_cmd_tables_fg(int argc, char **argv);
 int lt_cmd_tables_plan(int argc, char **argv);
 int lt_cmd_tables_bake(int argc, char **argv);
+int lt_cmd_tables_emit(int argc, char **argv);
 
 /* A growing text buffer for CSV/SVG output, written atomically at the end. */
 typedef struct lt_text {

@@ -1,4 +1,4 @@
-/* cli/cmd_tables.c: `lutra tables build|info|dump|error|fg|plan|bake` (error and fg have their own files). */
+/* cli/cmd_tables.c: `lutra tables build|info|dump|error|fg|plan|bake|emit-c` (error and fg have their own files). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -18,6 +18,7 @@ int lt_cmd_tables(int argc, char **argv)
         {"error", lt_cmd_tables_error, "measure table error per table x format x resolution against double quadrature"},
         {"fg", lt_cmd_tables_fg, "compute f(g) of the paper's diffuse reduction, check 1-g <= f(g), plot figure 2"},
         {"bake", lt_cmd_tables_bake, "bake a scene's si tables into DIR/<path>.ltset for render --tables DIR"},
+        {"emit-c", lt_cmd_tables_emit, "write si-fixed's integer tables of a scene as C arrays + header for firmware"},
         {"plan", lt_cmd_tables_plan, "what the scene's materials need of the si tables: lobes, shapes, L_spec levels, bytes vs the full set"},
         {0, 0, 0}};
     return lt_cli_subverbs("tables", subs, argc, argv);

@@ -79,6 +79,8 @@ typedef struct lt_path_opts {
     const lt_is_ctx *is;         /* is, fis */
     const lt_is_mat *is_mats;    /* is, fis: nmat prepared materials */
     const lt_si_lmap *background; /* is, fis: the background map (si: the tables' L_spec) */
+    const struct lt_sifx_tables *sifx; /* si-fixed: its integer tables as they are (e.g. over the
+                                          const arrays of `lutra tables emit-c`); needs no si */
 } lt_path_opts;
 
 typedef struct lt_path lt_path;

@@ -24,6 +24,7 @@ typedef struct fx_state {
     size_t vcap;
     int64_t A[3], Bx[3], By[3];
     int width;
+    int lent; /* t is o->sifx's (not freed here) */
 } fx_state;
 
 /* The worker's scratch, per tile pixel: xy 2, pix 1, tri 3, b 2, out 3 int32 and fout 3 floats. */
@@ -46,7 +47,7 @@ static void release(void *state)
 {
     fx_state *s = state;
     if (!s) return;
-    lt_sifx_free(&s->t);
+    if (!s->lent) lt_sifx_free(&s->t);
     lt_path_si_tables_free(&s->si);
     lt_free(s->vert);
     lt_free(s);
@@ -60,11 +61,14 @@ static int prepare(lt_path_made *out, const lt_path_opts *o, char *err, size_t e
         return -1;
     }
     char e2[200];
-    if (lt_path_si_tables(&s->si, o, LT_TAB_U16, err, errn) != 0) {
+    if (o->sifx) { /* lent integer tables: nothing to build */
+        s->t = *o->sifx;
+        s->lent = 1;
+    } else if (lt_path_si_tables(&s->si, o, LT_TAB_U16, err, errn) != 0) {
         lt_free(s);
         return -1;
     }
-    if (lt_sifx_build(&s->t, s->si.si, e2, sizeof e2) != 0) {
+    if (!s->lent && lt_sifx_build(&s->t, s->si.si, e2, sizeof e2) != 0) {
         if (err && errn) snprintf(err, errn, "si-fixed: %s", e2);
         release(s);
         return -1;

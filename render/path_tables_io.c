@@ -356,3 +356,52 @@ bad:
     lt_sifx_release_view(fx);
     return -1;
 }
+
+int lt_sifx_prune_levels(lt_sifx_tables *out, const lt_sifx_tables *in, char *err, size_t errn)
+{
+    *out = *in;
+    out->mat = NULL, out->d = NULL, out->env = NULL;
+    int used[LT_LMAP_MAX_LEVELS] = {1}, map[LT_LMAP_MAX_LEVELS];
+    /* the second level is sampled only when its weight is not 0 (si_fixed_px.nofp.c: `two`) */
+    for (int m = 0; m < in->nmat; m++)
+        if (in->mat[m].lobes & LT_SI_LOBE_SS) used[in->mat[m].lvl[0]] = used[in->mat[m].lvl[in->mat[m].lvl_t > 0]] = 1;
+    size_t texels = 0;
+    int L = 0;
+    for (int k = 0; k < in->levels; k++) {
+        map[k] = used[k] ? L++ : 0;
+        if (used[k]) texels += (size_t)(in->lvl_n[k] + 2) * (size_t)(in->lvl_n[k] + 2);
+    }
+    out->mat = lt_malloc((size_t)in->nmat * sizeof *out->mat);
+    out->d = lt_malloc_aligned(in->d_bytes + 64, 64);
+    out->env = lt_malloc_aligned(texels * 8 + 64, 64);
+    if (!out->mat || !out->d || !out->env) {
+        lt_sifx_free(out);
+        return fail(err, errn, "%s", "out of memory pruning the L_spec levels");
+    }
+    memset((char *)out->d + in->d_bytes, 0, 64);
+    memset((char *)out->env + texels * 8, 0, 64);
+    memcpy(out->d, in->d, in->d_bytes);
+    memcpy(out->mat, in->mat, (size_t)in->nmat * sizeof *out->mat);
+    size_t at = 0;
+    for (int k = 0; k < in->levels; k++) {
+        if (!used[k]) continue;
+        size_t n2 = (size_t)(in->lvl_n[k] + 2) * (size_t)(in->lvl_n[k] + 2);
+        memcpy(out->env + 4 * at, in->lvl[k].texels, n2 * 8);
+        out->lvl[map[k]] = in->lvl[k];
+        out->lvl[map[k]].texels = out->env + 4 * at;
+        out->lvl_n[map[k]] = in->lvl_n[k];
+        at += n2;
+    }
+    for (int k = L; k < LT_LMAP_MAX_LEVELS; k++) memset(&out->lvl[k], 0, sizeof out->lvl[k]), out->lvl_n[k] = 0;
+    out->levels = L;
+    out->env_bytes = texels * 8;
+    for (int m = 0; m < in->nmat; m++) {
+        lt_sifx_mat *fm = &out->mat[m];
+        if (fm->lvl_t == 0) fm->lvl[1] = fm->lvl[0];
+        if (!(fm->lobes & LT_SI_LOBE_SS)) fm->lvl[0] = fm->lvl[1] = 0; /* not read */
+        for (int j = 0; j < 2; j++) fm->lvl[j] = map[fm->lvl[j]];
+        for (int q = 0; q < LT_SI_Q; q++) /* the slices now point into out->d */
+            if (fm->d[q].data) fm->d[q].data = out->d + (fm->d[q].data - in->d);
+    }
+    return 0;
+}

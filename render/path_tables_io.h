@@ -56,4 +56,10 @@ int lt_sifx_to_blobs(const lt_sifx_tables *t, lt_blobs *out, char *err, size_t e
 int lt_sifx_view_blobs(lt_sifx_tables *fx, const lt_blobs *in, char *err, size_t errn);
 void lt_sifx_release_view(lt_sifx_tables *fx);
 
+/* out = in with only the L_spec levels a material with a single-scattering lobe reads, and level
+ * 0 (the background's): the plan's environment terms (render/si_plan.h). The levels keep their
+ * texels and order; materials' level indices are renumbered. Renders the same bits as in.
+ * out owns its arrays (lt_sifx_free). Returns 0 or -1 (out of memory). */
+int lt_sifx_prune_levels(lt_sifx_tables *out, const lt_sifx_tables *in, char *err, size_t errn);
+
 #endif

@@ -1,0 +1,30 @@
+#!/bin/sh
+# lutra tables emit-c: the emitted C compiles into a program that links only the core library
+# (liblutra.a beside the lutra binary) and renders the chart with si-fixed bit-identically to the
+# host's `lutra render --path si-fixed --hash` (tests/emit/emit_render.c).
+. "$(dirname "$0")/lib.sh"
+SRC="$(cd "$(dirname "$0")/../.." && pwd)"
+LIB="$(dirname "$LUTRA")/liblutra.a"
+CC=${CC:-cc}
+F="--lspec-size 32 --env studio:256x128"
+if ! command -v "$CC" >/dev/null 2>&1 || [ ! -f "$LIB" ]; then
+  skip "emit-c program" "no C compiler or no $LIB"
+  exit 0
+fi
+expect_ok "emit-c chart" "$LUTRA" tables emit-c --scene chart $F -o "$T/tables_chart" --quiet
+[ -s "$T/tables_chart.c" ] && [ -s "$T/tables_chart.h" ] && pass "emit-c writes OUT.c and OUT.h" || fail "emit-c writes OUT.c and OUT.h"
+if "$CC" -std=c11 -O1 -Wall -Wextra -Werror -D_POSIX_C_SOURCE=200809L -I"$SRC" -I"$T" '-DEMITTED_H="tables_chart.h"' \
+     -DEMITTED_N=TABLES_CHART_NBLOBS -DEMITTED_BLOBS=tables_chart_blobs -o "$T/er" "$SRC/tests/emit/emit_render.c" \
+     "$T/tables_chart.c" "$LIB" -lm -lpthread 2>"$T/cc.err"; then
+  pass "the emitted tables compile with a core-only program (-Wall -Wextra -Werror)"
+else fail "the emitted tables compile with a core-only program" "$(head -5 "$T/cc.err")"; fi
+for sz in "96 64" "160 90"; do
+  set -- $sz
+  a=$("$T/er" "$1" "$2" 2>&1 | grep '^hash rgba')
+  b=$("$LUTRA" render --scene chart $F --path si-fixed --size "${1}x${2}" --hash --quiet -o "$T/h.exr" | grep '^hash rgba')
+  if [ -n "$a" ] && [ "$a" = "$b" ]; then pass "emitted si-fixed chart ${1}x${2} is bit-identical to the host render"
+  else fail "emitted si-fixed chart ${1}x${2} is bit-identical" "emitted: $a, host: $b"; fi
+done
+# only the levels some material reads: single.scene (s = 0.3 of 11 levels) keeps 2
+expect_out "emit-c single keeps the mirror level and s = 0.3 only" "in 2 of 11 levels" "$LUTRA" tables emit-c --scene "$SRC/scenes/single.scene" $F -o "$T/tables_single"
+expect_fail "emit-c needs -o" "-o OUT is required" "$LUTRA" tables emit-c --scene chart
