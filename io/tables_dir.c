@@ -8,6 +8,14 @@
 #include "io/file.h"
 #include "platform/mem.h"
 
+/* Fuzzing builds (tests/fuzz/run.sh defines LT_FUZZING) skip the checksum comparisons, as
+ * tables/lut_file.c does: a mutated input almost never matches them. */
+#ifdef LT_FUZZING
+#define SUM_MISMATCH(stored, computed) ((void)(stored), (void)(computed), 0)
+#else
+#define SUM_MISMATCH(stored, computed) ((stored) != (computed))
+#endif
+
 static const char magic[8] = {'L', 'U', 'T', 'R', 'A', 'S', 'E', 'T'};
 
 static void put32(unsigned char *p, uint32_t v)
@@ -185,7 +193,7 @@ int lt_tables_read(const char *file, lt_tables_key *k, lt_blobs *b, void **bufp,
         fnv_init(&f);
         fnv_add(&f, buf, 248);
         fnv_add(&f, buf + LT_TABLES_HEADER_SIZE, dir_end - LT_TABLES_HEADER_SIZE);
-        if (f.h != get64(buf + 248)) why = "header checksum mismatch (the header or directory is damaged)";
+        if (SUM_MISMATCH(get64(buf + 248), f.h)) why = "header checksum mismatch (the header or directory is damaged)";
     }
     for (size_t i = 0; !why && i < nb; i++) {
         const unsigned char *e = buf + LT_TABLES_HEADER_SIZE + i * LT_TABLES_ENTRY_SIZE;
@@ -205,7 +213,7 @@ int lt_tables_read(const char *file, lt_tables_key *k, lt_blobs *b, void **bufp,
         fnv f;
         fnv_init(&f);
         fnv_add(&f, buf + off, (size_t)len);
-        if (f.h != get64(e + 64)) {
+        if (SUM_MISMATCH(get64(e + 64), f.h)) {
             snprintf(err, errn, "%s: blob '%s': data checksum mismatch (the file is damaged)", file, bl->name);
             lt_free(buf);
             memset(b, 0, sizeof *b);

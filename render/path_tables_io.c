@@ -227,7 +227,8 @@ int lt_si_from_blobs(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn
     memset(t, 0, sizeof *t);
     if (get_scalars(t, in, si_scalars, NELEM(si_scalars), err, errn) != 0) goto bad;
     if (t->nmat < 1 || t->nmat > (1 << 20) || t->mu_res < 2 || t->mu_res > 4096 || (unsigned)t->dfmt >= LT_TAB_FORMATS ||
-        t->lspec.levels < 1 || t->lspec.levels > LT_LMAP_MAX_LEVELS || t->d_bytes % 4 || t->lspec.bytes % 4) {
+        t->lspec.levels < 1 || t->lspec.levels > LT_LMAP_MAX_LEVELS || t->d_bytes % 4 || t->lspec.bytes % 4 ||
+        (t->lspec.fmt != LT_LFMT_F32 && t->lspec.fmt != LT_LFMT_F16 && t->lspec.fmt != LT_LFMT_RGB9E5)) {
         fail(err, errn, "%s", "the set's scalars are out of range");
         goto bad;
     }
@@ -238,6 +239,16 @@ int lt_si_from_blobs(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn
         !(ls = want(in, "lspec.s", L, 4, err, errn)))
         goto bad;
     memcpy(t->lspec.off, lo->data, L * 4);
+    {
+        const size_t tb = t->lspec.fmt == LT_LFMT_F32 ? 12 : t->lspec.fmt == LT_LFMT_F16 ? 8 : 4;
+        const int32_t *o = lo->data, *nn = ln->data;
+        for (size_t k = 0; k < L; k++)
+            if (o[k] < 0 || nn[k] < 1 || nn[k] > 65536 ||
+                ((size_t)o[k] + (size_t)(nn[k] + 2) * (size_t)(nn[k] + 2)) * tb > t->lspec.bytes) {
+                fail(err, errn, "%s", "an L_spec level lies outside the map");
+                goto bad;
+            }
+    }
     memcpy(t->lspec.n, ln->data, L * 4);
     memcpy(t->lspec.s, ls->data, L * 4);
     t->mat = lt_calloc((size_t)t->nmat, sizeof *t->mat);
@@ -251,7 +262,11 @@ int lt_si_from_blobs(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn
     /* every offset the kernels follow stays inside the arrays */
     for (int m = 0; m < t->nmat; m++) {
         const lt_si_mat *mm = &t->mat[m];
-        if (mm->dbase < 0 || (size_t)mm->dbase * 4 > t->d_bytes) {
+        int nq = 0;
+        for (int q = 0; q < LT_SI_Q; q++) nq += (mm->lobes >> (q / 3)) & 1;
+        const size_t N = (size_t)t->mu_res,
+                     words = t->dfmt == LT_TAB_F32 ? (size_t)nq * N : t->dfmt == LT_TAB_U8 ? (size_t)((nq + 1) / 2) * (N - 1) : (size_t)nq * (N - 1);
+        if (mm->lobes < 0 || mm->lobes > 7 || mm->dbase < 0 || ((size_t)mm->dbase + words) * 4 > t->d_bytes) {
             fail(err, errn, "%s", "a material's slices lie outside the D array");
             goto bad;
         }

@@ -59,6 +59,10 @@ if [ -d $S/ltlm ]; then
     --threads 1 --quiet >/dev/null 2>&1
   for f in $B/ltlm-seeds/*.ltlm; do [ -f "$f" ] && [ "$(wc -c < "$f")" -le 8192 ] && cp "$f" $S/ltlm/; done
 fi
+if [ -d $S/ltset ]; then
+  $L tables bake --scene scenes/single.scene --path si-u16,si-u8 --lspec-size 8 --env studio:16x8 -o $B/ltset-seeds --quiet --threads 1 >/dev/null 2>&1
+  for f in $B/ltset-seeds/*.ltset; do [ -f "$f" ] && [ "$(wc -c < "$f")" -le 65536 ] && cp "$f" $S/ltset/; done
+fi
 unset ASAN_OPTIONS
 [ "$secs" = 0 ] && { echo "== fuzz: built $targets"; exit 0; }
 
