@@ -167,7 +167,7 @@ static int find_lobes(const lt_material *mats, int n, lt_render_path path, int *
 int lt_cmd_tables_plan(int argc, char **argv)
 {
     static const lt_verb_info v = {
-        "tables plan", "[--scene S] [--path P] [--json F|-]",
+        "tables plan", "[--scene S] [--path P] [--lspec-size N] [--json F|-]",
         "Works out from the scene's materials what its si tables need: the lobes (no diffuse where rho = 0\n"
         "everywhere, no conductor Fresnel where g = 0 everywhere), the D-table shapes (general 4D, 2D (mu, s) per\n"
         "material and channel, 1D mu slices per material: what the si paths bake), the L_spec levels the\n"
@@ -175,8 +175,9 @@ int lt_cmd_tables_plan(int argc, char **argv)
         "total against the full set. docs/render.md, \"The table plan\".",
         "lutra tables plan --scene bunny --path si-fixed"};
     const char *scene_s = "chart", *path_s = "si-u16", *json = NULL;
-    int segments = 0;
+    int segments = 0, lspec = 0;
     const lt_opt opts[] = {
+        {"lspec-size", LT_OPT_INT, &lspec, "N", "L_spec level-0 size (default 256)", .min = 8, .max = 4096},
         {"scene", LT_OPT_STRING, &scene_s, "NAME|FILE", "chart (default), bunny, dragon, extremes, or a scene file", .dst2 = NULL},
         {"path", LT_OPT_CHOICE, &path_s, "P", "an si path (default si-u16)", .choices = lt_render_path_choices(), .dst2 = NULL},
         {"json", LT_OPT_STRING, &json, "F|-", "write the plan as JSON to F (- for stdout) instead of the text", .dst2 = NULL},
@@ -213,7 +214,7 @@ int lt_cmd_tables_plan(int argc, char **argv)
         lt_cli_error("tables plan", "%s", err);
         goto done;
     }
-    lt_si_plan_make(&p, path, mats, lobes, n, 0, 0);
+    lt_si_plan_make(&p, path, mats, lobes, n, 0, lspec);
     if (json) {
         if (write_json(&p, &sc, lobes, json, err, sizeof err) != 0) {
             lt_cli_error("tables plan", "%s", err);

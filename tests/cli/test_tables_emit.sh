@@ -27,4 +27,9 @@ for sz in "96 64" "160 90"; do
 done
 # only the levels some material reads: single.scene (s = 0.3 of 11 levels) keeps 2
 expect_out "emit-c single keeps the mirror level and s = 0.3 only" "in 2 of 11 levels" "$LUTRA" tables emit-c --scene "$SRC/scenes/single.scene" $F -o "$T/tables_single"
+# what emit-c writes is what the plan computes from its formulas (render/si_plan.c), byte for byte
+e=$(sed -n 's/.*: [0-9]* blobs, \([0-9]*\) bytes of tables.*/\1/p' "$T/out")
+"$LUTRA" tables plan --scene "$SRC/scenes/single.scene" --path si-fixed --lspec-size 32 --json "$T/plan.json"
+p=$(sed -n 's/.*"total_plan_bytes": \([0-9]*\).*/\1/p' "$T/plan.json")
+[ -n "$e" ] && [ "$e" = "$p" ] && pass "emit-c writes the plan's bytes ($e)" || fail "emit-c writes the plan's bytes" "emitted $e, plan $p"
 expect_fail "emit-c needs -o" "-o OUT is required" "$LUTRA" tables emit-c --scene chart
