@@ -112,7 +112,7 @@ static void compare_rf(const lt_material *m, const lt_image *env, int spp, lt_si
     scene_make(&s, m);
     char err[256];
     lt_si_tables t;
-    lt_si_opts o = {LT_TAB_F32, (lt_lfmt)-1, 64, 128, 0, pool, rf};
+    lt_si_opts o = {LT_TAB_F32, (lt_lfmt)-1, 64, 128, 0, pool, rf, LT_MODEL_REDUCED};
     assert_int_equal(lt_si_build(&t, env, &s.mat, 1, &o, err, sizeof err), 0);
     lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, LT_AOV_DRAW | LT_AOV_ID, LT_COLOR_F32};
     lt_frame *a = lt_frame_create(&fc, err, sizeof err), *b = lt_frame_create(&fc, err, sizeof err);
