@@ -281,7 +281,7 @@ int lt_bench_frame_main(int argc, char **argv)
         if (c->path < 0) continue;
         lt_session *s = sess[c->seg_i];
         lt_simd_set(c->simd);
-        lt_session_shade sh = {.path = (lt_render_path)c->path, .spp = spp, .seed = 1, .model = LT_MODEL_REDUCED, .mu_res = 0};
+        lt_session_shade sh = {.path = (lt_render_path)c->path, .spp = spp, .seed = 1, .model = LT_MODEL_DEFAULT, .mu_res = 0};
         if (lt_session_set_threads(s, c->threads, err, sizeof err) != 0 || lt_session_select(s, &sh, err, sizeof err) != 0 ||
             lt_session_render(s, warmup, NULL, err, sizeof err) != 0) {
             lt_cli_error(VERB, "%s %s: %s", lt_session_scene(s)->name, lt_render_path_name(sh.path), err);
@@ -310,7 +310,7 @@ int lt_bench_frame_main(int argc, char **argv)
             }
             lt_session *s = sess[c->seg_i];
             lt_simd_set(c->simd);
-            lt_session_shade sh = {.path = (lt_render_path)c->path, .spp = spp, .seed = 1, .model = LT_MODEL_REDUCED, .mu_res = 0};
+            lt_session_shade sh = {.path = (lt_render_path)c->path, .spp = spp, .seed = 1, .model = LT_MODEL_DEFAULT, .mu_res = 0};
             lt_session_times tm;
             if (lt_session_set_threads(s, c->threads, err, sizeof err) != 0 || lt_session_select(s, &sh, err, sizeof err) != 0 ||
                 lt_session_render(s, 1, NULL, err, sizeof err) != 0 || lt_session_render(s, per, &tm, err, sizeof err) != 0) {

@@ -82,7 +82,7 @@ static int run_sweep(lt_session *s, const sweep *w, const float *ref, const floa
                 row *o = &rows[(*nrows)++];
                 memset(o, 0, sizeof *o);
                 o->path = w->paths[p], o->lspec = w->lspec[l], o->res = w->res[r];
-                lt_session_shade sh = {.path = (lt_render_path)o->path, .model = LT_MODEL_REDUCED, .mu_res = o->res,
+                lt_session_shade sh = {.path = (lt_render_path)o->path, .model = LT_MODEL_DEFAULT, .mu_res = o->res,
                                        .lspec_size = o->lspec};
                 float *img = render_copy(s, &sh, err, errn);
                 if (!img) return -1;
@@ -171,7 +171,7 @@ static int reference_noise(lt_session *s, const char *cache, int spp, double cla
     int cached = 0;
     char path[4300];
     lt_metrics m;
-    if (lt_session_reference(s, cache, spp, 2, LT_MODEL_REDUCED, &ref2, &cached, path, sizeof path, err, errn) != 0) return -1;
+    if (lt_session_reference(s, cache, spp, 2, LT_MODEL_DEFAULT, &ref2, &cached, path, sizeof path, err, errn) != 0) return -1;
     lt_display_metrics d;
     int bad = lt_metrics_compare_clamped(ref2, ref, lt_session_width(s), lt_session_height(s), 4, lt_session_mask(s),
                                          clamp, &m, NULL) != 0 ||
@@ -197,7 +197,7 @@ static int gate(lt_session *s, const sweep *w, const row *rows, int n, int again
         int best;
         if (smallest(rows, n, w->paths[p], against_conv, db, &best) >= 0 || best < 0) continue;
         const row *r = &rows[best];
-        lt_session_shade sh = {.path = (lt_render_path)r->path, .model = LT_MODEL_REDUCED, .mu_res = r->res,
+        lt_session_shade sh = {.path = (lt_render_path)r->path, .model = LT_MODEL_DEFAULT, .mu_res = r->res,
                                .lspec_size = r->lspec};
         float *img = render_copy(s, &sh, err, errn);
         if (!img) return -1;
@@ -306,10 +306,10 @@ int lt_cmd_budget(int argc, char **argv)
     if (clamp > 0) printf("PSNR over radiance clamped to [0, %g] (the displayable range at that white)\n", clamp);
     else printf("PSNR over linear radiance, unclamped (peak 1)\n");
     fflush(stdout);
-    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
+    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_DEFAULT, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
         goto fail;
     printf("reference: is %d spp, %s %s\n", refspp, cached ? "cached" : "rendered", refpath);
-    lt_session_shade cs = {.path = LT_PATH_SI_F32, .model = LT_MODEL_REDUCED, .mu_res = sw.conv_res, .lspec_size = sw.conv_lspec};
+    lt_session_shade cs = {.path = LT_PATH_SI_F32, .model = LT_MODEL_DEFAULT, .mu_res = sw.conv_res, .lspec_size = sw.conv_lspec};
     if (!(conv = render_copy(s, &cs, err, sizeof err))) goto fail;
     lt_metrics floor_m;
     lt_display_metrics floor_d;

@@ -22,7 +22,7 @@
 #define VERB "error"
 
 typedef struct img {
-    char name[48];   /* "si-u16", "is-1024-original", ... */
+    char name[48];   /* "si-u16", "is-1024-reduced", ... */
     float *px;       /* w*h*4 */
     double ms;
     size_t bytes;
@@ -88,7 +88,7 @@ int lt_cmd_error(int argc, char **argv)
         "\"rendered\" is printed). Metrics over covered pixels: RMSE, PSNR (peak 1), max and 99th\n"
         "percentile absolute error. The parts: si-f32 vs reference (split-sum error); si-f16, si-u16,\n"
         "si-u8 vs si-f32 (quantization); si-fixed vs si-u16 (arithmetic, once that path exists);\n"
-        "is --model original vs reduced at the reference spp (the paper's table reduction); the\n"
+        "is --model reduced vs the (original) reference at the reference spp (the paper's reduction); the\n"
         "reference against a second seed (its own noise). Beside the linear figures, as a viewer sees\n"
         "them: display PSNR (the 8-bit sRGB bytes of the PNG, after its tone map) and the mean relative\n"
         "error, over covered pixels; --by-sphere prints them per chart sphere, roughness row and\n"
@@ -184,19 +184,19 @@ int lt_cmd_error(int argc, char **argv)
                W, H, lt_session_env_spec(s), refspp, lt_simd_name(lt_simd_active()), lt_session_threads(s));
         fflush(tx);
     }
-    /* the references: is reduced (seed 1), its second seed, is original */
-    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
+    /* the references: is of the default (original) model (seed 1), its second seed, is reduced */
+    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_DEFAULT, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
         goto fail;
     fprintf(tx, "reference: %s %s\n", cached ? "cached" : "rendered", refpath);
     fflush(tx);
     if (!no_noise) {
-        if (lt_session_reference(s, cache, refspp, 2, LT_MODEL_REDUCED, &ref2, &cached2, b2, sizeof b2, err, sizeof err) != 0)
+        if (lt_session_reference(s, cache, refspp, 2, LT_MODEL_DEFAULT, &ref2, &cached2, b2, sizeof b2, err, sizeof err) != 0)
             goto fail;
         fprintf(tx, "reference, second seed: %s %s\n", cached2 ? "cached" : "rendered", b2);
     }
-    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_ORIGINAL, &orig, &cached3, b2, sizeof b2, err, sizeof err) != 0)
+    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &orig, &cached3, b2, sizeof b2, err, sizeof err) != 0)
         goto fail;
-    fprintf(tx, "reference, original model: %s %s\n", cached3 ? "cached" : "rendered", b2);
+    fprintf(tx, "reference, reduced model: %s %s\n", cached3 ? "cached" : "rendered", b2);
     fflush(tx);
     /* the renders: every path asked for, plus the si paths the parts need */
     int need[LT_PATH_COUNT + 4];
@@ -211,7 +211,7 @@ int lt_cmd_error(int argc, char **argv)
         if (!need[p]) continue;
         /* seed 3: independent of both references (seeds 1 and 2); at --spp = --reference-spp, seed 1
          * would be the reference itself, measured as +Inf */
-        lt_session_shade sh = {.path = (lt_render_path)p, .spp = spp, .seed = 3, .model = LT_MODEL_REDUCED, .mu_res = 0};
+        lt_session_shade sh = {.path = (lt_render_path)p, .spp = spp, .seed = 3, .model = LT_MODEL_DEFAULT, .mu_res = 0};
         if (render_into(s, &sh, &imgs[nimg], lt_render_path_name((lt_render_path)p), err, sizeof err) != 0) goto fail;
         idx[p] = nimg++;
     }
@@ -223,7 +223,7 @@ int lt_cmd_error(int argc, char **argv)
     char refname[48], ref2name[48], origname[48];
     snprintf(refname, sizeof refname, "is-%d", refspp);
     snprintf(ref2name, sizeof ref2name, "is-%d-seed2", refspp);
-    snprintf(origname, sizeof origname, "is-%d-original", refspp);
+    snprintf(origname, sizeof origname, "is-%d-reduced", refspp);
     parts[npart++] = (part){"split-sum", IMG(LT_PATH_SI_F32), ref, "si-f32", refname};
     parts[npart++] = (part){"quantization", IMG(LT_PATH_SI_F16), IMG(LT_PATH_SI_F32), "si-f16", "si-f32"};
     parts[npart++] = (part){"quantization", IMG(LT_PATH_SI_U16), IMG(LT_PATH_SI_F32), "si-u16", "si-f32"};

@@ -105,7 +105,7 @@ int lt_cmd_render(int argc, char **argv)
         "si-u16), si-fixed (integers only per pixel, from the si-u16 tables: docs/si-fixed.md).\n"
         "docs/render.md has the pipeline, the tables and the timings.",
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
-    const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
+    const char *path_s = "si-u16", *model_s = "original", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
     const char *dump_rows = "top-down";
     const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "dominant";
     int tile = 0;
@@ -119,7 +119,7 @@ int lt_cmd_render(int argc, char **argv)
         {"scene", LT_OPT_STRING, &scene_s, "NAME|FILE", "chart (default), bunny, dragon, extremes, or a scene file", .dst2 = NULL},
         {"path", LT_OPT_CHOICE, &path_s, "P", "shading path (default si-u16)", .choices = lt_render_path_choices(), .dst2 = NULL},
         {"spp", LT_OPT_INT, &spp, "N", "samples per pixel for is and fis (default 16)", .min = 1, .max = 1 << 20},
-        {"model", LT_OPT_CHOICE, &model_s, "M", "diffuse lobe: reduced (default), bound, albedo or original (docs/model.md)",
+        {"model", LT_OPT_CHOICE, &model_s, "M", "diffuse lobe: original (default, Imageworks), reduced (the paper), bound or albedo (docs/model.md)",
          .choices = LT_MODEL_CHOICES},
         {"env", LT_OPT_STRING, &env_s, "FILE|studio", "environment (default: the scene's, else studio)", .dst2 = NULL},
         {"size", LT_OPT_SIZE, &w, "WxH", "image size (default: the scene's, chart 1280x720)", .dst2 = &h},

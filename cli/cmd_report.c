@@ -262,17 +262,17 @@ int lt_cmd_report(int argc, char **argv)
            lt_session_scene(s)->name, W, H, lt_session_env_spec(s), nc, refspp, frames, lt_simd_name(lt_simd_active()),
            lt_session_threads(s));
     fflush(stdout);
-    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_REDUCED, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
+    if (lt_session_reference(s, cache, refspp, 1, LT_MODEL_DEFAULT, &ref, &cached, refpath, sizeof refpath, err, sizeof err) != 0)
         goto fail;
     printf("reference: %s %s\n", cached ? "cached" : "rendered", refpath);
-    if (lt_session_reference(s, cache, refspp, 2, LT_MODEL_REDUCED, &ref2, &cached2, refpath2, sizeof refpath2, err,
+    if (lt_session_reference(s, cache, refspp, 2, LT_MODEL_DEFAULT, &ref2, &cached2, refpath2, sizeof refpath2, err,
                              sizeof err) != 0)
         goto fail;
     printf("reference, second seed: %s %s\n", cached2 ? "cached" : "rendered", refpath2);
     fflush(stdout);
     /* the image frame of every configuration (is/fis use seed 3: independent of both references) */
     for (int i = 0; i < nc; i++) {
-        lt_session_shade sh = {.path = (lt_render_path)cf[i].path, .spp = cf[i].spp, .seed = 3, .model = LT_MODEL_REDUCED, .mu_res = cf[i].res};
+        lt_session_shade sh = {.path = (lt_render_path)cf[i].path, .spp = cf[i].spp, .seed = 3, .model = LT_MODEL_DEFAULT, .mu_res = cf[i].res};
         lt_session_times t;
         if (lt_session_select(s, &sh, err, sizeof err) != 0 || lt_session_render(s, 1, &t, err, sizeof err) != 0) goto fail;
         cf[i].ms[cf[i].n++] = t.total[0];
@@ -307,7 +307,7 @@ int lt_cmd_report(int argc, char **argv)
     for (int r = 0; r < frames; r++)
         for (int i = 0; i < nc; i++) {
             if (!lt_render_path_is_si((lt_render_path)cf[i].path) && cf[i].ms[0] > 2000.0) continue;
-            lt_session_shade sh = {.path = (lt_render_path)cf[i].path, .spp = cf[i].spp, .seed = 3, .model = LT_MODEL_REDUCED, .mu_res = cf[i].res};
+            lt_session_shade sh = {.path = (lt_render_path)cf[i].path, .spp = cf[i].spp, .seed = 3, .model = LT_MODEL_DEFAULT, .mu_res = cf[i].res};
             lt_session_times t;
             /* si-fixed converts its tables inside the frame whenever they change: one uncounted frame */
             int warm = cf[i].path == LT_PATH_SI_FIXED;

@@ -19,7 +19,7 @@ int lt_cmd_tables_bake(int argc, char **argv)
         "(and bench, error, budget, report) then read them instead of baking, refusing a set baked for\n"
         "other materials, another environment, path, L_spec size or format, or another lutra build.",
         "lutra tables bake --scene bunny --path si-u16,si-fixed -o out/tables/bunny"};
-    const char *scene = "chart", *env = NULL, *paths_s = "si-u16", *out = NULL, *reflect_s = "dominant", *lfmt_s = NULL, *model_s = "reduced";
+    const char *scene = "chart", *env = NULL, *paths_s = "si-u16", *out = NULL, *reflect_s = "dominant", *lfmt_s = NULL, *model_s = "original";
     int lspec = 0, segments = 0;
     lt_cli_common c = {0};
     const lt_opt opts[] = {
@@ -30,7 +30,7 @@ int lt_cmd_tables_bake(int argc, char **argv)
         {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format (default: the path's)", .choices = "f32|f16|rgb9e5"},
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096},
         LT_CLI_REFLECT_OPT(&reflect_s),
-        {"model", LT_OPT_CHOICE, &model_s, "V", "diffuse model the slices are baked for (default reduced)", .choices = LT_MODEL_CHOICES},
+        {"model", LT_OPT_CHOICE, &model_s, "V", "diffuse model the slices are baked for (default original)", .choices = LT_MODEL_CHOICES},
         {"out", LT_OPT_STRING, &out, "DIR", "the folder to write (created)", .shortname = 'o'},
         LT_CLI_COMMON_OPTS(&c),
         {0}};

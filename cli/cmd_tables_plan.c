@@ -155,7 +155,7 @@ static int find_lobes(const lt_material *mats, int n, lt_render_path path, int *
     if (lt_image_alloc(&env, 16, 8) != 0) return snprintf(err, errn, "out of memory"), -1;
     for (int i = 0; i < 16 * 8 * 3; i++) env.rgb[i] = 1.0f;
     lt_si_tables t;
-    lt_si_opts o = {path == LT_PATH_SI_FIXED ? LT_TAB_U16 : lt_render_path_dfmt(path), (lt_lfmt)-1, 8, 4, 0, NULL, 0, LT_MODEL_REDUCED};
+    lt_si_opts o = {path == LT_PATH_SI_FIXED ? LT_TAB_U16 : lt_render_path_dfmt(path), (lt_lfmt)-1, 8, 4, 0, NULL, 0, LT_MODEL_DEFAULT};
     int rc = lt_si_build(&t, &env, mats, n, &o, err, errn);
     lt_image_free(&env);
     if (rc != 0) return -1;

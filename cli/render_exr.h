@@ -16,7 +16,7 @@ typedef struct lt_cli_render_meta {
     const lt_scene *sc;    /* the scene as rendered (size, camera resolved) */
     const char *env;       /* the environment: "studio" or a path */
     const char *path_name; /* shading path */
-    const char *model;     /* lt_model_kind_name: "reduced", "bound", "albedo", "original" */
+    const char *model;     /* lt_model_kind_name: "original", "reduced", "bound", "albedo" */
     int spp;               /* is/fis samples (0 for si paths) */
     uint32_t seed;
     double exposure;

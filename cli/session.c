@@ -236,7 +236,7 @@ static int lend_baked(lt_session *s, const lt_session_shade *k, lt_path_opts *o,
     char lsz[32] = "";
     if (k->lspec_size != LT_LSPEC_DEFAULT_SIZE) snprintf(lsz, sizeof lsz, " --lspec-size %d", k->lspec_size);
     char mdl[32] = "";
-    if (k->model != LT_MODEL_REDUCED) snprintf(mdl, sizeof mdl, " --model %s", lt_model_kind_name(k->model));
+    if (k->model != LT_MODEL_DEFAULT) snprintf(mdl, sizeof mdl, " --model %s", lt_model_kind_name(k->model));
     snprintf(rebake, sizeof rebake, "lutra tables bake --scene %s --env %s --path %s%s%s%s -o %s",
              s->sc.source[0] && strcmp(s->sc.source, "builtin") ? s->sc.source : s->sc.name, s->env_spec,
              lt_render_path_name(k->path), lsz, s->o.reflect ? " --reflect mirror" : "", mdl, s->o.tables_dir);

@@ -47,8 +47,8 @@ static void prep_node(lt_is_mat *o, int j, const double *c, const double *w, siz
     o->E[j] = (float)E;
     for (int ch = 0; ch < 3; ch++) {
         o->Ess[ch][j] = (float)ess[ch];
-        o->Esd[LT_MODEL_REDUCED][ch][j] = (float)es0[ch];
-        o->Esd[LT_MODEL_ORIGINAL][ch][j] = (float)ess[ch];
+        o->Esd[0][ch][j] = (float)es0[ch]; /* [0]: at g = 0, [1]: at the material's g */
+        o->Esd[1][ch][j] = (float)ess[ch];
     }
 }
 
@@ -143,7 +143,7 @@ int lt_is_mat_prepare(const lt_material *m, lt_model_kind model, lt_is_mat *out)
 
 void lt_is_mat_set_model(lt_is_mat *m, lt_model_kind model)
 {
-    m->model = (unsigned)model < LT_MODEL_COUNT ? model : LT_MODEL_REDUCED;
+    m->model = (unsigned)model < LT_MODEL_COUNT ? model : LT_MODEL_DEFAULT;
     for (int c = 0; c < 3; c++) m->wd[c] = (float)lt_model_kind_weight((lt_model_kind)m->model, m->r[c], m->g[c]);
 }
 

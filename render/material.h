@@ -10,22 +10,26 @@ typedef struct lt_material {
     float g[3];   /* edgetint [0,1]; 0 = dielectric */
 } lt_material;
 
-/* Which diffuse lobe (docs/model.md section 6 measures them). With E_spec0 = E_spec at g = 0,
+/* Which diffuse lobe (docs/model.md section 6 measures them; the original is the default: exact in
+ * energy, reciprocal, and on the si paths no dearer than the paper's reduction, since they bake per
+ * material anyway). With E_spec0 = E_spec at g = 0,
  * D0 = 1 - E_spec0 and D' = 1 - E_spec at the material's g:
- *   reduced:  rho (1 - g) D0(mu_o) (1 - E_spec0,i) / ...   the paper's reduction (the default)
+ *   reduced:  rho (1 - g) D0(mu_o) (1 - E_spec0,i) / ...   the paper's reduction
  *   bound:    rho f(r, g) D0, f = min over (mu, s) of D'/D0 (tables/fbound.h), still conserving
  *   albedo:   rho D'(mu_o) (1 - E_spec0,i) / (pi (1 - E_spec0,avg)): the exact albedo, with the
  *             paper's g = 0 shape on the incoming side (not reciprocal)
- *   original: the Imageworks f_d = rho (1 - E_spec,o)(1 - E_spec,i) / (pi (1 - E_spec,avg)) */
+ *   original: the Imageworks f_d = rho (1 - E_spec,o)(1 - E_spec,i) / (pi (1 - E_spec,avg))
+ * Zero is the default. */
 typedef enum lt_model_kind {
-    LT_MODEL_REDUCED = 0,
-    LT_MODEL_ORIGINAL = 1,
+    LT_MODEL_ORIGINAL = 0,
+    LT_MODEL_REDUCED = 1,
     LT_MODEL_BOUND = 2,
     LT_MODEL_ALBEDO = 3,
     LT_MODEL_COUNT = 4
 } lt_model_kind;
 
-#define LT_MODEL_CHOICES "reduced|bound|albedo|original"
+#define LT_MODEL_DEFAULT LT_MODEL_ORIGINAL
+#define LT_MODEL_CHOICES "original|reduced|bound|albedo"
 
 /* "reduced", "bound", "albedo", "original" (NULL out of range) and back (-1 unknown). */
 const char *lt_model_kind_name(lt_model_kind k);

@@ -6,7 +6,7 @@
 #include "shading/model.h"
 #include "tables/fbound.h"
 
-static const char *const names[LT_MODEL_COUNT] = {"reduced", "original", "bound", "albedo"};
+static const char *const names[LT_MODEL_COUNT] = {"original", "reduced", "bound", "albedo"};
 
 const char *lt_model_kind_name(lt_model_kind k) { return (unsigned)k < LT_MODEL_COUNT ? names[k] : NULL; }
 

@@ -354,7 +354,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
     lt_lfmt lfmt = (int)o->lfmt < 0 ? lt_si_default_lfmt(o->dfmt) : o->lfmt;
     int N = LT_SI_MU_RES;
     t->dfmt = o->dfmt;
-    t->model = (unsigned)o->model < LT_MODEL_COUNT ? o->model : LT_MODEL_REDUCED;
+    t->model = (unsigned)o->model < LT_MODEL_COUNT ? o->model : LT_MODEL_DEFAULT;
     t->mu_res = N;
     t->nmat = nmat;
     t->mat = lt_calloc((size_t)nmat, sizeof *t->mat);

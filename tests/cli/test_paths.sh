@@ -8,14 +8,16 @@
 # vertex moved by an ulp or so and with it every image). The float paths
 # differ between backends by design (FMA, rsqrt; docs/render.md), so each backend has its own.
 # A change that alters an image on purpose records the new hashes here and says why in its
-# commit.
+# commit. They are of --model reduced, the model they were first recorded with (the default
+# became the original Imageworks diffuse with issue 19; tests/cli/test_render.sh renders every
+# variant).
 . "$(dirname "$0")/lib.sh"
 case "$("$LUTRA" cpu 2>/dev/null)" in
   *x86_64*|*x86-64*) ;;
   *) skip "path hashes" "recorded on x86-64 only (the float paths' bits depend on the target's SIMD)"; exit 0 ;;
 esac
 check() { # scene path backend expected-line
-  got=$("$LUTRA" render --scene "$1" --path "$2" --spp 2 --size 160x90 --simd "$3" --threads 2 \
+  got=$("$LUTRA" render --scene "$1" --path "$2" --model reduced --spp 2 --size 160x90 --simd "$3" --threads 2 \
         --aov depth,normal,id --hash -o "$T/h.exr" --quiet 2>"$T/err" | grep '^hash' | awk '{print $2"="$3}' | tr '\n' ' ')
   if [ "$got" = "$4 " ]; then pass "$1 $2 $3 unchanged"
   else fail "$1 $2 $3 unchanged" "got: $got"; echo "  want: $4"; sed 's/^/  | /' "$T/err" | head -3; fi
