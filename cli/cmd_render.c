@@ -106,7 +106,7 @@ int lt_cmd_render(int argc, char **argv)
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
     const char *path_s = "si-u16", *model_s = "reduced", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
     const char *dump_rows = "top-down";
-    const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "dominant";
+    const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "dominant", *diffuse_s = "map";
     int tile = 0;
     int alpha = 0;
     int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0, hash = 0;
@@ -139,6 +139,7 @@ int lt_cmd_render(int argc, char **argv)
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096,
          .multiple = 2},
         LT_CLI_REFLECT_OPT(&reflect_s),
+        LT_CLI_DIFFUSE_OPT(&diffuse_s),
         {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format f32|f16|rgb9e5 (default: the path's, docs/render.md)",
          .choices = "f32|f16|rgb9e5"},
         {"tile", LT_OPT_INT, &tile, "N", "tile size 32 or 64 (default 32)", .choices = "32|64"},
@@ -180,6 +181,7 @@ int lt_cmd_render(int argc, char **argv)
         lt_cli_error(VERB, "%s", err);
         return 1;
     }
+    lt_session_set_diffuse(s, lt_cli_diffuse(diffuse_s));
     const lt_scene *sc = lt_session_scene(s);
     /* the outputs are named (out/ made) and checked before any table is built or frame rendered: a
      * run that cannot write one of them fails at once and leaves nothing behind; the PNG also
@@ -303,9 +305,16 @@ int lt_cmd_render(int argc, char **argv)
         printf("\n");
         const lt_si_tables *si = lt_session_si(s);
         if (si) {
-            printf("tables: %.1f KB (D slices %.1f KB %s, L_spec %.1f KB %s x %d levels, SH %.1f KB), lobes%s%s%s",
+            char dif[96];
+            if (si->diffuse == LT_SI_DIFFUSE_SH9)
+                snprintf(dif, sizeof dif, "SH %.1f KB", (double)si->sh_bytes / 1024.0);
+            else
+                snprintf(dif, sizeof dif, "L_ms/L_d %.1f KB %d maps %dx%d", (double)si->ldiff.bytes / 1024.0, si->ldiff_maps,
+                         si->ldiff_n, si->ldiff_n);
+            printf("tables: %.1f KB (D slices %.1f KB %s, L_spec %.1f KB %s x %d levels + its %dx%d source %.1f KB, %s), lobes%s%s%s",
                    (double)lt_si_bytes(si) / 1024.0, (double)si->d_bytes / 1024.0, lt_tab_format_name(si->dfmt), (double)si->lspec.bytes / 1024.0,
-                   lt_lfmt_name(si->lspec.fmt), si->lspec.levels, (double)si->sh_bytes / 1024.0,
+                   lt_lfmt_name(si->lspec.fmt), si->lspec.levels, si->lspec.equi_w, si->lspec.equi_h,
+                   (double)si->lspec.equi_bytes / 1024.0, dif,
                    (si->lobes & LT_SI_LOBE_SS) ? " ss" : "", (si->lobes & LT_SI_LOBE_MS) ? " ms" : "",
                    (si->lobes & LT_SI_LOBE_D) ? " d" : "");
             if (path == LT_PATH_SI_FIXED) printf("; si-fixed reads its integer set of %.1f KB", (double)lt_session_table_bytes(s) / 1024.0);

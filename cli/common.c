@@ -84,3 +84,4 @@ int lt_cli_subverbs(const char *verb, const lt_subverb *subs, int argc, char **a
 }
 
 int lt_cli_reflect(const char *s) { return s && strcmp(s, "mirror") == 0 ? LT_SI_REFLECT_MIRROR : LT_SI_REFLECT_DOMINANT; }
+int lt_cli_diffuse(const char *s) { return s && strcmp(s, "sh9") == 0 ? LT_SI_DIFFUSE_SH9 : LT_SI_DIFFUSE_MAP; }

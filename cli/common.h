@@ -33,6 +33,12 @@ typedef struct lt_cli_common {
      .help = "si: L_spec read along the dominant direction or the mirror one", .choices = "dominant|mirror"}
 /* lt_si_reflect of that option's value (NULL: the default, dominant). */
 int lt_cli_reflect(const char *s);
+/* The --env-diffuse option (render/si.h lt_si_diffuse): L_ms and L_d from small maps or SH9.
+ * var: const char ** defaulting to "map". */
+#define LT_CLI_DIFFUSE_OPT(var)                                                                 \
+    {.name = "env-diffuse", .kind = LT_OPT_CHOICE, .dst = (var), .metavar = "D",                \
+     .help = "si: L_ms and L_d from small prefiltered maps (default) or SH9", .choices = "map|sh9"}
+int lt_cli_diffuse(const char *s); /* lt_si_diffuse of that value (NULL: map) */
 
 /* Applies --simd (or LUTRA_SIMD) and checks LUTRA_THREADS. Returns 0, or prints why to stderr and
  * returns -1 (a usage error: exit 2). */

@@ -40,6 +40,7 @@ typedef struct path_entry {
 
 struct lt_session {
     lt_session_opts o;
+    int diffuse; /* lt_si_diffuse of the si paths (lt_session_set_diffuse) */
     lt_scene sc;
     int have_sc;
     lt_mesh *meshes;
@@ -252,7 +253,7 @@ static const lt_path *path_get(lt_session *s, const lt_session_shade *k, char *e
     lt_path_opts o = {.path = k->path, .env = &s->env, .mats = s->mats, .nmat = s->sc.nmaterials,
                       .pool = s->slots[s->cur].pool, .spp = k->spp, .seed = k->seed, .model = k->model,
                       .mu_res = k->mu_res, .lspec_size = k->lspec_size, .lfmt = k->lfmt,
-                      .reflect = (lt_si_reflect)s->o.reflect};
+                      .reflect = (lt_si_reflect)s->o.reflect, .diffuse = (lt_si_diffuse)s->diffuse};
     if (lend(s, k, &o, err, errn) != 0) return NULL;
     lt_path *p = lt_path_prepare(&o, err, errn);
     if (!p) return NULL;
@@ -279,6 +280,13 @@ void lt_session_drop_si(lt_session *s)
     /* release in reverse order of preparation would matter only for lent tables; every lender of
      * an si path is an si path too, and all of them go here together */
     s->npaths = n;
+}
+
+void lt_session_set_diffuse(lt_session *s, int diffuse)
+{
+    if (diffuse == s->diffuse) return;
+    lt_session_drop_si(s);
+    s->diffuse = diffuse;
 }
 
 int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size_t errn)

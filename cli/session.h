@@ -69,6 +69,9 @@ int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size
 /* Frees every si table built so far (a sweep over L_spec sizes would otherwise keep them all);
  * the selection is cleared when it was one of them. */
 void lt_session_drop_si(lt_session *s);
+/* How the si paths read L_ms and L_d (render/si.h lt_si_diffuse; 0, the small maps, when never
+ * called). A change drops the si tables built so far. */
+void lt_session_set_diffuse(lt_session *s, int diffuse);
 /* Renders `frames` frames (>= 0; 0 renders nothing) with the selected shading. times may be NULL. */
 int lt_session_render(lt_session *s, int frames, lt_session_times *times, char *err, size_t errn);
 

@@ -36,7 +36,7 @@ int lt_path_si_tables(lt_path_si_own *s, const lt_path_opts *o, lt_tab_format df
         return 0;
     }
     if (!o->env) return fail(err, errn, "the si paths need an environment");
-    lt_si_opts so = {dfmt, o->lfmt > 0 ? (lt_lfmt)(o->lfmt - 1) : (lt_lfmt)-1, L, 0, 0, o->pool, o->reflect};
+    lt_si_opts so = {dfmt, o->lfmt > 0 ? (lt_lfmt)(o->lfmt - 1) : (lt_lfmt)-1, L, 0, 0, o->pool, o->reflect, o->diffuse, 0};
     if (lt_si_build(&s->base, o->env, o->mats, o->nmat, &so, err, errn) != 0) return -1;
     s->own_base = 1;
     s->si = &s->base;

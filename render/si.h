@@ -14,9 +14,14 @@
  * slice (rho = 0 everywhere: no diffuse; s = 0 everywhere: no multiple scattering). The lerp
  * endpoints of a mu interval share one 32-bit word (16-bit formats) so a lookup is one gather.
  *
- * L_ms and L_d are SH9 with zonal coefficients computed per material from its own kernels
- * (K_ms = (1 - E) mu, K_d = (1 - E_spec0) mu, by 32-point Gauss-Legendre), folded into the
- * environment's SH9 once per scene: 2 x 3 x 9 floats per material. L_spec is an octahedral
+ * L_ms and L_d (render/si_diffuse.c, docs/accuracy.md) are, by default, small octahedral maps
+ * (LT_SI_DIFFUSE_SIZE^2, padded as tables/lmap.h) convolved by brute force with each material's
+ * own kernels (K_ms = (1 - E(mu, s)) mu, one kernel for RGB; K_d = (1 - E_spec0(mu, s, r_c)) mu,
+ * one per channel), one map per distinct kernel set in the scene: materials sharing s share their
+ * L_ms map, sharing (s, r_RGB) their L_d map. Both are read at n by one bilinear lookup each,
+ * in L_spec's format. --env-diffuse sh9 keeps the former scheme: SH9 with zonal coefficients of
+ * the same kernels (by 32-point Gauss-Legendre), folded into the environment's SH9 once per
+ * scene, 2 x 3 x 9 floats per material. L_spec is an octahedral
  * GGX-prefiltered map (tables/lmap_spec.h) whose roughness levels are chosen to hit the scene's
  * roughness values where possible (chart: s = k/6, 7 levels), so most materials read one level.
  * L formats: si-f32 -> f32 RGB, si-f16 and si-u16 -> f16 RGB padded to 8 bytes, si-u8 -> RGB9E5.
@@ -48,6 +53,8 @@ typedef struct lt_si_mat {
     float lvl_t;                  /* weight of the second level (0: one level only) */
     int lobes;                    /* LT_SI_LOBE_* present */
     float dom;                    /* L_spec is read along mix(R, n, dom): s^2 (dominant), or 0 (mirror) */
+    int32_t dmap_off[2];          /* LT_SI_DIFFUSE_MAP: first padded texel of the [ms|d] map in ldiff */
+    int equi;                     /* level 0 is read from lspec's equirect source (lvl_off[0] is level 0) */
 } lt_si_mat;
 
 /* An L map in the kernels' layout: texel t of f32 is floats [3t, 3t+3); of f16 the words
@@ -59,6 +66,15 @@ typedef struct lt_si_lmap {
     float s[LT_LMAP_MAX_LEVELS];
     void *data; /* lt_malloc_aligned */
     size_t bytes;
+    /* The mirror level at the source's own resolution (docs/accuracy.md part 2): when equi_w > 0,
+     * the background and every level-0 read of an s = 0 material take the equirect source itself
+     * (u = atan2(x, -z) / 2pi + 1/2, v = acos(y) / pi: tables/env_image.h), bilinear, wrapping in
+     * u and clamped in v exactly as lt_env_bilinear, instead of level 0's octahedral grid. Layout:
+     * equi_h rows of equi_w + 2 texels in fmt, column 0 repeating source column equi_w - 1 and
+     * column equi_w + 1 source column 0, so the wrap costs no per-sample logic. */
+    int equi_w, equi_h;
+    void *equi;
+    size_t equi_bytes;
 } lt_si_lmap;
 
 typedef struct lt_si_tables {
@@ -70,7 +86,12 @@ typedef struct lt_si_tables {
     size_t d_bytes;
     int lobes;        /* union over materials */
     lt_si_lmap lspec;
-    size_t sh_bytes;  /* the per-material SH coefficients actually used */
+    size_t sh_bytes;  /* the per-material SH coefficients actually used (LT_SI_DIFFUSE_SH9) */
+    int diffuse;      /* lt_si_diffuse */
+    lt_si_lmap ldiff; /* LT_SI_DIFFUSE_MAP: the L_ms and L_d maps, in lspec's format (off/n unused) */
+    int32_t ldiff_n;  /* their interior size */
+    int ldiff_maps;   /* how many */
+    double ldiff_ms;  /* time to build them (part of build_ms) */
     double build_ms;  /* time to build everything here */
     double lspec_ms;  /* of which the L_spec prefilter */
 } lt_si_tables;
@@ -86,6 +107,13 @@ typedef enum lt_si_reflect {
     LT_SI_REFLECT_MIRROR = 1,   /* the plain mirror direction R, for measuring the difference */
 } lt_si_reflect;
 
+/* How L_ms and L_d are read (the header's comment; docs/accuracy.md has bytes and errors). */
+typedef enum lt_si_diffuse {
+    LT_SI_DIFFUSE_MAP = 0, /* the default: small prefiltered maps per kernel */
+    LT_SI_DIFFUSE_SH9 = 1, /* SH9, 27 floats per lobe and material */
+} lt_si_diffuse;
+#define LT_SI_DIFFUSE_SIZE 32 /* interior size of the L_ms / L_d maps (docs/accuracy.md) */
+
 typedef struct lt_si_opts {
     lt_tab_format dfmt;
     lt_lfmt lfmt;      /* <0: the path's default (lt_si_default_lfmt) */
@@ -94,6 +122,8 @@ typedef struct lt_si_opts {
     int lspec_levels;  /* 0: chosen from the materials' roughness */
     lt_pool *pool;
     lt_si_reflect reflect; /* 0: dominant direction */
+    lt_si_diffuse diffuse; /* 0: maps */
+    int diffuse_size;      /* L_ms / L_d map size (0: LT_SI_DIFFUSE_SIZE) */
 } lt_si_opts;
 
 lt_lfmt lt_si_default_lfmt(lt_tab_format dfmt);
@@ -111,7 +141,18 @@ void lt_si_free(lt_si_tables *t);
 int lt_si_rebuild_d(lt_si_tables *out, const lt_si_tables *base, const lt_material *mats, int mu_res, lt_pool *pool,
                     char *err, size_t errn);
 void lt_si_free_d(lt_si_tables *t);
-size_t lt_si_bytes(const lt_si_tables *t); /* D slices + L_spec + SH coefficients */
+size_t lt_si_bytes(const lt_si_tables *t); /* D slices + L_spec + SH coefficients or L_ms / L_d maps */
+
+/* si_diffuse.c: the L_ms / L_d maps of t's materials (t->mat[].lobes set) from env's pyramid
+ * level at most 4 size wide, in format fmt; fills t->ldiff*, t->mat[].dmap_off. 0 or -1. */
+struct lt_env_pyramid;
+int lt_si_diffuse_build(lt_si_tables *t, const struct lt_env_pyramid *pyr, const lt_material *mats, int size,
+                        lt_lfmt fmt, lt_pool *pool);
+/* Stores texel t of a kernel-layout map (the layouts of lt_si_lmap) from rgb (>= 0, finite). */
+void lt_si_lmap_put(void *data, lt_lfmt fmt, size_t t, const float rgb[3]);
+
+/* Adds env (equirect) to m as its level-0 source (the layout above), in m's format. 0 or -1. */
+int lt_si_lmap_add_equi(lt_si_lmap *m, const lt_image *env);
 
 /* Converts an f32 lt_lmap into the kernel layout in fmt. */
 int lt_si_lmap_from(lt_si_lmap *out, const lt_lmap *src, lt_lfmt fmt);
@@ -126,10 +167,11 @@ void lt_si_shade(const lt_si_tables *t, int m, int n, const float *const p[3], c
 /* The same, writing (r, g, b, 1) of slot i straight to rgba + 4 pix[i] for i < n (nothing else). */
 void lt_si_shade_rgba(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
                       const float eye[3], const int32_t *pix, float *rgba);
-/* The background lookup: level 0 of map (the mirror level, bilinear) into every background pixel
- * of the rectangle, along its primary rays; returns how many. */
+/* The background lookup: level 0 of map (the mirror level, bilinear; its equirect source when it
+ * has one) into every background pixel of the rectangle, along its primary rays; returns how many. */
 int lt_tile_background(const lt_si_lmap *map, const lt_tile_bg *r);
-/* Background: n directions d (SoA, need not be unit) -> level 0 of map (the mirror level). */
+/* Background: n directions d (SoA, need not be unit) -> level 0 of map (the mirror level, or its
+ * equirect source). */
 void lt_si_background(const lt_si_lmap *map, int n, const float *const d[3], float *const out[3]);
 
 #endif

@@ -44,6 +44,7 @@ int lt_si_choose_levels(const lt_material *mats, int n)
 void lt_si_lmap_free(lt_si_lmap *m)
 {
     if (m->data) lt_free_aligned(m->data);
+    if (m->equi) lt_free_aligned(m->equi);
     memset(m, 0, sizeof *m);
 }
 
@@ -68,20 +69,49 @@ int lt_si_lmap_from(lt_si_lmap *out, const lt_lmap *src, lt_lfmt fmt)
     for (size_t t = 0; t < src->texels; t++) {
         float rgb[3];
         lt_lfmt_decode(src->fmt, (const unsigned char *)src->data + t * lt_lfmt_bytes(src->fmt), rgb);
-        for (int c = 0; c < 3; c++)
-            if (!(rgb[c] >= 0)) rgb[c] = 0; /* also NaN */
-        if (fmt == LT_LFMT_F32) {
-            float *f = (float *)out->data + 3 * t;
-            for (int c = 0; c < 3; c++) f[c] = rgb[c] < 3.0e38f ? rgb[c] : 3.0e38f;
-        } else if (fmt == LT_LFMT_F16) {
-            uint32_t *w = (uint32_t *)out->data + 2 * t;
-            w[0] = (uint32_t)lt_half_from_float(rgb[0]) | ((uint32_t)lt_half_from_float(rgb[1]) << 16);
-            w[1] = (uint32_t)lt_half_from_float(rgb[2]);
-        } else {
-            ((uint32_t *)out->data)[t] = lt_rgb9e5_encode(rgb);
-        }
+        lt_si_lmap_put(out->data, fmt, t, rgb);
     }
     return 0;
+}
+
+int lt_si_lmap_add_equi(lt_si_lmap *m, const lt_image *env)
+{
+    const lt_lfmt fmt = m->fmt;
+    size_t tb = fmt == LT_LFMT_F32 ? 12 : fmt == LT_LFMT_F16 ? 8 : 4;
+    if (env->w < 1 || env->h < 1 || env->w > (1 << 16) || env->h > (1 << 16)) return -1;
+    const int W = env->w, H = env->h, S = W + 2;
+    size_t texels = (size_t)S * H;
+    if (texels > (size_t)INT32_MAX / 4) return -1;
+    void *d = lt_malloc_aligned(texels * tb + 64, 64); /* + 64: a gather pair past the last texel */
+    if (!d) return -1;
+    memset(d, 0, texels * tb + 64);
+    for (int y = 0; y < H; y++)
+        for (int c = 0; c < S; c++) {
+            int x = c == 0 ? W - 1 : c == S - 1 ? 0 : c - 1;
+            lt_si_lmap_put(d, fmt, (size_t)y * S + c, env->rgb + 3 * ((size_t)y * W + x));
+        }
+    if (m->equi) lt_free_aligned(m->equi);
+    m->equi = d;
+    m->equi_w = W;
+    m->equi_h = H;
+    m->equi_bytes = texels * tb;
+    return 0;
+}
+
+void lt_si_lmap_put(void *data, lt_lfmt fmt, size_t t, const float in[3])
+{
+    float rgb[3];
+    for (int c = 0; c < 3; c++) rgb[c] = in[c] >= 0 ? in[c] : 0; /* also NaN */
+    if (fmt == LT_LFMT_F32) {
+        float *f = (float *)data + 3 * t;
+        for (int c = 0; c < 3; c++) f[c] = rgb[c] < 3.0e38f ? rgb[c] : 3.0e38f;
+    } else if (fmt == LT_LFMT_F16) {
+        uint32_t *w = (uint32_t *)data + 2 * t;
+        w[0] = (uint32_t)lt_half_from_float(rgb[0]) | ((uint32_t)lt_half_from_float(rgb[1]) << 16);
+        w[1] = (uint32_t)lt_half_from_float(rgb[2]);
+    } else {
+        ((uint32_t *)data)[t] = lt_rgb9e5_encode(rgb);
+    }
 }
 
 /* ---- per-material baking ---- */
@@ -329,10 +359,14 @@ void lt_si_free(lt_si_tables *t)
     lt_free(t->mat);
     if (t->d) lt_free_aligned(t->d);
     lt_si_lmap_free(&t->lspec);
+    lt_si_lmap_free(&t->ldiff);
     memset(t, 0, sizeof *t);
 }
 
-size_t lt_si_bytes(const lt_si_tables *t) { return t->d_bytes + t->lspec.bytes + t->sh_bytes; }
+size_t lt_si_bytes(const lt_si_tables *t)
+{
+    return t->d_bytes + t->lspec.bytes + t->lspec.equi_bytes + t->sh_bytes + t->ldiff.bytes;
+}
 
 static int fail(char *err, size_t errn, const char *msg)
 {
@@ -404,7 +438,8 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         }
     }
     lt_free(A);
-    t->sh_bytes = (size_t)nsh * 27 * sizeof(float);
+    t->diffuse = o->diffuse == LT_SI_DIFFUSE_SH9 ? LT_SI_DIFFUSE_SH9 : LT_SI_DIFFUSE_MAP;
+    if (t->diffuse == LT_SI_DIFFUSE_SH9) t->sh_bytes = (size_t)nsh * 27 * sizeof(float);
 
     uint64_t tl = lt_clock_ns();
     lt_env_pyramid pyr;
@@ -417,6 +452,17 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
                         o->pool, NULL, NULL};
     lt_lmap ls;
     int rc = lt_lspec_build(&ls, &pyr, &lo);
+    if (rc == 0 && t->diffuse == LT_SI_DIFFUSE_MAP && (t->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D))) {
+        uint64_t td = lt_clock_ns();
+        int ds = o->diffuse_size > 0 ? o->diffuse_size : LT_SI_DIFFUSE_SIZE;
+        if (lt_si_diffuse_build(t, &pyr, mats, ds, lfmt, o->pool) != 0) {
+            lt_lmap_free(&ls);
+            lt_env_pyramid_free(&pyr);
+            lt_si_free(t);
+            return fail(err, errn, "cannot build the L_ms / L_d maps (bad size or out of memory)");
+        }
+        t->ldiff_ms = lt_clock_ms_since(td);
+    }
     lt_env_pyramid_free(&pyr);
     if (rc != 0) {
         lt_si_free(t);
@@ -424,11 +470,12 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
     }
     rc = lt_si_lmap_from(&t->lspec, &ls, lfmt);
     lt_lmap_free(&ls);
+    if (rc == 0) rc = lt_si_lmap_add_equi(&t->lspec, env);
     if (rc != 0) {
         lt_si_free(t);
         return fail(err, errn, "out of memory converting L_spec");
     }
-    t->lspec_ms = lt_clock_ms_since(tl);
+    t->lspec_ms = lt_clock_ms_since(tl) - t->ldiff_ms;
     for (int m = 0; m < nmat; m++) {
         lt_si_mat *mm = &t->mat[m];
         float s = mats[m].s > 0 ? (mats[m].s < 1 ? mats[m].s : 1) : 0;
@@ -447,6 +494,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         mm->lvl_off[1] = t->lspec.off[k1];
         mm->lvl_n[1] = t->lspec.n[k1];
         mm->lvl_t = ft;
+        mm->equi = k0 == 0 && t->lspec.equi != NULL;
         mm->dom = o->reflect == LT_SI_REFLECT_MIRROR ? 0.0f : s * s;
     }
     t->build_ms = lt_clock_ms_since(t0);

@@ -8,8 +8,10 @@
  *     is in Q2.30 (off30, rng30).
  *   - L_spec: the f16 map of si-u16 re-encoded as RGBM16 (fixedpoint/hdr.h; exact Q16.16 decode,
  *     range 0..32767.5, so the venice_sunset sun ~6500 and the studio sun 5000 fit).
- *   - L_ms, L_d: the per-material SH9 of si-u16 with the SH constants folded in, Q16.16 (clamped to
- *     +-2^27, i.e. +-2048: far above any projected environment here).
+ *   - L_ms, L_d: si-u16's small maps (render/si.h LT_SI_DIFFUSE_MAP, the default) re-encoded as
+ *     RGBM16 like L_spec and read bilinearly at n's octahedral texel; or, with --env-diffuse sh9,
+ *     the per-material SH9 of si-u16 with the SH constants folded in, Q16.16 (clamped to +-2^27,
+ *     i.e. +-2048: far above any projected environment here).
  *
  * Integer boundary (per frame, outside the per-pixel loop, float allowed in path_si_fixed.c):
  *   - every world vertex: position relative to the eye and normal, each scaled by one per-frame
@@ -42,6 +44,7 @@ typedef struct lt_sifx_mat {
     int32_t lvl_t;            /* Q16w weight of the second (0: one level) */
     int32_t dom30;            /* dominant-direction weight (lt_si_mat.dom) in Q1.30: R' = R + dom (n - R) */
     int lobes;                /* LT_SI_LOBE_* */
+    lt_fx_hdrmap dmap[2];     /* LT_SI_DIFFUSE_MAP: the RGBM16 [ms|d] maps read at n */
 } lt_sifx_mat;
 
 typedef struct lt_sifx_tables {
@@ -55,12 +58,16 @@ typedef struct lt_sifx_tables {
     lt_fx_hdrmap lvl[LT_LMAP_MAX_LEVELS];
     int32_t lvl_n[LT_LMAP_MAX_LEVELS]; /* interior size N of each level */
     size_t sh_bytes;
+    int diffuse;        /* lt_si_diffuse of the si-u16 build */
+    uint16_t *denv;     /* LT_SI_DIFFUSE_MAP: the L_ms / L_d maps in RGBM16, si's ldiff layout */
+    size_t denv_bytes;
+    int32_t dmap_n;     /* their interior size */
 } lt_sifx_tables;
 
 /* From an si build with dfmt LT_TAB_U16 (its L_spec in any format). Returns 0 or -1 (err). */
 int lt_sifx_build(lt_sifx_tables *fx, const lt_si_tables *si, char *err, size_t errn);
 void lt_sifx_free(lt_sifx_tables *fx);
-size_t lt_sifx_bytes(const lt_sifx_tables *fx); /* D slices + RGBM16 L_spec + SH */
+size_t lt_sifx_bytes(const lt_sifx_tables *fx); /* D slices + RGBM16 L_spec + SH or L_ms / L_d maps */
 
 /* ---- the per-pixel kernels (si_fixed_px.nofp.c): integers in, Q16.16 RGB out ----
  * vert: per vertex 6 int32 (position - eye, normal), each at one per-frame scale.

@@ -22,10 +22,40 @@ void lt_sifx_free(lt_sifx_tables *fx)
     lt_free(fx->mat);
     if (fx->d) lt_free_aligned(fx->d);
     if (fx->env) lt_free_aligned(fx->env);
+    if (fx->denv) lt_free_aligned(fx->denv);
     memset(fx, 0, sizeof *fx);
 }
 
-size_t lt_sifx_bytes(const lt_sifx_tables *fx) { return fx->d_bytes + fx->env_bytes + fx->sh_bytes; }
+size_t lt_sifx_bytes(const lt_sifx_tables *fx) { return fx->d_bytes + fx->env_bytes + fx->sh_bytes + fx->denv_bytes; }
+
+/* Texel t of a kernel-layout map (render/si.h), as float RGB. */
+static void texel_rgb(const lt_si_lmap *ls, size_t t, float rgb[3])
+{
+    if (ls->fmt == LT_LFMT_F32) {
+        memcpy(rgb, (const float *)ls->data + 3 * t, 3 * sizeof(float));
+    } else if (ls->fmt == LT_LFMT_F16) {
+        const uint32_t *w = (const uint32_t *)ls->data + 2 * t;
+        rgb[0] = lt_half_to_float((uint16_t)(w[0] & 0xffffu));
+        rgb[1] = lt_half_to_float((uint16_t)(w[0] >> 16));
+        rgb[2] = lt_half_to_float((uint16_t)(w[1] & 0xffffu));
+    } else {
+        lt_rgb9e5_decode(((const uint32_t *)ls->data)[t], rgb);
+    }
+}
+
+/* RGBM16 copy of n texels of ls (+ 64 bytes of slack for the SIMD word reads); NULL: out of memory */
+static uint16_t *rgbm16_of(const lt_si_lmap *ls, size_t texels)
+{
+    uint16_t *o = lt_malloc_aligned(texels * 8 + 64, 64);
+    if (!o) return NULL;
+    memset(o, 0, texels * 8 + 64);
+    for (size_t t = 0; t < texels; t++) {
+        float rgb[3];
+        texel_rgb(ls, t, rgb);
+        lt_fx_rgbm16_encode(rgb, o + 4 * t);
+    }
+    return o;
+}
 
 static int32_t q_round(double x, double scale, double lo, double hi)
 {
@@ -104,27 +134,31 @@ int lt_sifx_build(lt_sifx_tables *fx, const lt_si_tables *si, char *err, size_t 
         size_t e = (size_t)ls->off[k] + (size_t)(ls->n[k] + 2) * (size_t)(ls->n[k] + 2);
         texels = e > texels ? e : texels;
     }
-    fx->env = lt_malloc_aligned(texels * 8 + 64, 64);
+    fx->env = rgbm16_of(ls, texels);
     if (!fx->env) {
         lt_sifx_free(fx);
         return fail(err, errn, "out of memory for the RGBM16 environment");
     }
-    memset(fx->env, 0, texels * 8 + 64);
     fx->env_bytes = texels * 8;
-    for (size_t t = 0; t < texels; t++) {
-        float rgb[3];
-        if (ls->fmt == LT_LFMT_F32) {
-            memcpy(rgb, (const float *)ls->data + 3 * t, sizeof rgb);
-        } else if (ls->fmt == LT_LFMT_F16) {
-            const uint32_t *w = (const uint32_t *)ls->data + 2 * t;
-            rgb[0] = lt_half_to_float((uint16_t)(w[0] & 0xffffu));
-            rgb[1] = lt_half_to_float((uint16_t)(w[0] >> 16));
-            rgb[2] = lt_half_to_float((uint16_t)(w[1] & 0xffffu));
-        } else {
-            lt_rgb9e5_decode(((const uint32_t *)ls->data)[t], rgb);
+    fx->diffuse = si->diffuse;
+    if (si->diffuse == LT_SI_DIFFUSE_MAP && si->ldiff_maps > 0) {
+        const int32_t dmn = si->ldiff_n;
+        size_t dt = (size_t)si->ldiff_maps * (size_t)(dmn + 2) * (size_t)(dmn + 2);
+        fx->denv = rgbm16_of(&si->ldiff, dt);
+        if (!fx->denv) {
+            lt_sifx_free(fx);
+            return fail(err, errn, "out of memory for the RGBM16 L_ms / L_d maps");
         }
-        lt_fx_rgbm16_encode(rgb, fx->env + 4 * t);
+        fx->denv_bytes = dt * 8;
+        fx->dmap_n = dmn;
+        for (int m = 0; m < si->nmat; m++)
+            for (int j = 0; j < 2; j++) {
+                lt_fx_hdrmap *h = &fx->mat[m].dmap[j];
+                h->texels = fx->denv + 4 * (size_t)si->mat[m].dmap_off[j];
+                h->w = h->h = h->stride = dmn + 2;
+            }
     }
+    if (si->diffuse == LT_SI_DIFFUSE_MAP) fx->sh_bytes = 0;
     fx->levels = ls->levels;
     for (int k = 0; k < ls->levels; k++) {
         fx->lvl[k].texels = fx->env + 4 * (size_t)ls->off[k];

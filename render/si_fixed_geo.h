@@ -1,7 +1,7 @@
 /* render/si_fixed_geo.h: the per-pixel geometry of si-fixed (render/si_fixed.h), the part of
  * lt_sifx_shade_px before the table and map fetches, for a chunk of up to LT_SIFX_CHUNK pixels:
  * interpolation of position and normal, the Q1.30 normalisations, n.v, reflect, the octahedral
- * texel coordinates of both L_spec levels, and the SH9 sums.
+ * texel coordinates of both L_spec levels and of n in the L_ms / L_d maps, or the SH9 sums.
  *
  * Two implementations compute the same int32 values bit for bit (tests/core/test_si_fixed_geo.c):
  *   - lt_sifx_geo_px (si_fixed_px.nofp.c): scalar, -mgeneral-regs-only, the fallback;
@@ -23,12 +23,14 @@ typedef struct lt_sifx_geo {
     int32_t cmu[LT_SIFX_CHUNK];              /* mu (mu_res - 1), Q16.16: the D-slice coordinate */
     int32_t x0[LT_SIFX_CHUNK], y0[LT_SIFX_CHUNK]; /* texel coordinates of R, level mat.lvl[0] */
     int32_t x1[LT_SIFX_CHUNK], y1[LT_SIFX_CHUNK]; /* and level mat.lvl[1] */
-    int32_t e[2][3][LT_SIFX_CHUNK];          /* [ms|d][channel] SH9 irradiance, Q16.16, >= 0 */
+    int32_t e[2][3][LT_SIFX_CHUNK];          /* [ms|d][channel] SH9 irradiance, Q16.16, >= 0 (SH9) */
+    int32_t xn[LT_SIFX_CHUNK], yn[LT_SIFX_CHUNK]; /* texel coordinates of n in the L_ms / L_d maps (maps) */
 } lt_sifx_geo;
 
 /* Pixels 0..k-1 (k <= LT_SIFX_CHUNK) of material m: tri 3 vertex indices and b 2 Q0.30
  * barycentrics per pixel, as lt_sifx_shade_px. Only the outputs of the material's lobes are
- * written (x, y for LT_SI_LOBE_SS, e for MS | D; cmu always). */
+ * written (x, y for LT_SI_LOBE_SS; for MS | D, xn, yn with the small maps, e with SH9; cmu
+ * always). */
 void lt_sifx_geo_px(const lt_sifx_tables *t, int m, int k, const int32_t *vert, const int32_t *tri,
                     const int32_t *b, lt_sifx_geo *g);
 

@@ -113,7 +113,14 @@ static void geo_vec(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
         lt_vi_storeu(g->x1 + i, texel_of(oa, n1));
         lt_vi_storeu(g->y1 + i, texel_of(ob, n1));
     }
-    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) geo_sh(mm, nn, i, g);
+    if ((mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) && t->diffuse == LT_SI_DIFFUSE_MAP) {
+        lt_vi na, nb;
+        octa_ab(nn, &na, &nb);
+        lt_vi_storeu(g->xn + i, texel_of(na, t->dmap_n));
+        lt_vi_storeu(g->yn + i, texel_of(nb, t->dmap_n));
+    } else if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
+        geo_sh(mm, nn, i, g);
+    }
 }
 
 void LT_SIMD_FN(lt_sifx_geo_n)(const lt_sifx_tables *t, int m, int k, const int32_t *vert, const int32_t *tri,

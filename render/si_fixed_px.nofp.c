@@ -201,7 +201,14 @@ static void geo_one(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
         g->x1[j] = texel_of(oa, n1);
         g->y1[j] = texel_of(ob, n1);
     }
-    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) geo_sh(mm, nn, j, g);
+    if ((mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) && t->diffuse == LT_SI_DIFFUSE_MAP) {
+        int32_t na, nb; /* |nn|_1 <= sqrt(3) 2^30 < 2^31, as octa_ab needs */
+        octa_ab(nn, &na, &nb);
+        g->xn[j] = texel_of(na, t->dmap_n);
+        g->yn[j] = texel_of(nb, t->dmap_n);
+    } else if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
+        geo_sh(mm, nn, j, g);
+    }
 }
 
 void lt_sifx_geo_px(const lt_sifx_tables *t, int m, int k, const int32_t *vert, const int32_t *tri,
@@ -258,6 +265,10 @@ void lt_sifx_shade_px(const lt_sifx_tables *t, int m, int n, const int32_t *vert
         }
         for (int lobe = 0; lobe < 2; lobe++) {
             if (!(lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
+            if (t->diffuse == LT_SI_DIFFUSE_MAP) { /* the map in place of the SH9 sums */
+                int32_t *o[3] = {E[lobe][0], E[lobe][1], E[lobe][2]};
+                lt_fx_hdr_bilinear_n(&mm->dmap[lobe], k, g.xn, g.yn, o);
+            }
             for (int c = 0; c < 3; c++) {
                 const int q = 3 + 3 * lobe + c;
                 lt_fx_lut_fetch_n(&mm->d[q], k, cm, U);

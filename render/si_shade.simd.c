@@ -151,6 +151,64 @@ LT_FETCH rgb_v bilinear(const lt_si_lmap *map, const int lf, int32_t off, int32_
     return o;
 }
 
+/* atan2(y, x) in [-pi, pi]: the argument reduced to a = min / max in [0, 1], atan(a) by
+ * Abramowitz and Stegun 4.4.49 (degree 16, |error| <= 2e-8 rad, below float rounding of the result),
+ * then the octant. (0, 0) and NaN give 0. At the 1024-wide venice map 2e-8 rad is 3e-6 texel. */
+static inline lt_vf atan2_v(lt_vf y, lt_vf x)
+{
+    const lt_vf zero = lt_vf_zero(), one = lt_vf_set1(1.0f);
+    lt_vf ax = lt_vf_abs(x), ay = lt_vf_abs(y);
+    lt_vf mx = lt_vf_max(ax, ay), mn = lt_vf_min(ax, ay);
+    lt_vi ok = lt_vf_gt(mx, zero);
+    lt_vf a = lt_vf_select(ok, lt_vf_div(mn, lt_vf_select(ok, mx, one)), zero);
+    lt_vf s = lt_vf_mul(a, a);
+    lt_vf p = lt_vf_set1(0.0028662257f);
+    p = lt_vf_fma(p, s, lt_vf_set1(-0.0161657367f));
+    p = lt_vf_fma(p, s, lt_vf_set1(0.0429096138f));
+    p = lt_vf_fma(p, s, lt_vf_set1(-0.0752896400f));
+    p = lt_vf_fma(p, s, lt_vf_set1(0.1065626393f));
+    p = lt_vf_fma(p, s, lt_vf_set1(-0.1420889944f));
+    p = lt_vf_fma(p, s, lt_vf_set1(0.1999355085f));
+    p = lt_vf_fma(p, s, lt_vf_set1(-0.3333314528f));
+    p = lt_vf_fma(p, s, one);
+    lt_vf r = lt_vf_mul(a, p);
+    r = lt_vf_select(lt_vf_gt(ay, ax), lt_vf_sub(lt_vf_set1(1.57079632679489662f), r), r);
+    r = lt_vf_select(lt_vf_lt(x, zero), lt_vf_sub(lt_vf_set1(3.14159265358979324f), r), r);
+    return lt_vf_select(lt_vf_lt(y, zero), lt_vf_sub(zero, r), r);
+}
+
+/* Bilinear on map's equirect source along (x, y, z) (need not be unit): lt_env_bilinear at
+ * lt_env_uv_from_dirf's (u, v), on the padded layout of render/si.h. */
+LT_FETCH rgb_v equi_bilinear(const lt_si_lmap *map, const int lf, lt_vf x, lt_vf y, lt_vf z)
+{
+    const lt_vf zero = lt_vf_zero(), one = lt_vf_set1(1.0f), h = lt_vf_set1(0.5f);
+    const int W = map->equi_w, H = map->equi_h;
+    lt_vf u = lt_vf_fma(atan2_v(x, lt_vf_sub(zero, z)), lt_vf_set1(0.159154943091895336f), h);
+    lt_vf rxz = lt_vf_sqrt(lt_vf_fma(x, x, lt_vf_mul(z, z)));
+    lt_vf v = lt_vf_mul(atan2_v(rxz, y), lt_vf_set1(0.318309886183790672f));
+    u = lt_vf_clamp(u, zero, one);
+    v = lt_vf_clamp(v, zero, one);
+    lt_vf fx = lt_vf_fma(u, lt_vf_set1((float)W), h);              /* padded column: source + 1 */
+    lt_vf fy = lt_vf_fma(v, lt_vf_set1((float)H), lt_vf_set1(-0.5f));
+    lt_vf flx = lt_vf_floor(fx), fly = lt_vf_floor(fy);
+    lt_vf tx = lt_vf_sub(fx, flx), ty = lt_vf_sub(fy, fly);
+    lt_vi x0 = lt_vi_min(lt_vi_max(lt_vf_to_vi(flx), lt_vi_zero()), lt_vi_set1(W));
+    lt_vi yi = lt_vf_to_vi(fly), ymax = lt_vi_set1(H - 1);
+    lt_vi y0 = lt_vi_min(lt_vi_max(yi, lt_vi_zero()), ymax);
+    lt_vi y1 = lt_vi_min(lt_vi_max(lt_vi_add(yi, lt_vi_set1(1)), lt_vi_zero()), ymax);
+    lt_vi stride = lt_vi_set1(W + 2);
+    lt_si_lmap view = *map;
+    view.data = map->equi;
+    rgb_v a, b, c, d;
+    texel_pair(&view, lf, lt_vi_add(lt_vi_mullo(y0, stride), x0), &a, &b);
+    texel_pair(&view, lf, lt_vi_add(lt_vi_mullo(y1, stride), x0), &c, &d);
+    rgb_v o;
+    o.r = lt_vf_lerp(lt_vf_lerp(a.r, b.r, tx), lt_vf_lerp(c.r, d.r, tx), ty);
+    o.g = lt_vf_lerp(lt_vf_lerp(a.g, b.g, tx), lt_vf_lerp(c.g, d.g, tx), ty);
+    o.b = lt_vf_lerp(lt_vf_lerp(a.b, b.b, tx), lt_vf_lerp(c.b, d.b, tx), ty);
+    return o;
+}
+
 /* Lerped slice value of one D quantity in present-slot order. */
 LT_FETCH lt_vf dfetch(const lt_si_tables *t, const int df, const lt_si_mat *mm, int slot, int q, lt_vi i, lt_vf f)
 {
@@ -242,7 +300,7 @@ static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_table
         }
         lt_vf u, v;
         octa(rx, ry, rz, &u, &v);
-        rgb_v L = bilinear(&t->lspec, lf, mm->lvl_off[0], mm->lvl_n[0], u, v);
+        rgb_v L = mm->equi ? equi_bilinear(&t->lspec, lf, rx, ry, rz) : bilinear(&t->lspec, lf, mm->lvl_off[0], mm->lvl_n[0], u, v);
         if (mm->lvl_t > 0) {
             rgb_v L1 = bilinear(&t->lspec, lf, mm->lvl_off[1], mm->lvl_n[1], u, v);
             L.r = lt_vf_lerp(L.r, L1.r, lvt);
@@ -253,7 +311,23 @@ static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_table
         acc_g = lt_vf_mul(L.g, dfetch(t, df, mm, slot_ss + 1, 1, xi, fr));
         acc_b = lt_vf_mul(L.b, dfetch(t, df, mm, slot_ss + 2, 2, xi, fr));
     }
-    if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
+    if ((lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) && t->diffuse == LT_SI_DIFFUSE_MAP) {
+        /* the material's own L_ms / L_d maps at n (si_diffuse.c), in L_spec's format */
+        lt_vf u, v;
+        octa(nx, ny, nz, &u, &v);
+        if (lobes & LT_SI_LOBE_MS) {
+            rgb_v L = bilinear(&t->ldiff, lf, mm->dmap_off[0], t->ldiff_n, u, v);
+            acc_r = lt_vf_fma(L.r, dfetch(t, df, mm, slot_ms + 0, 3, xi, fr), acc_r);
+            acc_g = lt_vf_fma(L.g, dfetch(t, df, mm, slot_ms + 1, 4, xi, fr), acc_g);
+            acc_b = lt_vf_fma(L.b, dfetch(t, df, mm, slot_ms + 2, 5, xi, fr), acc_b);
+        }
+        if (lobes & LT_SI_LOBE_D) {
+            rgb_v L = bilinear(&t->ldiff, lf, mm->dmap_off[1], t->ldiff_n, u, v);
+            acc_r = lt_vf_fma(L.r, dfetch(t, df, mm, slot_d + 0, 6, xi, fr), acc_r);
+            acc_g = lt_vf_fma(L.g, dfetch(t, df, mm, slot_d + 1, 7, xi, fr), acc_g);
+            acc_b = lt_vf_fma(L.b, dfetch(t, df, mm, slot_d + 2, 8, xi, fr), acc_b);
+        }
+    } else if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
         lt_vf b[9];
         b[0] = lt_vf_set1(0.28209479177387814f);
         lt_vf k1 = lt_vf_set1(0.48860251190291992f), k2 = lt_vf_set1(1.0925484305920792f);
@@ -277,7 +351,7 @@ static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_table
             acc_b = lt_vf_fma(sh_dot(mm->sh[1][2], b), dfetch(t, df, mm, slot_d + 2, 8, xi, fr), acc_b);
         }
     }
-rgb_v o = {finite_pos(acc_r), finite_pos(acc_g), finite_pos(acc_b)};
+    rgb_v o = {finite_pos(acc_r), finite_pos(acc_g), finite_pos(acc_b)};
     return o;
 }
 
@@ -442,8 +516,14 @@ LT_FETCH void background_dirs(const lt_si_lmap *map, const int lf, int n, const 
 {
     for (int i = 0; i < n; i += LT_W) {
         lt_vf u, v;
-        octa(lt_vf_loadu(d[0] + i), lt_vf_loadu(d[1] + i), lt_vf_loadu(d[2] + i), &u, &v);
-        rgb_v L = bilinear(map, lf, map->off[0], map->n[0], u, v);
+        lt_vf x = lt_vf_loadu(d[0] + i), y = lt_vf_loadu(d[1] + i), z = lt_vf_loadu(d[2] + i);
+        rgb_v L;
+        if (map->equi) {
+            L = equi_bilinear(map, lf, x, y, z);
+        } else {
+            octa(x, y, z, &u, &v);
+            L = bilinear(map, lf, map->off[0], map->n[0], u, v);
+        }
         lt_vf_storeu(out[0] + i, finite_pos(L.r));
         lt_vf_storeu(out[1] + i, finite_pos(L.g));
         lt_vf_storeu(out[2] + i, finite_pos(L.b));
@@ -484,9 +564,14 @@ LT_FETCH int tile_background(const lt_si_lmap *map, const int lf, const lt_tile_
             lt_vi bg = lt_vi_and(lane, lt_vi_eq(d, none));
             if (!lt_vi_any(bg)) continue;
             lt_vf fx = lt_vf_add(lt_vi_to_vf(lt_vi_add(lt_vi_iota(), lt_vi_set1(x))), lt_vf_set1(0.5f));
-            lt_vf u, v;
-            octa(lt_vf_fma(fx, sx, bx), lt_vf_fma(fx, sy, by), lt_vf_fma(fx, sz, bz), &u, &v);
-            rgb_v L = bilinear(map, lf, map->off[0], map->n[0], u, v);
+            lt_vf u, v, dx = lt_vf_fma(fx, sx, bx), dy = lt_vf_fma(fx, sy, by), dz = lt_vf_fma(fx, sz, bz);
+            rgb_v L;
+            if (map->equi) {
+                L = equi_bilinear(map, lf, dx, dy, dz);
+            } else {
+                octa(dx, dy, dz, &u, &v);
+                L = bilinear(map, lf, map->off[0], map->n[0], u, v);
+            }
             if (lt_vi_all(bg)) { /* the common case: LT_W background pixels in a row */
                 rgb_v c = {finite_pos(L.r), finite_pos(L.g), finite_pos(L.b)};
                 store_rgba_row(frow + (size_t)x * 4, c);

@@ -155,6 +155,7 @@ int lt_conv_src_make(lt_conv_src *c, const lt_image *env)
         return -1;
     }
     c->n = (int)n;
+    c->w = env->w;
     for (int y = 0; y < env->h; y++) {
         double om = lt_env_texel_solid_angle(env->w, env->h, y);
         for (int x = 0; x < env->w; x++) {
@@ -198,6 +199,42 @@ void lt_conv_brute(const lt_conv_src *c, const lt_ktab *k, const float n[3], flo
     }
     for (int q = 0; q < 3; q++) {
         double v = wsum > 0 ? acc[q] / wsum : 0;
+        rgb[q] = (float)(v < 3.0e38 ? v : 3.0e38);
+    }
+}
+
+void lt_conv_brute3(const lt_conv_src *c, const lt_ktab *const k[3], const float n[3], float rgb[3])
+{
+    /* float sums per texel row of the source: the inner loop is the whole cost of a map build
+     * (docs/accuracy.md), and a row of at most a few hundred terms loses nothing in float; the
+     * rows are summed in double. One kernel index per texel serves the three channels. */
+    double acc[3] = {0, 0, 0}, wsum[3] = {0, 0, 0};
+    float r = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    float nn[3] = {n[0] / r, n[1] / r, n[2] / r};
+    const float *k0 = k[0]->k, *k1 = k[1]->k, *k2 = k[2]->k;
+    const int row = c->w > 0 ? c->w : c->n;
+    for (int i0 = 0; i0 < c->n; i0 += row) {
+        float a[3] = {0, 0, 0}, ws[3] = {0, 0, 0};
+        const int i1 = i0 + row < c->n ? i0 + row : c->n;
+        for (int i = i0; i < i1; i++) {
+            const float *d = c->dir + 3 * (size_t)i;
+            float mu = nn[0] * d[0] + nn[1] * d[1] + nn[2] * d[2];
+            if (!(mu > 0)) continue;
+            float f = mu * LT_KTAB_N;
+            int j = (int)f;
+            if (j >= LT_KTAB_N) j = LT_KTAB_N - 1;
+            float t = f - (float)j, om = c->omega[i];
+            const float *l = c->rgb + 3 * (size_t)i;
+            float w0 = (k0[j] + (k0[j + 1] - k0[j]) * t) * om;
+            float w1 = (k1[j] + (k1[j + 1] - k1[j]) * t) * om;
+            float w2 = (k2[j] + (k2[j + 1] - k2[j]) * t) * om;
+            a[0] += w0 * l[0], a[1] += w1 * l[1], a[2] += w2 * l[2];
+            ws[0] += w0, ws[1] += w1, ws[2] += w2;
+        }
+        for (int q = 0; q < 3; q++) acc[q] += a[q], wsum[q] += ws[q];
+    }
+    for (int q = 0; q < 3; q++) {
+        double v = wsum[q] > 0 ? acc[q] / wsum[q] : 0;
         rgb[q] = (float)(v < 3.0e38 ? v : 3.0e38);
     }
 }

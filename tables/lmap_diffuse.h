@@ -48,13 +48,16 @@ void lt_ktab_coeffs(const lt_ktab *t, double A[3]);
 
 /* A source prepared for brute-force convolution: every texel's direction, radiance, solid angle. */
 typedef struct lt_conv_src {
-    int n;
+    int n, w; /* texels, and per source row (lt_conv_brute3 sums a row at a time) */
     float *dir, *rgb, *omega;
 } lt_conv_src;
 int lt_conv_src_make(lt_conv_src *c, const lt_image *env);
 void lt_conv_src_free(lt_conv_src *c);
 /* sum L K(n.w) dw / sum K(n.w) dw over the source's texels. */
 void lt_conv_brute(const lt_conv_src *c, const lt_ktab *k, const float n[3], float rgb[3]);
+/* The same with one kernel per channel (channel q weighted by k[q]; RGB reflectivities give each
+ * channel its own K_d): rgb[q] = sum L_q K_q(n.w) dw / sum K_q(n.w) dw. */
+void lt_conv_brute3(const lt_conv_src *c, const lt_ktab *const k[3], const float n[3], float rgb[3]);
 
 /* Small maps: octahedral N x N at every one of M levels (s_k = k/(M-1)); L_ms one map, L_d nr
  * maps (out[j] for r_j). Brute-force convolution of c (reduce the source first, e.g. to 128x64). */

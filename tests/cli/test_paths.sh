@@ -5,7 +5,9 @@
 # recorded hashes. The contract (f9f1e9a) left all of them as they were at 5003483, the last
 # commit with the per-path frame code; they were recorded again once, when io's UV sphere became
 # the chart's one generator (render/chart.h: double and dmath instead of sinf/cosf, so every
-# vertex moved by an ulp or so and with it every image). The float paths
+# vertex moved by an ulp or so and with it every image); and the si paths' once more for issue 14
+# (L_ms / L_d from small maps instead of SH9, the mirror level and background read from the
+# equirect source: docs/accuracy.md). The float paths
 # differ between backends by design (FMA, rsqrt; docs/render.md), so each backend has its own.
 # A change that alters an image on purpose records the new hashes here and says why in its
 # commit.
@@ -26,27 +28,27 @@ check chart is avx2 "rgba=19f72fe6ae0d4f91 depth=1fc992633265064d normal=c2053d8
 check chart fis scalar "rgba=602390e045ceede4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
 check chart fis sse2 "rgba=602390e045ceede4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
 check chart fis avx2 "rgba=41ba9dd904b1cb74 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f32 scalar "rgba=646b1f39c0552528 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f32 sse2 "rgba=b632b22eb4f8fd89 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f32 avx2 "rgba=c22a1960e08dd7b9 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f16 scalar "rgba=19b1e661010a20d6 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f16 sse2 "rgba=2d01631087bec0f0 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f16 avx2 "rgba=5c609cc1c4918880 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u16 scalar "rgba=d2fbae0b728a2cce depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u16 sse2 "rgba=622d3b023aa0e22d depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u16 avx2 "rgba=b6dc1998ce220bd8 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u8 scalar "rgba=98bb0db46b1b0fcc depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u8 sse2 "rgba=27fdea6c27e3dde4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u8 avx2 "rgba=fd74979111d417d7 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-fixed scalar "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-fixed sse2 "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-fixed avx2 "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 scalar "rgba=aa2ed2a77a29a3bf depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 sse2 "rgba=7abd4fb29a6117a6 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 avx2 "rgba=4390f9fabc2a7365 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 scalar "rgba=8220d0912588e582 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 sse2 "rgba=db89ec423e23b937 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 avx2 "rgba=b7f1a5b8d7d78a98 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 scalar "rgba=194c015dc675ba94 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 sse2 "rgba=96143f569c28c953 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 avx2 "rgba=dd42fe10c1397b8e depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 scalar "rgba=e66c367b18a7507e depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 sse2 "rgba=5319df653dea394f depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 avx2 "rgba=c6bfadc3ef4df44c depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed scalar "rgba=63e4acb31ab650e1 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed sse2 "rgba=63e4acb31ab650e1 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed avx2 "rgba=63e4acb31ab650e1 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
 check extremes is scalar "rgba=1a14a7e96f09a768 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
 check extremes is sse2 "rgba=1a14a7e96f09a768 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
 check extremes is avx2 "rgba=03dd927a0609a7a2 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-u16 scalar "rgba=e849e2ac4c7071e9 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-u16 sse2 "rgba=412bb78ec65792e1 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-u16 avx2 "rgba=d9437db064309e87 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-fixed scalar "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-fixed sse2 "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-fixed avx2 "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 scalar "rgba=d8cb590d2dccd353 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 sse2 "rgba=2743f4cf0aea32b9 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 avx2 "rgba=ad7b4d534c975ed1 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed scalar "rgba=e222d9e3a70f54d6 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed sse2 "rgba=e222d9e3a70f54d6 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed avx2 "rgba=e222d9e3a70f54d6 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"

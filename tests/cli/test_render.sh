@@ -32,6 +32,10 @@ for p in si-f32 si-f16 si-u16 is fis; do
 done
 expect_out "frames median" "median of 3" "$LUTRA" render $F --frames 3 --size 96x64 -o "$T/fr.exr"
 expect_out "tables bytes reported" "tables: [0-9.]+ KB \\(D slices" "$LUTRA" render $F --size 96x64 -o "$T/tb.exr"
+# L_ms / L_d: the small maps by default, SH9 on request (docs/accuracy.md)
+expect_out "env-diffuse map default" "L_ms/L_d [0-9.]+ KB [0-9]+ maps 32x32" "$LUTRA" render $F --size 96x64 -o "$T/dm.exr"
+expect_out "env-diffuse sh9" "source [0-9.]+ KB, SH [0-9.]+ KB\\)" "$LUTRA" render $F --env-diffuse sh9 --size 96x64 -o "$T/ds.exr"
+expect_fail "env-diffuse bad value" "env-diffuse" "$LUTRA" render $F --env-diffuse sh3 --size 96x64 -o "$T/db.exr"
 
 expect_ok "aov layers" "$LUTRA" render $F --size 96x64 --quiet --aov depth,normal,id,overdraw --float -o "$T/aov.exr"
 if command -v exrheader >/dev/null 2>&1; then

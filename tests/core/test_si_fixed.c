@@ -95,7 +95,13 @@ static void test_psnr_vs_u16(void **state)
     (void)state;
     fix f;
     fix_make(&f, 1.0f);
+    /* si-fixed keeps the octahedral mirror level (docs/accuracy.md part 2): its arithmetic is
+     * measured against si-u16 reading that same level, the equirect source switched off */
+    void *equi = f.si.lspec.equi;
+    f.si.lspec.equi = NULL;
+    for (int m = 0; m < f.si.nmat; m++) f.si.mat[m].equi = 0;
     float *a = render(&f, LT_PATH_SI_FIXED, 1), *b = render(&f, LT_PATH_SI_U16, 1);
+    f.si.lspec.equi = equi;
     uint8_t *mask = covered_mask(&f);
     lt_metrics m;
     assert_int_equal(lt_metrics_compare(a, b, W, H, 4, mask, &m, NULL), 0);

@@ -77,6 +77,9 @@ static void make_tables(lt_sifx_tables *t, lt_sifx_mat *mm)
     mm->lvl[0] = 0;
     mm->lvl[1] = 1;
     mm->lobes = LT_SI_LOBE_SS | LT_SI_LOBE_MS | LT_SI_LOBE_D;
+    /* L_ms / L_d: the small maps (n's texel coordinates) or SH9 (the sums) */
+    t->diffuse = rnd() % 2 ? LT_SI_DIFFUSE_SH9 : LT_SI_DIFFUSE_MAP;
+    t->dmap_n = 32;
     /* the dominant-direction weight s^2: 0 (mirror), 1 (the normal itself), or random */
     uint32_t wsel = rnd() % 4;
     mm->dom30 = wsel == 0 ? 0 : wsel == 1 ? (1 << 30) : (int32_t)(rnd() % ((1u << 30) + 1));
@@ -88,17 +91,18 @@ static void make_tables(lt_sifx_tables *t, lt_sifx_mat *mm)
             }
 }
 
-static int compare(const lt_sifx_geo *want, const lt_sifx_geo *got, int k, const char *name)
+static int compare(const lt_sifx_tables *t, const lt_sifx_geo *want, const lt_sifx_geo *got, int k, const char *name)
 {
-    const int32_t *arr_w[] = {want->cmu, want->x0, want->y0, want->x1, want->y1};
-    const int32_t *arr_g[] = {got->cmu, got->x0, got->y0, got->x1, got->y1};
-    static const char *const names[] = {"cmu", "x0", "y0", "x1", "y1"};
+    const int32_t *arr_w[] = {want->cmu, want->x0, want->y0, want->x1, want->y1, want->xn, want->yn};
+    const int32_t *arr_g[] = {got->cmu, got->x0, got->y0, got->x1, got->y1, got->xn, got->yn};
+    static const char *const names[] = {"cmu", "x0", "y0", "x1", "y1", "xn", "yn"};
+    const int maps = t->diffuse == LT_SI_DIFFUSE_MAP;
     int bad = 0;
-    for (int a = 0; a < 5; a++)
+    for (int a = 0; a < (maps ? 7 : 5); a++)
         for (int j = 0; j < k; j++)
             if (arr_w[a][j] != arr_g[a][j] && bad++ < 8)
                 print_message("%s: %s[%d] = %d, scalar %d\n", name, names[a], j, arr_g[a][j], arr_w[a][j]);
-    for (int l = 0; l < 2; l++)
+    for (int l = 0; l < (maps ? 0 : 2); l++)
         for (int c = 0; c < 3; c++)
             for (int j = 0; j < k; j++)
                 if (want->e[l][c][j] != got->e[l][c][j] && bad++ < 8)
@@ -137,7 +141,7 @@ static void test_lanes_equal_scalar(void **state)
             if (!lt_simd_available((lt_simd_backend)be)) continue;
             memset(&got, 0x5a, sizeof got);
             lt_sifx_geo_lanes((lt_simd_backend)be, &c.t, 0, k, c.vert, c.tri, c.b, &got);
-            bad += compare(&want, &got, k, lt_simd_name((lt_simd_backend)be));
+            bad += compare(&c.t, &want, &got, k, lt_simd_name((lt_simd_backend)be));
             checked += k;
             backends++;
         }
@@ -155,6 +159,7 @@ static void test_edges(void **state)
     static geo_case c;
     make_case(&c, 0);
     for (int j = 0; j < 3; j++) c.tri[j] = 3, c.tri[3 + j] = 6; /* pixel 0: the +y vertex, pixel 1: all zero */
+    c.t.diffuse = LT_SI_DIFFUSE_MAP; /* n's texel in the 32^2 L_ms / L_d maps too */
     lt_sifx_geo g;
     lt_sifx_geo_px(&c.t, 0, 2, c.vert, c.tri, c.b, &g);
     /* vertex 3: position (0, 2^29 - 1, 0), normal (0, -1, 0): v = n = -y, R = -y */
@@ -165,6 +170,10 @@ static void test_edges(void **state)
     assert_int_equal(g.cmu[1], 31 * 65536);
     assert_int_equal(g.x0[1], 128 * 65536 + 32768);
     assert_int_equal(g.y0[1], 256 * 65536 + 32768);
+    assert_int_equal(g.xn[0], 32 * 65536 + 32768); /* n = -y */
+    assert_int_equal(g.yn[0], 32 * 65536 + 32768);
+    assert_int_equal(g.xn[1], 16 * 65536 + 32768); /* n = v = +z */
+    assert_int_equal(g.yn[1], 32 * 65536 + 32768);
 }
 
 int main(void)
