@@ -83,5 +83,10 @@ int lt_cli_subverbs(const char *verb, const lt_subverb *subs, int argc, char **a
     return 2;
 }
 
-int lt_cli_reflect(const char *s) { return s && strcmp(s, "mirror") == 0 ? LT_SI_REFLECT_MIRROR : LT_SI_REFLECT_DOMINANT; }
+int lt_cli_reflect(const char *s)
+{
+    if (s && strcmp(s, "mirror") == 0) return LT_SI_REFLECT_MIRROR;
+    if (s && strcmp(s, "dominant") == 0) return LT_SI_REFLECT_DOMINANT;
+    return LT_SI_REFLECT_CENTROID;
+}
 int lt_cli_diffuse(const char *s) { return s && strcmp(s, "sh9") == 0 ? LT_SI_DIFFUSE_SH9 : LT_SI_DIFFUSE_MAP; }

@@ -32,7 +32,7 @@ typedef struct lt_session_opts {
     int aovs;            /* LT_AOV_* of every frame */
     int lspec_size;      /* L_spec level-0 size (0: LT_LSPEC_DEFAULT_SIZE) */
     const char *data_dir; /* shared data folder (NULL: the scene loader's search) */
-    int reflect;         /* si: lt_si_reflect (0: the dominant direction) */
+    int reflect;         /* si: lt_si_reflect (0: the centroid direction) */
     int tile;            /* tile size 32 or 64 (0: 32) */
     int color;           /* the frames' colour buffer, LT_COLOR_* (0: float RGBA, lt_session_rgba) */
     int no_mask;         /* the frames keep no coverage (LT_AOV_DRAW, lt_session_mask): bench's frames

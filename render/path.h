@@ -71,7 +71,7 @@ typedef struct lt_path_opts {
     int mu_res;                  /* D-slice nodes along mu (0: LT_SI_MU_RES) */
     int lspec_size;              /* L_spec level-0 size, also the background's (0: LT_LSPEC_DEFAULT_SIZE) */
     int lfmt;                    /* 0: the path's default L format, else 1 + lt_lfmt */
-    lt_si_reflect reflect;       /* 0: the dominant direction */
+    lt_si_reflect reflect;       /* 0: the centroid direction */
     lt_si_diffuse diffuse;       /* L_ms / L_d: 0 small maps, or SH9 (render/si.h) */
     /* lent parts: used as they are instead of built */
     const lt_si_tables *si;      /* si paths: tables for these materials in the path's D format */

@@ -44,6 +44,8 @@
 
 enum { LT_SI_LOBE_SS = 1, LT_SI_LOBE_MS = 2, LT_SI_LOBE_D = 4 };
 
+#define LT_SI_CEN_N 32 /* mu nodes of a material's centroid weights (--reflect centroid) */
+
 /* Per-material constants, computed once per scene (never per pixel). */
 typedef struct lt_si_mat {
     float sh[2][3][9];            /* [ms|d][channel][basis]: A_l(band of basis) * the env SH9 */
@@ -52,9 +54,11 @@ typedef struct lt_si_mat {
     int32_t lvl_off[2], lvl_n[2]; /* the two L_spec levels read: first padded texel, interior size */
     float lvl_t;                  /* weight of the second level (0: one level only) */
     int lobes;                    /* LT_SI_LOBE_* present */
-    float dom;                    /* L_spec is read along mix(R, n, dom): s^2 (dominant), or 0 (mirror) */
+    float dom;                    /* L_spec is read along mix(R, n, dom): s^2 (dominant), or 0 (mirror; and centroid) */
     int32_t dmap_off[2];          /* LT_SI_DIFFUSE_MAP: first padded texel of the [ms|d] map in ldiff */
     int equi;                     /* level 0 is read from lspec's equirect source (lvl_off[0] is level 0) */
+    int cen;                      /* LT_SI_REFLECT_CENTROID: read along mix(R, n, cenw(mu)), not dom */
+    float cenw[LT_SI_CEN_N];
 } lt_si_mat;
 
 /* An L map in the kernels' layout: texel t of f32 is floats [3t, 3t+3); of f16 the words
@@ -96,16 +100,24 @@ typedef struct lt_si_tables {
     double lspec_ms;  /* of which the L_spec prefilter */
 } lt_si_tables;
 
-/* The direction L_spec is read along. The split sum prefilters with n = v = R, so at grazing
+/* The direction L_spec is read along. The default is the lobe's centroid, which measured better
+ * than the dominant direction on the chart under studio and venice (docs/accuracy.md). Before it,
+ * the dominant direction. The split sum prefilters with n = v = R, so at grazing
  * angles on rough surfaces the lobe the tables assume points along R while the real one leans
  * toward n; reading along mix(R, n, alpha), alpha = s^2 (Filament's specular dominant direction;
  * Lagarde and de Rousiers 2014, section 4.9.3), measured on chart under venice_sunset against
  * is at 4096 spp: 23.3 -> 26.4 dB (25.2 -> 33.6 dB clamped to [0, 1]); under studio clamped
  * 21.4 -> 25.0 dB, unclamped 4.0 -> 3.3 dB (its tiny 5000 sun); docs/render.md. */
 typedef enum lt_si_reflect {
-    LT_SI_REFLECT_DOMINANT = 0, /* the default */
+    LT_SI_REFLECT_CENTROID = 0, /* the default: mix(R, n, w(mu)) along the lobe's centroid, w tabulated
+                                   per material over mu (si_centroid.c; docs/accuracy.md part 3) */
     LT_SI_REFLECT_MIRROR = 1,   /* the plain mirror direction R, for measuring the difference */
+    LT_SI_REFLECT_DOMINANT = 2, /* mix(R, n, s^2), the former default */
 } lt_si_reflect;
+
+/* w(mu_i), mu_i = i / (n - 1), for roughness s: L_spec read along mix(R, n, w) points along the
+ * lobe's centroid (si_centroid.c). */
+void lt_si_centroid_weights(double s, int n, float *w);
 
 /* How L_ms and L_d are read (the header's comment; docs/accuracy.md has bytes and errors). */
 typedef enum lt_si_diffuse {
@@ -121,7 +133,7 @@ typedef struct lt_si_opts {
     int lspec_samples; /* per texel (0: 128) */
     int lspec_levels;  /* 0: chosen from the materials' roughness */
     lt_pool *pool;
-    lt_si_reflect reflect; /* 0: dominant direction */
+    lt_si_reflect reflect; /* 0: the centroid direction */
     lt_si_diffuse diffuse; /* 0: maps */
     int diffuse_size;      /* L_ms / L_d map size (0: LT_SI_DIFFUSE_SIZE) */
 } lt_si_opts;

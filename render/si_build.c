@@ -495,7 +495,9 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         mm->lvl_n[1] = t->lspec.n[k1];
         mm->lvl_t = ft;
         mm->equi = k0 == 0 && t->lspec.equi != NULL;
-        mm->dom = o->reflect == LT_SI_REFLECT_MIRROR ? 0.0f : s * s;
+        mm->dom = o->reflect == LT_SI_REFLECT_DOMINANT ? s * s : 0.0f;
+        mm->cen = o->reflect == LT_SI_REFLECT_CENTROID && s > 0;
+        if (mm->cen) lt_si_centroid_weights(s, LT_SI_CEN_N, mm->cenw);
     }
     t->build_ms = lt_clock_ms_since(t0);
     return 0;

@@ -45,6 +45,8 @@ typedef struct lt_sifx_mat {
     int32_t dom30;            /* dominant-direction weight (lt_si_mat.dom) in Q1.30: R' = R + dom (n - R) */
     int lobes;                /* LT_SI_LOBE_* */
     lt_fx_hdrmap dmap[2];     /* LT_SI_DIFFUSE_MAP: the RGBM16 [ms|d] maps read at n */
+    int cen;                  /* --reflect centroid: R' = R + w(mu) (n - R), w from cenw30 (Q1.30) */
+    int32_t cenw30[LT_SI_CEN_N];
 } lt_sifx_mat;
 
 typedef struct lt_sifx_tables {

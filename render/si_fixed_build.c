@@ -175,6 +175,8 @@ int lt_sifx_build(lt_sifx_tables *fx, const lt_si_tables *si, char *err, size_t 
         }
         fm->lvl_t = q_round((double)sm->lvl_t, 65536.0, 0.0, 65536.0);
         fm->dom30 = q_round((double)sm->dom, 1073741824.0, 0.0, 1073741824.0);
+        fm->cen = sm->cen;
+        for (int i = 0; i < LT_SI_CEN_N; i++) fm->cenw30[i] = q_round((double)sm->cenw[i], 1073741824.0, 0.0, 1073741824.0);
     }
     return 0;
 }

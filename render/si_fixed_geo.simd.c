@@ -102,7 +102,14 @@ static void geo_vec(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
     if (mm->lobes & LT_SI_LOBE_SS) {
         lt_vi R[3], oa, ob;
         for (int q = 0; q < 3; q++) R[q] = lt_vi_sub(lt_vi_mulshr(d, nn[q], 29), v[q]);
-        if (mm->dom30) { /* the dominant direction, as the scalar kernel */
+        if (mm->cen) { /* the centroid weight, as the scalar kernel */
+            lt_vi x = lt_vi_mulshr(lt_fx_v_clamp(d, zero, k_(ONE30)), k_(LT_SI_CEN_N - 1), 14);
+            lt_vi ci = lt_vi_min(lt_vi_srl(x, 16), k_(LT_SI_CEN_N - 2));
+            lt_vi ca = lt_vi_gather(mm->cenw30, ci), cb = lt_vi_gather(mm->cenw30 + 1, ci);
+            lt_vi w0 = lt_vi_add(ca, lt_vi_mulshr(lt_vi_sub(cb, ca), lt_vi_sub(x, lt_vi_sll(ci, 16)), 16));
+            lt_vi w1 = lt_vi_sub(k_(ONE30), w0);
+            for (int q = 0; q < 3; q++) R[q] = lt_vi_add(lt_vi_mulshr(R[q], w1, 30), lt_vi_mulshr(nn[q], w0, 30));
+        } else if (mm->dom30) { /* the dominant direction, as the scalar kernel */
             const lt_vi w1 = k_(ONE30 - mm->dom30), w0 = k_(mm->dom30);
             for (int q = 0; q < 3; q++) R[q] = lt_vi_add(lt_vi_mulshr(R[q], w1, 30), lt_vi_mulshr(nn[q], w0, 30));
         }

@@ -192,8 +192,14 @@ static void geo_one(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
     if (mm->lobes & LT_SI_LOBE_SS) {
         int32_t R[3], oa, ob; /* R = 2 (n.v) n - v: |R| = 1, so it fits even where 2 d n_q wraps */
         for (int q = 0; q < 3; q++) R[q] = sub32(mulshr(d, nn[q], 29), v[q]);
-        if (mm->dom30) /* the dominant direction (1 - a) R + a n (render/si.h): L1 < sqrt(3) 2^30 */
-            for (int q = 0; q < 3; q++) R[q] = add32(mulshr(R[q], ONE30 - mm->dom30, 30), mulshr(nn[q], mm->dom30, 30));
+        int32_t w = mm->dom30;
+        if (mm->cen) { /* the centroid weight w(mu), lerped in its table at mu (CEN_N - 1) in Q16.16 */
+            int32_t x = mulshr(d < 0 ? 0 : d > ONE30 ? ONE30 : d, LT_SI_CEN_N - 1, 14), i = x >> 16;
+            if (i > LT_SI_CEN_N - 2) i = LT_SI_CEN_N - 2;
+            w = add32(mm->cenw30[i], mulshr(sub32(mm->cenw30[i + 1], mm->cenw30[i]), x - (i << 16), 16));
+        }
+        if (w) /* the dominant or centroid direction (1 - w) R + w n (render/si.h): L1 < sqrt(3) 2^30 */
+            for (int q = 0; q < 3; q++) R[q] = add32(mulshr(R[q], ONE30 - w, 30), mulshr(nn[q], w, 30));
         octa_ab(R, &oa, &ob);
         const int32_t n0 = t->lvl_n[mm->lvl[0]], n1 = t->lvl_n[mm->lvl[1]];
         g->x0[j] = texel_of(oa, n0);

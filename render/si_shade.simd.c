@@ -294,7 +294,15 @@ static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_table
         lt_vf d2 = lt_vf_add(d, d);
         lt_vf rx = lt_vf_sub(lt_vf_mul(d2, nx), vx), ry = lt_vf_sub(lt_vf_mul(d2, ny), vy);
         lt_vf rz = lt_vf_sub(lt_vf_mul(d2, nz), vz);
-        if (mm->dom > 0) { /* the dominant direction (render/si.h); octa() is scale-invariant */
+        if (mm->cen) { /* the centroid direction: w(mu) from the material's table */
+            const float cn = (float)(LT_SI_CEN_N - 1);
+            lt_vf cx = lt_vf_mul(mu, lt_vf_set1(cn));
+            lt_vf cf = lt_vf_min(lt_vf_floor(cx), lt_vf_set1(cn - 1.0f));
+            lt_vi ci = lt_vf_to_vi(cf);
+            lt_vf w = lt_vf_lerp(lt_vf_gather(mm->cenw, ci), lt_vf_gather(mm->cenw, lt_vi_add(ci, lt_vi_set1(1))),
+                                 lt_vf_sub(cx, cf));
+            rx = lt_vf_lerp(rx, nx, w), ry = lt_vf_lerp(ry, ny, w), rz = lt_vf_lerp(rz, nz, w);
+        } else if (mm->dom > 0) { /* the dominant direction (render/si.h); octa() is scale-invariant */
             lt_vf f = lt_vf_set1(mm->dom);
             rx = lt_vf_lerp(rx, nx, f), ry = lt_vf_lerp(ry, ny, f), rz = lt_vf_lerp(rz, nz, f);
         }

@@ -80,6 +80,9 @@ static void make_tables(lt_sifx_tables *t, lt_sifx_mat *mm)
     /* L_ms / L_d: the small maps (n's texel coordinates) or SH9 (the sums) */
     t->diffuse = rnd() % 2 ? LT_SI_DIFFUSE_SH9 : LT_SI_DIFFUSE_MAP;
     t->dmap_n = 32;
+    /* the direction weight: the centroid table (random, non-decreasing is not needed) or dom30 */
+    mm->cen = rnd() % 2;
+    for (int i = 0; i < LT_SI_CEN_N; i++) mm->cenw30[i] = (int32_t)(rnd() % ((1u << 30) + 1));
     /* the dominant-direction weight s^2: 0 (mirror), 1 (the normal itself), or random */
     uint32_t wsel = rnd() % 4;
     mm->dom30 = wsel == 0 ? 0 : wsel == 1 ? (1 << 30) : (int32_t)(rnd() % ((1u << 30) + 1));

@@ -112,7 +112,7 @@ static void compare_rf(const lt_material *m, const lt_image *env, int spp, lt_si
     scene_make(&s, m);
     char err[256];
     lt_si_tables t;
-    lt_si_opts o = {LT_TAB_F32, (lt_lfmt)-1, 64, 128, 0, pool, rf};
+    lt_si_opts o = {LT_TAB_F32, (lt_lfmt)-1, 64, 128, 0, pool, rf, LT_SI_DIFFUSE_MAP, 0};
     assert_int_equal(lt_si_build(&t, env, &s.mat, 1, &o, err, sizeof err), 0);
     lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, LT_AOV_DRAW | LT_AOV_ID, LT_COLOR_F32};
     lt_frame *a = lt_frame_create(&fc, err, sizeof err), *b = lt_frame_create(&fc, err, sizeof err);
@@ -218,13 +218,18 @@ static void test_dominant_direction(void **state)
     for (int k = 0; k < 2; k++) {
         float s = k ? 0.8f : 0.5f;
         lt_material m = {{0, 0, 0}, s, {0.9f, 0.8f, 0.7f}, {0.5f, 0.5f, 0.5f}};
-        double md, xd, mm, xm;
+        double md, xd, mm, xm, mc, xc;
         compare_rf(&m, &env, 256, LT_SI_REFLECT_DOMINANT, &md, &xd, pool);
         compare_rf(&m, &env, 256, LT_SI_REFLECT_MIRROR, &mm, &xm, pool);
-        print_message("metal sphere (s %.1f): mean |diff| / mean: dominant %.4f, mirror %.4f; worst pixel %.4f, %.4f\n",
-                      (double)s, md, mm, xd, xm);
+        compare_rf(&m, &env, 256, LT_SI_REFLECT_CENTROID, &mc, &xc, pool);
+        print_message("metal sphere (s %.1f): mean |diff| / mean: dominant %.4f, mirror %.4f, centroid %.4f; "
+                      "worst pixel %.4f, %.4f, %.4f\n", (double)s, md, mm, mc, xd, xm, xc);
         assert_true(md < mm);
         assert_true(xd < xm);
+        /* the centroid direction, the default: a smaller worst pixel at both s, and a mean at most
+         * 5 % above the dominant one's (measured: 0.0088 vs 0.0157 at s 0.5, 0.0077 vs 0.0075 at 0.8) */
+        assert_true(xc < xd);
+        assert_true(mc < 1.05 * md);
     }
     lt_pool_destroy(pool);
     lt_image_free(&env);
