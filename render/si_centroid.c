@@ -11,9 +11,11 @@
  * C by importance sampling of the distribution of normals on a fixed 64 x 64 midpoint grid (so
  * the table is deterministic): h from D(h)(n.h), l = reflect(-v, h), weight
  * f (n.l) / pdf = G2 (v.h) / (mu (n.h)). Then, with t = tan(angle from n to C),
- * w = k / (k + t), k = sin(theta_v) - t mu, clamped to [0, 1]. */
+ * w = k / (k + t), k = sin(theta_v) - t mu, clamped to [0, 1]. The angle functions are
+ * platform/dmath.h's (si-fixed reads these weights: the same table bits on every target). */
 #include <math.h>
 
+#include "platform/dmath.h"
 #include "render/si.h"
 #include "shading/ggx.h"
 
@@ -33,11 +35,11 @@ void lt_si_centroid_weights(double s, int n, float *w)
         const double sv = sqrt(1.0 - mu * mu), v[3] = {sv, 0.0, mu};
         double cx = 0, cz = 0;
         for (int j1 = 0; j1 < GRID; j1++) {
-            double u1 = (j1 + 0.5) / GRID, th = atan(a * sqrt(u1 / (1.0 - u1)));
-            double st = sin(th), ct = cos(th);
+            double u1 = (j1 + 0.5) / GRID, th = lt_dm_atan2(a * sqrt(u1 / (1.0 - u1)), 1.0);
+            double st = lt_dm_sin(th), ct = lt_dm_cos(th);
             for (int j2 = 0; j2 < GRID; j2++) {
                 double ph = 2.0 * PI_D * (j2 + 0.5) / GRID;
-                double h[3] = {st * cos(ph), st * sin(ph), ct};
+                double h[3] = {st * lt_dm_cos(ph), st * lt_dm_sin(ph), ct};
                 double vh = v[0] * h[0] + v[2] * h[2];
                 if (vh <= 0) continue;
                 double l[3] = {2 * vh * h[0] - v[0], 2 * vh * h[1], 2 * vh * h[2] - v[2]};
