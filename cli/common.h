@@ -27,12 +27,19 @@ typedef struct lt_cli_common {
     {.name = "quiet", .kind = LT_OPT_FLAG, .dst = &(c)->quiet, .help = "no progress output"}
 
 /* The --reflect option of the verbs that build si tables (render, error, budget): the direction
- * L_spec is read along (render/si.h lt_si_reflect). var: const char ** defaulting to "dominant". */
+ * L_spec is read along (render/si.h lt_si_reflect). var: const char ** defaulting to "centroid"
+ * (render; error and budget still default to "dominant" in their own variables). */
 #define LT_CLI_REFLECT_OPT(var)                                                                 \
     {.name = "reflect", .kind = LT_OPT_CHOICE, .dst = (var), .metavar = "D",                    \
-     .help = "si: L_spec read along the dominant direction or the mirror one", .choices = "dominant|mirror"}
-/* lt_si_reflect of that option's value (NULL: the default, dominant). */
+     .help = "si: L_spec read along the dominant direction, the mirror one or the lobe's centroid", .choices = "dominant|mirror|centroid"}
+/* lt_si_reflect of that option's value (NULL: the default, centroid). */
 int lt_cli_reflect(const char *s);
+/* The --env-diffuse option (render/si.h lt_si_diffuse): L_ms and L_d from small maps or SH9.
+ * var: const char ** defaulting to "map". */
+#define LT_CLI_DIFFUSE_OPT(var)                                                                 \
+    {.name = "env-diffuse", .kind = LT_OPT_CHOICE, .dst = (var), .metavar = "D",                \
+     .help = "si: L_ms and L_d from small prefiltered maps (default) or SH9", .choices = "map|sh9"}
+int lt_cli_diffuse(const char *s); /* lt_si_diffuse of that value (NULL: map) */
 
 /* Applies --simd (or LUTRA_SIMD) and checks LUTRA_THREADS. Returns 0, or prints why to stderr and
  * returns -1 (a usage error: exit 2). */

@@ -32,7 +32,7 @@ typedef struct lt_session_opts {
     int aovs;            /* LT_AOV_* of every frame */
     int lspec_size;      /* L_spec level-0 size (0: LT_LSPEC_DEFAULT_SIZE) */
     const char *data_dir; /* shared data folder (NULL: the scene loader's search) */
-    int reflect;         /* si: lt_si_reflect (0: the dominant direction) */
+    int reflect;         /* si: lt_si_reflect (0: the centroid direction) */
     int tile;            /* tile size 32 or 64 (0: 32) */
     int color;           /* the frames' colour buffer, LT_COLOR_* (0: float RGBA, lt_session_rgba) */
     int no_mask;         /* the frames keep no coverage (LT_AOV_DRAW, lt_session_mask): bench's frames
@@ -71,6 +71,9 @@ int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size
 /* Frees every si table built so far (a sweep over L_spec sizes would otherwise keep them all);
  * the selection is cleared when it was one of them. */
 void lt_session_drop_si(lt_session *s);
+/* How the si paths read L_ms and L_d (render/si.h lt_si_diffuse; 0, the small maps, when never
+ * called). A change drops the si tables built so far. */
+void lt_session_set_diffuse(lt_session *s, int diffuse);
 /* Renders `frames` frames (>= 0; 0 renders nothing) with the selected shading. times may be NULL. */
 int lt_session_render(lt_session *s, int frames, lt_session_times *times, char *err, size_t errn);
 

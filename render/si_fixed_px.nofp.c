@@ -192,8 +192,14 @@ static void geo_one(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
     if (mm->lobes & LT_SI_LOBE_SS) {
         int32_t R[3], oa, ob; /* R = 2 (n.v) n - v: |R| = 1, so it fits even where 2 d n_q wraps */
         for (int q = 0; q < 3; q++) R[q] = sub32(mulshr(d, nn[q], 29), v[q]);
-        if (mm->dom30) /* the dominant direction (1 - a) R + a n (render/si.h): L1 < sqrt(3) 2^30 */
-            for (int q = 0; q < 3; q++) R[q] = add32(mulshr(R[q], ONE30 - mm->dom30, 30), mulshr(nn[q], mm->dom30, 30));
+        int32_t w = mm->dom30;
+        if (mm->cen) { /* the centroid weight w(mu), lerped in its table at mu (CEN_N - 1) in Q16.16 */
+            int32_t x = mulshr(d < 0 ? 0 : d > ONE30 ? ONE30 : d, LT_SI_CEN_N - 1, 14), i = x >> 16;
+            if (i > LT_SI_CEN_N - 2) i = LT_SI_CEN_N - 2;
+            w = add32(mm->cenw30[i], mulshr(sub32(mm->cenw30[i + 1], mm->cenw30[i]), x - (i << 16), 16));
+        }
+        if (w) /* the dominant or centroid direction (1 - w) R + w n (render/si.h): L1 < sqrt(3) 2^30 */
+            for (int q = 0; q < 3; q++) R[q] = add32(mulshr(R[q], ONE30 - w, 30), mulshr(nn[q], w, 30));
         octa_ab(R, &oa, &ob);
         const int32_t n0 = t->lvl_n[mm->lvl[0]], n1 = t->lvl_n[mm->lvl[1]];
         g->x0[j] = texel_of(oa, n0);
@@ -201,7 +207,14 @@ static void geo_one(const lt_sifx_tables *t, const lt_sifx_mat *mm, const int32_
         g->x1[j] = texel_of(oa, n1);
         g->y1[j] = texel_of(ob, n1);
     }
-    if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) geo_sh(mm, nn, j, g);
+    if ((mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) && t->diffuse == LT_SI_DIFFUSE_MAP) {
+        int32_t na, nb; /* |nn|_1 <= sqrt(3) 2^30 < 2^31, as octa_ab needs */
+        octa_ab(nn, &na, &nb);
+        g->xn[j] = texel_of(na, t->dmap_n);
+        g->yn[j] = texel_of(nb, t->dmap_n);
+    } else if (mm->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
+        geo_sh(mm, nn, j, g);
+    }
 }
 
 void lt_sifx_geo_px(const lt_sifx_tables *t, int m, int k, const int32_t *vert, const int32_t *tri,
@@ -258,6 +271,10 @@ void lt_sifx_shade_px(const lt_sifx_tables *t, int m, int n, const int32_t *vert
         }
         for (int lobe = 0; lobe < 2; lobe++) {
             if (!(lobes & (lobe ? LT_SI_LOBE_D : LT_SI_LOBE_MS))) continue;
+            if (t->diffuse == LT_SI_DIFFUSE_MAP) { /* the map in place of the SH9 sums */
+                int32_t *o[3] = {E[lobe][0], E[lobe][1], E[lobe][2]};
+                lt_fx_hdr_bilinear_n(&mm->dmap[lobe], k, g.xn, g.yn, o);
+            }
             for (int c = 0; c < 3; c++) {
                 const int q = 3 + 3 * lobe + c;
                 lt_fx_lut_fetch_n(&mm->d[q], k, cm, U);

@@ -5,7 +5,9 @@
 # recorded hashes. The contract (f9f1e9a) left all of them as they were at 5003483, the last
 # commit with the per-path frame code; they were recorded again once, when io's UV sphere became
 # the chart's one generator (render/chart.h: double and dmath instead of sinf/cosf, so every
-# vertex moved by an ulp or so and with it every image). The float paths
+# vertex moved by an ulp or so and with it every image); and the si paths' once more for issue 14
+# (L_ms / L_d from small maps instead of SH9, the mirror level and background read from the
+# equirect source; then the centroid direction as the default: docs/accuracy.md). The float paths
 # differ between backends by design (FMA, rsqrt; docs/render.md), so each backend has its own.
 # A change that alters an image on purpose records the new hashes here and says why in its
 # commit. They are of --model reduced, the model they were first recorded with (the default
@@ -28,27 +30,27 @@ check chart is avx2 "rgba=19f72fe6ae0d4f91 depth=1fc992633265064d normal=c2053d8
 check chart fis scalar "rgba=602390e045ceede4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
 check chart fis sse2 "rgba=602390e045ceede4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
 check chart fis avx2 "rgba=41ba9dd904b1cb74 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f32 scalar "rgba=646b1f39c0552528 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f32 sse2 "rgba=b632b22eb4f8fd89 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f32 avx2 "rgba=c22a1960e08dd7b9 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f16 scalar "rgba=19b1e661010a20d6 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f16 sse2 "rgba=2d01631087bec0f0 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-f16 avx2 "rgba=5c609cc1c4918880 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u16 scalar "rgba=d2fbae0b728a2cce depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u16 sse2 "rgba=622d3b023aa0e22d depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u16 avx2 "rgba=b6dc1998ce220bd8 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u8 scalar "rgba=98bb0db46b1b0fcc depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u8 sse2 "rgba=27fdea6c27e3dde4 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-u8 avx2 "rgba=fd74979111d417d7 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-fixed scalar "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-fixed sse2 "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
-check chart si-fixed avx2 "rgba=e814b3f7356d918b depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 scalar "rgba=ba4a553dea7542a0 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 sse2 "rgba=aca04073c221a27d depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f32 avx2 "rgba=37d04c2ada359ead depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 scalar "rgba=89e73e22214d7234 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 sse2 "rgba=d2b2f9f5b91300dc depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-f16 avx2 "rgba=4703a80b444da048 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 scalar "rgba=036dc90063129dbd depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 sse2 "rgba=77881b9436d317c6 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u16 avx2 "rgba=935a0700051a178c depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 scalar "rgba=36c6894c59dd9505 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 sse2 "rgba=e85cba6b31fe8b70 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-u8 avx2 "rgba=2cdbca97560fc307 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed scalar "rgba=731065c03b81cc21 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed sse2 "rgba=731065c03b81cc21 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
+check chart si-fixed avx2 "rgba=731065c03b81cc21 depth=1fc992633265064d normal=c2053d83805fb255 id=d80a822180874c43"
 check extremes is scalar "rgba=1a14a7e96f09a768 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
 check extremes is sse2 "rgba=1a14a7e96f09a768 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
 check extremes is avx2 "rgba=03dd927a0609a7a2 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-u16 scalar "rgba=e849e2ac4c7071e9 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-u16 sse2 "rgba=412bb78ec65792e1 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-u16 avx2 "rgba=d9437db064309e87 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-fixed scalar "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-fixed sse2 "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
-check extremes si-fixed avx2 "rgba=d30c338d176f0256 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 scalar "rgba=37364ef40c3011e9 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 sse2 "rgba=c04053740441c8a0 depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-u16 avx2 "rgba=7b75df9d876ad06b depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed scalar "rgba=90d2ee2de1c73d7c depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed sse2 "rgba=90d2ee2de1c73d7c depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
+check extremes si-fixed avx2 "rgba=90d2ee2de1c73d7c depth=77f464738482f4be normal=7319cba7d5eeff53 id=85e494e6ecb9cbe5"
