@@ -105,7 +105,7 @@ int lt_cmd_error(int argc, char **argv)
     const char *models_s = NULL;
     int refspp = LT_CLI_REFERENCE_SPP, spp = 16, w = 640, h = 360, no_noise = 0, segments = 0, lspec = 0, by_sphere = 0;
     double fail_below = NAN;
-    const char *reflect_s = "dominant";
+    const char *reflect_s = "centroid";
     lt_cli_common c = {0};
     const char *tables_dir = NULL;
     const lt_opt opts[] = {

@@ -13,13 +13,13 @@
 int lt_cmd_tables_bake(int argc, char **argv)
 {
     static const lt_verb_info v = {
-        "tables bake", "[--scene S] [--env E] [--path P,...] [--lspec-size N] [--lformat F] [--reflect D] [--model V] -o DIR",
+        "tables bake", "[--scene S] [--env E] [--path P,...] [--lspec-size N] [--lformat F] [--reflect D] [--env-diffuse D] [--model V] -o DIR",
         "Builds the si tables of the scene's materials under the environment, as `lutra render` would,\n"
         "and writes each path's set to DIR/<path>.ltset (docs/tables-format.md). `lutra render --tables DIR`\n"
         "(and bench, error, budget, report) then read them instead of baking, refusing a set baked for\n"
         "other materials, another environment, path, L_spec size or format, or another lutra build.",
         "lutra tables bake --scene bunny --path si-u16,si-fixed -o out/tables/bunny"};
-    const char *scene = "chart", *env = NULL, *paths_s = "si-u16", *out = NULL, *reflect_s = "dominant", *lfmt_s = NULL, *model_s = "original";
+    const char *scene = "chart", *env = NULL, *paths_s = "si-u16", *out = NULL, *reflect_s = "centroid", *lfmt_s = NULL, *model_s = "original", *diff_s = NULL;
     int lspec = 0, segments = 0;
     lt_cli_common c = {0};
     const lt_opt opts[] = {
@@ -30,6 +30,7 @@ int lt_cmd_tables_bake(int argc, char **argv)
         {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format (default: the path's)", .choices = "f32|f16|rgb9e5"},
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096},
         LT_CLI_REFLECT_OPT(&reflect_s),
+        LT_CLI_DIFFUSE_OPT(&diff_s),
         {"model", LT_OPT_CHOICE, &model_s, "V", "diffuse model the slices are baked for (default original)", .choices = LT_MODEL_CHOICES},
         {"out", LT_OPT_STRING, &out, "DIR", "the folder to write (created)", .shortname = 'o'},
         LT_CLI_COMMON_OPTS(&c),
@@ -52,6 +53,7 @@ int lt_cmd_tables_bake(int argc, char **argv)
     lt_session_opts so = {scene, env, 0, 0, segments, lt_cli_threads(&c), 0, lspec, NULL, lt_cli_reflect(reflect_s), 0, LT_COLOR_NONE, 1, NULL};
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error("tables bake", "%s", err), 1;
+    lt_session_set_diffuse(s, lt_cli_diffuse(diff_s));
     int ret = 0;
     for (int i = 0; i < np && ret == 0; i++) {
         lt_session_shade sh = {.path = paths[i], .lfmt = lfmt_s ? 1 + lt_lfmt_parse(lfmt_s) : 0,

@@ -96,7 +96,7 @@ int lt_cmd_tables_emit(int argc, char **argv)
         "render builds, with only the L_spec levels the materials read) as OUT.h and OUT.c: const\n"
         "arrays and a blob list a program linking only liblutra.a renders from (docs/tables-format.md).",
         "lutra tables emit-c --scene chart -o out/tables_chart"};
-    const char *scene = "chart", *env = NULL, *out = NULL, *reflect_s = "dominant";
+    const char *scene = "chart", *env = NULL, *out = NULL, *reflect_s = "centroid";
     int lspec = 0, segments = 0;
     lt_cli_common c = {0};
     const lt_opt opts[] = {
@@ -138,7 +138,7 @@ int lt_cmd_tables_emit(int argc, char **argv)
     snprintf(about, sizeof about,
              " * scene %s (%s), environment %s, L_spec size %d, reflect %s: material hash %016llx, environment hash %016llx.\n"
              " * %zu bytes: D slices %zu, RGBM16 L_spec %zu (%d of %d levels), SH %zu.",
-             lt_session_scene(s)->name, lt_session_scene(s)->source, lt_session_env_spec(s), k.lspec_size, k.reflect ? "mirror" : "dominant",
+             lt_session_scene(s)->name, lt_session_scene(s)->source, lt_session_env_spec(s), k.lspec_size, lt_tables_reflect_name(k.reflect),
              (unsigned long long)k.mat_hash, (unsigned long long)k.env_hash, lt_sifx_bytes(&pr), pr.d_bytes, pr.env_bytes, pr.levels,
              fx.levels, pr.sh_bytes);
     if (write_c(cfile, hbase, id, &bl, about, err, sizeof err) != 0 || write_h(hfile, id, bl.n, about, err, sizeof err) != 0) {

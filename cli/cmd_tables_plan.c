@@ -8,6 +8,7 @@
 #include "cli/cmd_model.h"
 #include "cli/common.h"
 #include "io/json.h"
+#include "io/env.h"
 #include "io/scene.h"
 #include "platform/mem.h"
 #include "render/si_plan.h"
@@ -67,8 +68,13 @@ static void print_text(const lt_si_plan *p, const lt_scene *sc, const int *lobes
                p->used[k] - (k == 0) == 1 ? "" : "s", k == 0 ? " + the background" : p->used[k] ? "" : "  (not needed)");
     printf("  L_spec: all levels %zu bytes, the levels read %zu bytes%s\n", p->lspec_full, p->lspec_plan,
            p->n_mirror == p->nmat ? " (every material is a mirror: the mirror level only)" : "");
-    printf("  L_ms, L_d (SH9, 27 floats per lobe): both lobes of every material %zu bytes, the lobes present %zu bytes\n",
-           p->sh_full, p->sh_plan);
+    if (p->dmaps > 0)
+        printf("  L_ms, L_d (%d^2 maps, one per distinct kernel): two per material %zu bytes, the %d distinct kernels %zu bytes\n",
+               p->dmap_n, p->dmap_full, p->dmaps, p->dmap_plan);
+    else
+        printf("  L_ms, L_d (SH9, 27 floats per lobe): both lobes of every material %zu bytes, the lobes present %zu bytes\n",
+               p->sh_full, p->sh_plan);
+    if (p->equi) printf("  the environment itself (mirror level and background): %zu bytes\n", p->equi);
     printf("total: full set %zu bytes; si bakes today %zu bytes; plan %zu bytes (%.1f%% of the full set, %.1f%% of today's)\n",
            p->total_full, p->total_si, p->total_plan, 100.0 * (double)p->total_plan / (double)p->total_full,
            100.0 * (double)p->total_plan / (double)p->total_si);
@@ -138,6 +144,10 @@ static int write_json(const lt_si_plan *p, const lt_scene *sc, const int *lobes,
     lt_json_uint(&j, "lspec_plan_bytes", p->lspec_plan);
     lt_json_uint(&j, "sh_full_bytes", p->sh_full);
     lt_json_uint(&j, "sh_plan_bytes", p->sh_plan);
+    lt_json_uint(&j, "diffuse_maps", (uint64_t)p->dmaps);
+    lt_json_uint(&j, "equirect_bytes", p->equi);
+    lt_json_uint(&j, "diffuse_map_full_bytes", p->dmap_full);
+    lt_json_uint(&j, "diffuse_map_plan_bytes", p->dmap_plan);
     lt_json_uint(&j, "total_full_bytes", p->total_full);
     lt_json_uint(&j, "total_si_bytes", p->total_si);
     lt_json_uint(&j, "total_plan_bytes", p->total_plan);
@@ -149,7 +159,7 @@ static int write_json(const lt_si_plan *p, const lt_scene *sc, const int *lobes,
 
 /* The lobes of every material, from the si build's own test (render/si_build.c) under a 16x8
  * grey environment with an 8x8 L_spec: cheap, and the lobes do not depend on the environment. */
-static int find_lobes(const lt_material *mats, int n, lt_render_path path, int *lobes, char *err, size_t errn)
+static int find_lobes(const lt_material *mats, int n, lt_render_path path, int *lobes, int *maps, int *mapn, char *err, size_t errn)
 {
     lt_image env;
     if (lt_image_alloc(&env, 16, 8) != 0) return snprintf(err, errn, "out of memory"), -1;
@@ -160,6 +170,8 @@ static int find_lobes(const lt_material *mats, int n, lt_render_path path, int *
     lt_image_free(&env);
     if (rc != 0) return -1;
     for (int m = 0; m < n; m++) lobes[m] = t.mat[m].lobes;
+    *maps = t.diffuse == LT_SI_DIFFUSE_MAP ? t.ldiff_maps : 0;
+    *mapn = t.ldiff_n;
     lt_si_free(&t);
     return 0;
 }
@@ -174,12 +186,13 @@ int lt_cmd_tables_plan(int argc, char **argv)
         "materials read (the mirror level only where s = 0) and the SH lobes, with bytes per table and the\n"
         "total against the full set. docs/render.md, \"The table plan\".",
         "lutra tables plan --scene bunny --path si-fixed"};
-    const char *scene_s = "chart", *path_s = "si-u16", *json = NULL;
+    const char *scene_s = "chart", *path_s = "si-u16", *json = NULL, *env_s = NULL;
     int segments = 0, lspec = 0;
     const lt_opt opts[] = {
         {"lspec-size", LT_OPT_INT, &lspec, "N", "L_spec level-0 size (default 256)", .min = 8, .max = 4096},
         {"scene", LT_OPT_STRING, &scene_s, "NAME|FILE", "chart (default), bunny, dragon, extremes, or a scene file", .dst2 = NULL},
         {"path", LT_OPT_CHOICE, &path_s, "P", "an si path (default si-u16)", .choices = lt_render_path_choices(), .dst2 = NULL},
+        {"env", LT_OPT_STRING, &env_s, "FILE|studio", "environment (default: the scene's); the float paths keep it for the mirror level", .dst2 = NULL},
         {"json", LT_OPT_STRING, &json, "F|-", "write the plan as JSON to F (- for stdout) instead of the text", .dst2 = NULL},
         {0}};
     int rc = lt_opts_parse(&v, opts, argc, argv, NULL);
@@ -210,11 +223,23 @@ int lt_cmd_tables_plan(int argc, char **argv)
         lt_cli_error("tables plan", "scene %s has no materials", sc.name);
         goto done;
     }
-    if (find_lobes(mats, n, path, lobes, err, sizeof err) != 0) {
+    int maps = 0, mapn = 0;
+    if (find_lobes(mats, n, path, lobes, &maps, &mapn, err, sizeof err) != 0) {
         lt_cli_error("tables plan", "%s", err);
         goto done;
     }
     lt_si_plan_make(&p, path, mats, lobes, n, 0, lspec);
+    if (maps > 0) lt_si_plan_diffuse_maps(&p, maps, mapn, path == LT_PATH_SI_FIXED ? 8 : p.texel);
+    {
+        lt_image env;
+        lt_io_image_info info;
+        if (lt_io_env_load(env_s ? env_s : sc.env, &env, &info, err, sizeof err) != 0) {
+            lt_cli_error("tables plan", "%s", err);
+            goto done;
+        }
+        lt_si_plan_equirect(&p, env.w, env.h);
+        lt_image_free(&env);
+    }
     if (json) {
         if (write_json(&p, &sc, lobes, json, err, sizeof err) != 0) {
             lt_cli_error("tables plan", "%s", err);

@@ -224,7 +224,7 @@ static int is_env_ready(lt_session *s, char *err, size_t errn)
 void lt_session_tables_key(const lt_session *s, const lt_session_shade *sh, lt_tables_key *k)
 {
     lt_session_shade r = resolve(s, sh);
-    lt_baked_want(k, r.path, s->mats, s->sc.nmaterials, &s->env, r.mu_res, r.lspec_size, r.lfmt, s->o.reflect, r.model);
+    lt_baked_want(k, r.path, s->mats, s->sc.nmaterials, &s->env, r.mu_res, r.lspec_size, r.lfmt, s->o.reflect, r.model, s->diffuse);
 }
 
 /* --tables DIR: the si tables come from the baked set of the path, checked against this session. */
@@ -236,11 +236,13 @@ static int lend_baked(lt_session *s, const lt_session_shade *k, lt_path_opts *o,
     char rebake[2400];
     char lsz[32] = "";
     if (k->lspec_size != LT_LSPEC_DEFAULT_SIZE) snprintf(lsz, sizeof lsz, " --lspec-size %d", k->lspec_size);
-    char mdl[32] = "";
+    char mdl[64] = "", rfl[48] = "";
+    if (s->o.reflect != LT_SI_REFLECT_CENTROID) snprintf(rfl, sizeof rfl, " --reflect %s", lt_tables_reflect_name(s->o.reflect));
+    if (s->diffuse != LT_SI_DIFFUSE_MAP) snprintf(rfl + strlen(rfl), sizeof rfl - strlen(rfl), " --env-diffuse sh9");
     if (k->model != LT_MODEL_DEFAULT) snprintf(mdl, sizeof mdl, " --model %s", lt_model_kind_name(k->model));
     snprintf(rebake, sizeof rebake, "lutra tables bake --scene %s --env %s --path %s%s%s%s -o %s",
              s->sc.source[0] && strcmp(s->sc.source, "builtin") ? s->sc.source : s->sc.name, s->env_spec,
-             lt_render_path_name(k->path), lsz, s->o.reflect ? " --reflect mirror" : "", mdl, s->o.tables_dir);
+             lt_render_path_name(k->path), lsz, rfl, mdl, s->o.tables_dir);
     return lt_baked_get(s->baked, s->o.tables_dir, &want, k->path, rebake, &o->si, err, errn);
 }
 

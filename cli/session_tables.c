@@ -8,7 +8,7 @@
 #include "platform/mem.h"
 
 void lt_baked_want(lt_tables_key *k, lt_render_path path, const lt_material *mats, int nmat, const lt_image *env, int mu_res,
-                   int lspec_size, int lfmt, int reflect, lt_model_kind model)
+                   int lspec_size, int lfmt, int reflect, lt_model_kind model, int diffuse)
 {
     memset(k, 0, sizeof *k);
     snprintf(k->path, sizeof k->path, "%s", lt_render_path_name(path));
@@ -17,6 +17,7 @@ void lt_baked_want(lt_tables_key *k, lt_render_path path, const lt_material *mat
     k->lfmt = lfmt > 0 ? lfmt - 1 : (int)lt_si_default_lfmt(path == LT_PATH_SI_FIXED ? LT_TAB_U16 : lt_render_path_dfmt(path));
     k->reflect = reflect;
     k->model = model;
+    k->diffuse = diffuse;
     k->mat_hash = lt_tables_hash_materials(mats, nmat);
     k->env_hash = lt_tables_hash_env(env);
     snprintf(k->code, sizeof k->code, "%s", lt_tables_code_version());

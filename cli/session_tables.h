@@ -25,7 +25,7 @@ typedef struct lt_baked {
 
 /* What the session renders: the key a set must carry. lfmt: 0 the path's default, else 1 + lt_lfmt. */
 void lt_baked_want(lt_tables_key *k, lt_render_path path, const lt_material *mats, int nmat, const lt_image *env, int mu_res,
-                   int lspec_size, int lfmt, int reflect, lt_model_kind model);
+                   int lspec_size, int lfmt, int reflect, lt_model_kind model, int diffuse);
 /* The tables of path from dir (loading and checking them on first use). rebake: the command
  * named in a refusal. Returns 0 or -1 with why. */
 int lt_baked_get(lt_baked *b, const char *dir, const lt_tables_key *want, lt_render_path path, const char *rebake,

@@ -87,6 +87,12 @@ uint64_t lt_tables_hash_env(const lt_image *env)
     return f.h;
 }
 
+const char *lt_tables_reflect_name(int r)
+{
+    static const char *const n[] = {"centroid", "mirror", "dominant"}; /* lt_si_reflect */
+    return (unsigned)r < 3 ? n[r] : "?";
+}
+
 const char *lt_tables_code_version(void) { return "lutra " LT_VERSION " (" LT_GITREV ")"; }
 
 int lt_tables_file(char *out, size_t n, const char *dir, const char *path_name)
@@ -138,6 +144,7 @@ int lt_tables_write(const char *file, const lt_tables_key *k, const lt_blobs *b,
     put64(buf + 136, (uint64_t)at);
     put32(buf + 144, (uint32_t)k->lfmt);
     put32(buf + 148, (uint32_t)k->model);
+    put32(buf + 152, (uint32_t)k->diffuse);
     for (int i = 0; i < b->n; i++) {
         const lt_blob *bl = &b->b[i];
         unsigned char *e = buf + LT_TABLES_HEADER_SIZE + (size_t)i * LT_TABLES_ENTRY_SIZE, *d = buf + offs[i];
@@ -247,6 +254,7 @@ int lt_tables_read(const char *file, lt_tables_key *k, lt_blobs *b, void **bufp,
     k->reflect = (int32_t)get32(buf + 48);
     k->lfmt = (int32_t)get32(buf + 144);
     k->model = (int32_t)get32(buf + 148);
+    k->diffuse = (int32_t)get32(buf + 152);
     k->mat_hash = get64(buf + 56);
     k->env_hash = get64(buf + 64);
     memcpy(k->code, buf + 72, 64);
@@ -279,7 +287,9 @@ int lt_tables_key_check(const char *file, const lt_tables_key *h, const lt_table
         snprintf(what, sizeof what, "baked for --model %s, not %s", lt_model_kind_name((lt_model_kind)h->model) ? lt_model_kind_name((lt_model_kind)h->model) : "?",
                  lt_model_kind_name((lt_model_kind)w->model) ? lt_model_kind_name((lt_model_kind)w->model) : "?");
     else if (h->reflect != w->reflect)
-        snprintf(what, sizeof what, "baked with --reflect %s, not %s", h->reflect ? "mirror" : "dominant", w->reflect ? "mirror" : "dominant");
+        snprintf(what, sizeof what, "baked with --reflect %s, not %s", lt_tables_reflect_name(h->reflect), lt_tables_reflect_name(w->reflect));
+    else if (h->diffuse != w->diffuse)
+        snprintf(what, sizeof what, "baked with --env-diffuse %s, not %s", h->diffuse ? "sh9" : "map", w->diffuse ? "sh9" : "map");
     else
         return 0;
     snprintf(err, errn, "%s: %s; re-bake with: %s", file, what, rebake ? rebake : "lutra tables bake");

@@ -25,6 +25,7 @@ typedef struct lt_tables_key {
     int32_t mu_res, lspec_size, reflect;
     int32_t lfmt;           /* the L_spec format (lt_lfmt) */
     int32_t model;          /* the diffuse variant (lt_model_kind): the D slices and kernels differ */
+    int32_t diffuse;        /* lt_si_diffuse: L_ms / L_d from maps (0) or SH9 (1) */
     uint64_t mat_hash, env_hash;
     char code[64];          /* "lutra <version> (<git revision>)" */
 } lt_tables_key;
@@ -33,6 +34,8 @@ typedef struct lt_tables_key {
 uint64_t lt_tables_hash_materials(const lt_material *m, int n);
 /* FNV-1a 64 over w, h (u32) and the w * h * 3 pixel floats, little-endian. */
 uint64_t lt_tables_hash_env(const lt_image *env);
+/* The --reflect value of an lt_si_reflect ("centroid", "mirror", "dominant"). */
+const char *lt_tables_reflect_name(int r);
 /* The code version every file is stamped with (and must match to be read for rendering). */
 const char *lt_tables_code_version(void);
 /* DIR/<path>.ltset */

@@ -32,6 +32,10 @@ static const scalar si_scalars[] = {
     {"si.d_bytes", 'z', offsetof(lt_si_tables, d_bytes)},   {"si.sh_bytes", 'z', offsetof(lt_si_tables, sh_bytes)},
     {"lspec.fmt", 'i', offsetof(lt_si_tables, lspec.fmt)},  {"lspec.levels", 'i', offsetof(lt_si_tables, lspec.levels)},
     {"lspec.bytes", 'z', offsetof(lt_si_tables, lspec.bytes)}, {"si.model", 'i', offsetof(lt_si_tables, model)},
+    {"si.diffuse", 'i', offsetof(lt_si_tables, diffuse)},      {"ldiff.n", 'i', offsetof(lt_si_tables, ldiff_n)},
+    {"ldiff.maps", 'i', offsetof(lt_si_tables, ldiff_maps)},   {"ldiff.fmt", 'i', offsetof(lt_si_tables, ldiff.fmt)},
+    {"ldiff.bytes", 'z', offsetof(lt_si_tables, ldiff.bytes)}, {"equi.w", 'i', offsetof(lt_si_tables, lspec.equi_w)},
+    {"equi.h", 'i', offsetof(lt_si_tables, lspec.equi_h)},     {"equi.bytes", 'z', offsetof(lt_si_tables, lspec.equi_bytes)},
 };
 
 static const field si_mat_fields[] = {
@@ -44,6 +48,10 @@ static const field si_mat_fields[] = {
     {"mat.lvl_t", LT_BLOB_F32, offsetof(lt_si_mat, lvl_t), 1},
     {"mat.lobes", LT_BLOB_I32, offsetof(lt_si_mat, lobes), 1},
     {"mat.dom", LT_BLOB_F32, offsetof(lt_si_mat, dom), 1},
+    {"mat.dmap_off", LT_BLOB_I32, offsetof(lt_si_mat, dmap_off), 2},
+    {"mat.equi", LT_BLOB_I32, offsetof(lt_si_mat, equi), 1},
+    {"mat.cen", LT_BLOB_I32, offsetof(lt_si_mat, cen), 1},
+    {"mat.cenw", LT_BLOB_F32, offsetof(lt_si_mat, cenw), LT_SI_CEN_N},
 };
 
 static const scalar fx_scalars[] = {
@@ -51,6 +59,8 @@ static const scalar fx_scalars[] = {
     {"fx.lobes", 'i', offsetof(lt_sifx_tables, lobes)}, {"fx.levels", 'i', offsetof(lt_sifx_tables, levels)},
     {"fx.d_bytes", 'z', offsetof(lt_sifx_tables, d_bytes)}, {"fx.env_bytes", 'z', offsetof(lt_sifx_tables, env_bytes)},
     {"fx.sh_bytes", 'z', offsetof(lt_sifx_tables, sh_bytes)},
+    {"fx.diffuse", 'i', offsetof(lt_sifx_tables, diffuse)}, {"fx.dmap_n", 'i', offsetof(lt_sifx_tables, dmap_n)},
+    {"fx.denv_bytes", 'z', offsetof(lt_sifx_tables, denv_bytes)},
 };
 
 static const field fx_mat_fields[] = {
@@ -61,6 +71,8 @@ static const field fx_mat_fields[] = {
     {"fxmat.lvl_t", LT_BLOB_I32, offsetof(lt_sifx_mat, lvl_t), 1},
     {"fxmat.dom30", LT_BLOB_I32, offsetof(lt_sifx_mat, dom30), 1},
     {"fxmat.lobes", LT_BLOB_I32, offsetof(lt_sifx_mat, lobes), 1},
+    {"fxmat.cen", LT_BLOB_I32, offsetof(lt_sifx_mat, cen), 1},
+    {"fxmat.cenw30", LT_BLOB_I32, offsetof(lt_sifx_mat, cenw30), LT_SI_CEN_N},
 };
 
 #define NELEM(a) ((int)(sizeof(a) / sizeof((a)[0])))
@@ -204,7 +216,9 @@ int lt_si_to_blobs(const lt_si_tables *t, lt_blobs *out, char *err, size_t errn)
         !add(out, "si.d", LT_BLOB_U32, (uint32_t)(t->d_bytes / 4), 1, t->d) ||
         !add(out, "lspec.off", LT_BLOB_I32, L, 1, l->off) || !add(out, "lspec.n", LT_BLOB_I32, L, 1, l->n) ||
         !add(out, "lspec.s", LT_BLOB_F32, L, 1, l->s) ||
-        !add(out, "lspec.data", LT_BLOB_U32, (uint32_t)(l->bytes / 4), 1, l->data)) {
+        !add(out, "lspec.data", LT_BLOB_U32, (uint32_t)(l->bytes / 4), 1, l->data) ||
+        (t->ldiff.bytes && !add(out, "ldiff.data", LT_BLOB_U32, (uint32_t)(t->ldiff.bytes / 4), 1, t->ldiff.data)) ||
+        (l->equi_bytes && !add(out, "equi.data", LT_BLOB_U32, (uint32_t)(l->equi_bytes / 4), 1, l->equi))) {
         lt_blobs_free(out);
         return fail(err, errn, "%s", "out of memory (or too many blobs) listing the si tables");
     }
@@ -220,6 +234,40 @@ static void *copy_padded(const lt_blob *b)
     memset(p, 0, b->bytes + 64);
     if (b->bytes) memcpy(p, b->data, b->bytes);
     return p;
+}
+
+static size_t texel_bytes(lt_lfmt f) { return f == LT_LFMT_F32 ? 12 : f == LT_LFMT_F16 ? 8 : 4; }
+
+/* The L_ms / L_d maps and the equirect mirror source (issue 14), each present only when the
+ * build made it, bounds-checked against what the materials read. */
+static int maps_from(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn)
+{
+    const lt_blob *b;
+    if (t->ldiff.bytes) {
+        if ((t->ldiff.fmt != LT_LFMT_F32 && t->ldiff.fmt != LT_LFMT_F16 && t->ldiff.fmt != LT_LFMT_RGB9E5) || t->ldiff_n < 1 ||
+            t->ldiff_n > 4096 || t->ldiff.bytes % 4 || !(b = want(in, "ldiff.data", t->ldiff.bytes / 4, 4, err, errn)))
+            return b = NULL, fail(err, errn, "%s", "the set's L_ms / L_d maps are malformed");
+        if (!(t->ldiff.data = copy_padded(b))) return fail(err, errn, "%s", "out of memory");
+        const size_t n2 = (size_t)(t->ldiff_n + 2) * (size_t)(t->ldiff_n + 2), tb = texel_bytes(t->ldiff.fmt);
+        for (int m = 0; m < t->nmat; m++)
+            for (int j = 0; j < 2; j++)
+                if ((t->mat[m].lobes & (j ? LT_SI_LOBE_D : LT_SI_LOBE_MS)) &&
+                    (t->mat[m].dmap_off[j] < 0 || ((size_t)t->mat[m].dmap_off[j] + n2) * tb > t->ldiff.bytes))
+                    return fail(err, errn, "%s", "a material's L_ms / L_d map lies outside the maps");
+    } else if (t->diffuse == LT_SI_DIFFUSE_MAP && (t->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D))) {
+        return fail(err, errn, "%s", "the set reads L_ms / L_d maps it does not hold");
+    }
+    if (t->lspec.equi_bytes) {
+        const size_t need = (size_t)t->lspec.equi_h * ((size_t)t->lspec.equi_w + 2) * texel_bytes(t->lspec.fmt);
+        if (t->lspec.equi_w < 2 || t->lspec.equi_h < 1 || t->lspec.equi_w > 65536 || t->lspec.equi_h > 65536 ||
+            need != t->lspec.equi_bytes || !(b = want(in, "equi.data", t->lspec.equi_bytes / 4, 4, err, errn)))
+            return fail(err, errn, "%s", "the set's equirect source is malformed");
+        if (!(t->lspec.equi = copy_padded(b))) return fail(err, errn, "%s", "out of memory");
+    } else {
+        t->lspec.equi_w = t->lspec.equi_h = 0;
+        for (int m = 0; m < t->nmat; m++) t->mat[m].equi = 0;
+    }
+    return 0;
 }
 
 int lt_si_from_blobs(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn)
@@ -259,6 +307,7 @@ int lt_si_from_blobs(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn
         goto bad;
     }
     if (get_fields(t->mat, sizeof *t->mat, t->nmat, in, si_mat_fields, NELEM(si_mat_fields), err, errn) != 0) goto bad;
+    if (maps_from(t, in, err, errn) != 0) goto bad;
     /* every offset the kernels follow stays inside the arrays */
     for (int m = 0; m < t->nmat; m++) {
         const lt_si_mat *mm = &t->mat[m];
@@ -303,8 +352,20 @@ int lt_sifx_to_blobs(const lt_sifx_tables *t, lt_blobs *out, char *err, size_t e
     b->own = lvl_off, lvl_off = NULL;
     if (!add(out, "fx.lvl_n", LT_BLOB_I32, (uint32_t)t->levels, 1, t->lvl_n) ||
         !add(out, "fx.d", LT_BLOB_U16, (uint32_t)(t->d_bytes / 2), 1, t->d) ||
-        !add(out, "fx.env", LT_BLOB_U16, (uint32_t)(t->env_bytes / 2), 1, t->env))
+        !add(out, "fx.env", LT_BLOB_U16, (uint32_t)(t->env_bytes / 2), 1, t->env) ||
+        (t->denv_bytes && !add(out, "fx.denv", LT_BLOB_U16, (uint32_t)(t->denv_bytes / 2), 1, t->denv)))
         goto oom;
+    if (t->denv_bytes) { /* the maps each material reads, as texel offsets into fx.denv */
+        int32_t *mo = lt_malloc((size_t)(t->nmat > 0 ? t->nmat : 1) * 2 * 4);
+        if (!mo) goto oom;
+        for (int m = 0; m < t->nmat; m++)
+            for (int j = 0; j < 2; j++) mo[2 * m + j] = t->mat[m].dmap[j].texels ? (int32_t)((t->mat[m].dmap[j].texels - t->denv) / 4) : -1;
+        if (!(b = add(out, "fxmat.dmap_off", LT_BLOB_I32, (uint32_t)t->nmat, 2, mo))) {
+            lt_free(mo);
+            goto oom;
+        }
+        b->own = mo;
+    }
     return 0;
 oom:
     lt_free(lvl_off);
@@ -337,6 +398,31 @@ int lt_sifx_view_blobs(lt_sifx_tables *fx, const lt_blobs *in, char *err, size_t
     if (get_fields(fx->mat, sizeof *fx->mat, fx->nmat, in, fx_mat_fields, NELEM(fx_mat_fields), err, errn) != 0) goto bad;
     fx->d = (uint16_t *)(uintptr_t)d->data; /* never written: the kernels read through const */
     fx->env = (uint16_t *)(uintptr_t)e->data;
+    if (fx->denv_bytes) {
+        const lt_blob *de, *mo;
+        if (fx->denv_bytes % 8 || fx->dmap_n < 1 || fx->dmap_n > 4096 || !(de = want(in, "fx.denv", fx->denv_bytes / 2, 2, err, errn)) ||
+            !(mo = want(in, "fxmat.dmap_off", (size_t)fx->nmat * 2, 4, err, errn))) {
+            fail(err, errn, "%s", "the set's si-fixed L_ms / L_d maps are malformed");
+            goto bad;
+        }
+        fx->denv = (uint16_t *)(uintptr_t)de->data;
+        const int32_t *mof = mo->data;
+        const size_t n2 = (size_t)(fx->dmap_n + 2) * (size_t)(fx->dmap_n + 2);
+        for (int m = 0; m < fx->nmat; m++)
+            for (int j = 0; j < 2; j++) {
+                lt_fx_hdrmap *h = &fx->mat[m].dmap[j];
+                if (mof[2 * m + j] < 0) continue;
+                if ((size_t)mof[2 * m + j] + n2 > fx->denv_bytes / 8) {
+                    fail(err, errn, "%s", "a material's si-fixed L_ms / L_d map lies outside the maps");
+                    goto bad;
+                }
+                h->texels = fx->denv + 4 * (size_t)mof[2 * m + j];
+                h->w = h->h = h->stride = fx->dmap_n + 2;
+            }
+    } else if (fx->diffuse == LT_SI_DIFFUSE_MAP && (fx->lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D))) {
+        fail(err, errn, "%s", "the set reads si-fixed L_ms / L_d maps it does not hold");
+        goto bad;
+    }
     const int32_t *lof = lo->data, *lns = ln->data, *dof = doff->data;
     const size_t envt = fx->env_bytes / 8;
     for (int k = 0; k < L; k++) {
@@ -375,7 +461,7 @@ bad:
 int lt_sifx_prune_levels(lt_sifx_tables *out, const lt_sifx_tables *in, char *err, size_t errn)
 {
     *out = *in;
-    out->mat = NULL, out->d = NULL, out->env = NULL;
+    out->mat = NULL, out->d = NULL, out->env = NULL, out->denv = NULL;
     int used[LT_LMAP_MAX_LEVELS] = {1}, map[LT_LMAP_MAX_LEVELS];
     /* the second level is sampled only when its weight is not 0 (si_fixed_px.nofp.c: `two`) */
     for (int m = 0; m < in->nmat; m++)
@@ -389,7 +475,11 @@ int lt_sifx_prune_levels(lt_sifx_tables *out, const lt_sifx_tables *in, char *er
     out->mat = lt_malloc((size_t)in->nmat * sizeof *out->mat);
     out->d = lt_malloc_aligned(in->d_bytes + 64, 64);
     out->env = lt_malloc_aligned(texels * 8 + 64, 64);
-    if (!out->mat || !out->d || !out->env) {
+    if (in->denv_bytes && (out->denv = lt_malloc_aligned(in->denv_bytes + 64, 64))) {
+        memcpy(out->denv, in->denv, in->denv_bytes);
+        memset((char *)out->denv + in->denv_bytes, 0, 64);
+    }
+    if (!out->mat || !out->d || !out->env || (in->denv_bytes && !out->denv)) {
         lt_sifx_free(out);
         return fail(err, errn, "%s", "out of memory pruning the L_spec levels");
     }
@@ -417,6 +507,8 @@ int lt_sifx_prune_levels(lt_sifx_tables *out, const lt_sifx_tables *in, char *er
         for (int j = 0; j < 2; j++) fm->lvl[j] = map[fm->lvl[j]];
         for (int q = 0; q < LT_SI_Q; q++) /* the slices now point into out->d */
             if (fm->d[q].data) fm->d[q].data = out->d + (fm->d[q].data - in->d);
+        for (int j = 0; j < 2; j++) /* and the diffuse maps into out->denv */
+            if (fm->dmap[j].texels && out->denv) fm->dmap[j].texels = out->denv + (fm->dmap[j].texels - in->denv);
     }
     return 0;
 }

@@ -148,3 +148,24 @@ int lt_si_plan_make(lt_si_plan *p, lt_render_path path, const lt_material *mats,
     p->total_plan = p->d1_bytes + p->lspec_plan + p->sh_plan;
     return 0;
 }
+
+void lt_si_plan_diffuse_maps(lt_si_plan *p, int maps, int n, size_t texel)
+{
+    const size_t one = (size_t)(n + 2) * (size_t)(n + 2) * texel;
+    p->dmaps = maps, p->dmap_n = n;
+    p->dmap_full = (size_t)p->nmat * 2 * one;
+    p->dmap_plan = (size_t)maps * one;
+    p->total_full += p->dmap_full - p->sh_full;
+    p->total_si += p->dmap_plan - p->sh_plan;
+    p->total_plan += p->dmap_plan - p->sh_plan;
+    p->sh_full = p->sh_plan = 0;
+}
+
+void lt_si_plan_equirect(lt_si_plan *p, int w, int h)
+{
+    if (p->path == LT_PATH_SI_FIXED) return;
+    p->equi = (size_t)h * (size_t)(w + 2) * p->texel;
+    p->total_full += p->equi;
+    p->total_si += p->equi;
+    p->total_plan += p->equi;
+}

@@ -51,6 +51,9 @@ typedef struct lt_si_plan {
     size_t texel;                  /* bytes per L_spec texel in the path's format */
     size_t lspec_full, lspec_plan;
     size_t sh_full, sh_plan;       /* SH9 coefficients of both lobes for every material / present lobes */
+    size_t equi;                   /* the equirect source the float paths' mirror level and background read */
+    int dmaps, dmap_n;             /* L_ms / L_d maps the build makes (0: SH9), their interior size */
+    size_t dmap_full, dmap_plan;   /* two maps for every material / the distinct kernels' maps */
     size_t total_full, total_si, total_plan; /* full set; what the si path bakes today; the plan */
 } lt_si_plan;
 
@@ -58,5 +61,12 @@ typedef struct lt_si_plan {
  * lspec_size 0: LT_LSPEC_DEFAULT_SIZE. Returns 0, or -1 for a path that reads no si tables. */
 int lt_si_plan_make(lt_si_plan *p, lt_render_path path, const lt_material *mats, const int *lobes, int nmat, int mu_res,
                     int lspec_size);
+
+/* With L_ms / L_d from maps (render/si_diffuse.c): maps distinct kernels of n^2, texel bytes per
+ * texel (the si-fixed RGBM16 8, else the L_spec format's). Replaces the SH figures in the totals. */
+void lt_si_plan_diffuse_maps(lt_si_plan *p, int maps, int n, size_t texel);
+/* The float si paths read the environment itself (w x h) at the mirror level and in the
+ * background, with a column of wrap either side (render/si.h): added to every total. si-fixed does not. */
+void lt_si_plan_equirect(lt_si_plan *p, int w, int h);
 
 #endif

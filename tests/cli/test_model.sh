@@ -41,8 +41,8 @@ expect_ok "tables fg: 1 - g <= f(g)" "$LUTRA" tables fg --res 5 -o "$T/fg"
   || fail "tables fg writes fg.csv and fg.svg"
 expect_out "furnace passes and states its tolerance" 'tolerance: total albedo <= 1 \+ 0\.002' "$LUTRA" furnace --res 16 --grid 7
 expect_out "furnace reports every diffuse variant" '^albedo +max 1\.0000' "$LUTRA" furnace --res 16 --grid 7
-# issue 19's table: reduced 0.72 at (mu 0.7, s 0.6, r 0.5, g 0.5), original 1.00 (the double model)
-expect_out "furnace's double-model table reproduces issue 19" '^ +0\.7 +0\.6 +0\.5 +0\.5 +0\.72[0-9]* +1\.0000' "$LUTRA" furnace --res 8 --grid 3 --model reduced
+# issue 19's table: original 1.00, reduced 0.72 at (mu 0.7, s 0.6, r 0.5, g 0.5) (the double model)
+expect_out "furnace's double-model table reproduces issue 19" '^ +0\.7 +0\.6 +0\.5 +0\.5 +1\.0000 +0\.72' "$LUTRA" furnace --res 8 --grid 3 --model reduced
 expect_fail "furnace bad --points" "--points '0.7,0.6': point 1 needs 4 numbers" "$LUTRA" furnace --points 0.7,0.6
 expect_fail "furnace fails when the tolerance is exceeded" "exceeds 1 \+" "$LUTRA" furnace --format u8 --res 4 --grid 9 --tol 0.00001
 expect_out "tables error prints LSB columns" '^E +u8 +8x8 ' "$LUTRA" tables error --res-list 8 --format u8 --only E,Favg --samples 200

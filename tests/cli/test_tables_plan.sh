@@ -18,7 +18,9 @@ has "single: 6 slices (ss, ms x RGB)" slices 6
 has "single: 1D bytes 6 x 31 x 4" d_1d_bytes 744
 # s = 0.3 -> 11 levels (s * 10 integral); read: level 3 (64^2) and the mirror level 0 (256^2), + 2 border texels, 8 bytes each
 has "single: L_spec levels read (258^2 + 66^2) x 8" lspec_plan_bytes 567360
-has "single: SH of the ms lobe only (27 floats)" sh_plan_bytes 108
+# L_ms from one 32^2 map (its one kernel), padded to 34^2, f16 RGB in 8 bytes: no SH with maps
+has "single: one L_ms map, 34^2 x 8" diffuse_map_plan_bytes 9248
+has "single: no SH with maps" sh_plan_bytes 0
 J --scene "$S/single.scene" --path si-fixed
 has "single si-fixed: dense u16 slices 6 x 32 x 2" d_1d_bytes 384
 
