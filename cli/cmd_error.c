@@ -162,7 +162,7 @@ int lt_cmd_error(int argc, char **argv)
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     if (models_s) {
-        int rc_m = lt_cli_error_models(s, &mo, tx);
+        int rc_m = lt_cli_error_models(s, &mo, tx, NULL);
         lt_session_close(s);
         return rc_m;
     }

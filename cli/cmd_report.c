@@ -11,6 +11,7 @@
 #include "cli/cmd_model.h"
 #include "cli/common.h"
 #include "cli/display.h"
+#include "cli/error_models.h"
 #include "cli/session.h"
 #include "cli/session_tables.h"
 #include "io/svgplot.h"
@@ -183,6 +184,9 @@ int lt_cmd_report(int argc, char **argv)
     int w = 0, h = 0, frames = 3, refspp = 0, quick = 0, lut_samples = 0, no_lut = 0, segments = 0, lspec = 0;
     lt_cli_common c = {0};
     const char *tables_dir = NULL;
+    const char *models_s = NULL;
+    lt_cli_error_models_opts mo = {0};
+    lt_cli_models_result mres;
     const lt_opt opts[] = {
         LT_TABLES_OPT(&tables_dir),
         {"output", LT_OPT_STRING, &out, "DIR", "the report folder (required)", .shortname = 'o'},
@@ -200,6 +204,7 @@ int lt_cmd_report(int argc, char **argv)
         {"lut-samples", LT_OPT_INT, &lut_samples, "N", "random points of the LUT error table (default 2000)", .min = 10,
          .max = 10000000},
         {"no-lut", LT_OPT_FLAG, &no_lut, NULL, "skip the LUT error table", .dst2 = NULL},
+        {"models", LT_OPT_STRING, &models_s, "LIST", "add the diffuse variants (all or " LT_MODEL_CHOICES ") against is --model original, with images", .dst2 = NULL},
         {"quick", LT_OPT_FLAG, &quick, NULL, "a small sweep for tests (sizes, lists and spp as above)", .dst2 = NULL},
         LT_CLI_COMMON_OPTS(&c),
         {0}};
@@ -207,6 +212,7 @@ int lt_cmd_report(int argc, char **argv)
     if (rc) return rc > 0 ? 0 : 2;
     if (lt_cli_apply_common(VERB, &c) != 0) return 2;
     if (!out) return lt_cli_error(VERB, "name the report folder with -o DIR"), 2;
+    if (models_s && (mo.n = lt_cli_error_models_parse(models_s, mo.kinds)) < 0) return 2;
     if (quick) frames = frames == 3 ? 1 : frames;
     if (!w) {
         w = quick ? 96 : 480;
@@ -479,6 +485,11 @@ int lt_cmd_report(int argc, char **argv)
                               "<a href=\"lut-error.csv\">lut-error.csv</a>.</p>\n",
                        lut_samples, quick ? " --res-list 8 --only E,Favg" : "");
         html_csv_table(&html, path, 400);
+    }
+    if (models_s) {
+        mo.cache = cache, mo.out = out, mo.refspp = refspp;
+        if (lt_cli_error_models(s, &mo, stdout, &mres) != 0) goto done;
+        lt_cli_models_html(&html, &mo, &mres);
     }
     lt_text_printf(&html, "</body>\n</html>\n");
     snprintf(path, sizeof path, "%s/index.html", out);

@@ -54,7 +54,7 @@ static void cell(FILE *tx, const lt_display_metrics *m, double cap)
     fprintf(tx, "  %7.2f%s %7.2f %%", m->psnr, lt_cli_display_capped(m->psnr, cap) ? "*" : " ", 100.0 * m->mre);
 }
 
-int lt_cli_error_models(lt_session *s, const lt_cli_error_models_opts *o, FILE *tx)
+int lt_cli_error_models(lt_session *s, const lt_cli_error_models_opts *o, FILE *tx, lt_cli_models_result *res)
 {
     char err[2048], path[4300];
     float *ref = NULL, *ref2 = NULL, *img = NULL, *isv = NULL;
@@ -107,6 +107,12 @@ int lt_cli_error_models(lt_session *s, const lt_cli_error_models_opts *o, FILE *
         lt_cli_display_print_grid(tx, t, &dsi[i], ref2 ? &noise : NULL);
     }
     fprintf(tx, "images: %s/model-<variant>-si-f32.png\n", o->out);
+    if (res) {
+        memcpy(res->si, dsi, sizeof dsi);
+        memcpy(res->is, dis, sizeof dis);
+        res->noise = noise;
+        res->have_noise = ref2 != NULL;
+    }
     status = 0;
     goto done;
 fail:
@@ -117,4 +123,26 @@ done:
     lt_free(img);
     lt_free(isv);
     return status;
+}
+
+void lt_cli_models_html(lt_text *h, const lt_cli_error_models_opts *o, const lt_cli_models_result *r)
+{
+    lt_text_printf(h, "<h2>Diffuse variants</h2>\n<p>Against <code>is --model original</code> at %d spp (docs/model.md "
+                      "section 6): si-f32 rendering each variant, and <code>is</code> rendering it (the variant's own model "
+                      "error). Display PSNR / mean relative error over covered pixels.%s</p>\n<table>\n"
+                      "<tr><th>model</th><th>si-f32</th><th>is (the model alone)</th></tr>\n",
+                   o->refspp, r->have_noise ? "" : " (no noise estimate: --no-noise)");
+    for (int i = 0; i < o->n; i++)
+        lt_text_printf(h, "<tr><td>%s</td><td>%.2f dB / %.2f %%</td><td>%.2f dB / %.2f %%</td></tr>\n",
+                       lt_model_kind_name((lt_model_kind)o->kinds[i]), r->si[i].all.psnr, 100.0 * r->si[i].all.mre,
+                       r->is[i].all.psnr, 100.0 * r->is[i].all.mre);
+    lt_text_printf(h, "</table>\n");
+    if (r->have_noise)
+        lt_text_printf(h, "<p>The reference's own noise: %.2f dB / %.2f %%.</p>\n", r->noise.all.psnr, 100.0 * r->noise.all.mre);
+    lt_text_printf(h, "<p class=\"pair\">");
+    for (int i = 0; i < o->n; i++) {
+        const char *n = lt_model_kind_name((lt_model_kind)o->kinds[i]);
+        lt_text_printf(h, "<img src=\"model-%s-si-f32.png\" alt=\"si-f32 --model %s\" title=\"%s\">", n, n, n);
+    }
+    lt_text_printf(h, "</p>\n");
 }

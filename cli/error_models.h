@@ -4,6 +4,7 @@
 
 #include <stdio.h>
 
+#include "cli/display.h"
 #include "cli/session.h"
 #include "render/material.h"
 
@@ -15,7 +16,15 @@ typedef struct lt_cli_error_models_opts {
 
 /* "all" or a list of variant names into kinds; the count, or -1 after saying why. */
 int lt_cli_error_models_parse(const char *list, int kinds[LT_MODEL_COUNT]);
-/* Measures and prints; 0, or 1 after saying why. */
-int lt_cli_error_models(lt_session *s, const lt_cli_error_models_opts *o, FILE *tx);
+/* What was measured: per variant (o->kinds order) si-f32 and is of it against is --model original. */
+typedef struct lt_cli_models_result {
+    lt_cli_display si[LT_MODEL_COUNT], is[LT_MODEL_COUNT], noise;
+    int have_noise;
+} lt_cli_models_result;
+
+/* Measures and prints (res may be NULL); 0, or 1 after saying why. */
+int lt_cli_error_models(lt_session *s, const lt_cli_error_models_opts *o, FILE *tx, lt_cli_models_result *res);
+/* The result as an HTML section with the side-by-side images (for lutra report). */
+void lt_cli_models_html(lt_text *h, const lt_cli_error_models_opts *o, const lt_cli_models_result *r);
 
 #endif

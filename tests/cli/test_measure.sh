@@ -96,7 +96,9 @@ expect_fail "error bad size" "size" "$LUTRA" error --size 0x9
 # ---- report ----
 R="$T/rep"
 expect_out "report quick" '^wrote .*index.html' \
-  "$LUTRA" report -o "$R" --quick --size 48x27 --cache "$T/cache" --threads 2 --lspec-size 32
+  "$LUTRA" report -o "$R" --quick --size 48x27 --cache "$T/cache" --threads 2 --lspec-size 32 --models reduced,original
+grep -q '<h2>Diffuse variants</h2>' "$R/index.html" && grep -q 'src="model-reduced-si-f32.png"' "$R/index.html" && [ -s "$R/model-original-si-f32.png" ] \
+  && pass "report --models: the variants' table and images" || fail "report --models: the variants' table and images"
 if [ "$PY" = 1 ]; then
   if python3 - "$R" >"$T/py" 2>&1 <<'PYEOF'
 import csv, os, sys
