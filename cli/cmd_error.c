@@ -158,7 +158,7 @@ int lt_cmd_error(int argc, char **argv)
     int reflect = lt_cli_reflect(reflect_s);
     lt_session_opts so = {scene, env, w, h, segments, lt_cli_threads(&c), 0, lspec, NULL, reflect, 0, LT_COLOR_F32, 0, tables_dir};
     lt_cli_error_models_opts mo = {.cache = cache, .out = out, .refspp = refspp, .no_noise = no_noise, .by_sphere = by_sphere};
-    if (models_s && (mo.n = lt_cli_error_models_parse(models_s, mo.kinds)) < 0) return 2;
+    if (models_s && (mo.n = lt_cli_error_models_parse(VERB, models_s, mo.kinds)) < 0) return 2;
     lt_session *s = lt_session_open(&so, err, sizeof err);
     if (!s) return lt_cli_error(VERB, "%s", err), 1;
     if (models_s) {

@@ -212,7 +212,7 @@ int lt_cmd_report(int argc, char **argv)
     if (rc) return rc > 0 ? 0 : 2;
     if (lt_cli_apply_common(VERB, &c) != 0) return 2;
     if (!out) return lt_cli_error(VERB, "name the report folder with -o DIR"), 2;
-    if (models_s && (mo.n = lt_cli_error_models_parse(models_s, mo.kinds)) < 0) return 2;
+    if (models_s && (mo.n = lt_cli_error_models_parse(VERB, models_s, mo.kinds)) < 0) return 2;
     if (quick) frames = frames == 3 ? 1 : frames;
     if (!w) {
         w = quick ? 96 : 480;

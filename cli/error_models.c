@@ -18,7 +18,7 @@
 
 #define VERB "error"
 
-int lt_cli_error_models_parse(const char *list, int kinds[LT_MODEL_COUNT])
+int lt_cli_error_models_parse(const char *verb, const char *list, int kinds[LT_MODEL_COUNT])
 {
     char buf[256], *it[16];
     snprintf(buf, sizeof buf, "%s", list);
@@ -27,10 +27,10 @@ int lt_cli_error_models_parse(const char *list, int kinds[LT_MODEL_COUNT])
         for (int k = 0; k < LT_MODEL_COUNT; k++) kinds[k] = k;
         return LT_MODEL_COUNT;
     }
-    if (n <= 0 || n > LT_MODEL_COUNT) return lt_cli_error(VERB, "--models '%s': expected 'all' or a list of " LT_MODEL_CHOICES, list), -1;
+    if (n <= 0 || n > LT_MODEL_COUNT) return lt_cli_error(verb, "--models '%s': expected 'all' or a list of " LT_MODEL_CHOICES, list), -1;
     for (int i = 0; i < n; i++) {
         kinds[i] = lt_model_kind_parse(it[i]);
-        if (kinds[i] < 0) return lt_cli_error(VERB, "--models: unknown diffuse model '%s' (" LT_MODEL_CHOICES ")", it[i]), -1;
+        if (kinds[i] < 0) return lt_cli_error(verb, "--models: unknown diffuse model '%s' (" LT_MODEL_CHOICES ")", it[i]), -1;
     }
     return n;
 }

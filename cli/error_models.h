@@ -15,7 +15,7 @@ typedef struct lt_cli_error_models_opts {
 } lt_cli_error_models_opts;
 
 /* "all" or a list of variant names into kinds; the count, or -1 after saying why. */
-int lt_cli_error_models_parse(const char *list, int kinds[LT_MODEL_COUNT]);
+int lt_cli_error_models_parse(const char *verb, const char *list, int kinds[LT_MODEL_COUNT]);
 /* What was measured: per variant (o->kinds order) si-f32 and is of it against is --model original. */
 typedef struct lt_cli_models_result {
     lt_cli_display si[LT_MODEL_COUNT], is[LT_MODEL_COUNT], noise;
