@@ -6,6 +6,8 @@ cd "$(dirname "$0")/.." || exit 1
 asan="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# tests/cli/test_tables_emit.sh compiles a program against the sanitized liblutra.a: it needs the flags
+export LT_TEST_SAN="$asan"
 echo "== ASan + UBSan: every suite"
 make --no-print-directory -j2 BUILD=build/asan SAN="$asan" OPT=-O1 WERROR=0 test || exit 1
 echo "== TSan: the suites that use the thread pool"

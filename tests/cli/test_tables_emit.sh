@@ -13,7 +13,9 @@ if ! command -v "$CC" >/dev/null 2>&1 || [ ! -f "$LIB" ]; then
 fi
 expect_ok "emit-c chart" "$LUTRA" tables emit-c --scene chart $F -o "$T/tables_chart" --quiet
 [ -s "$T/tables_chart.c" ] && [ -s "$T/tables_chart.h" ] && pass "emit-c writes OUT.c and OUT.h" || fail "emit-c writes OUT.c and OUT.h"
-if "$CC" -std=c11 -O1 -Wall -Wextra -Werror -D_POSIX_C_SOURCE=200809L -I"$SRC" -I"$T" '-DEMITTED_H="tables_chart.h"' \
+# LT_TEST_SAN: the sanitizer flags the library was built with (scripts/sanitize.sh), else empty
+# shellcheck disable=SC2086
+if "$CC" -std=c11 -O1 -Wall -Wextra -Werror ${LT_TEST_SAN:-} -D_POSIX_C_SOURCE=200809L -I"$SRC" -I"$T" '-DEMITTED_H="tables_chart.h"' \
      -DEMITTED_N=TABLES_CHART_NBLOBS -DEMITTED_BLOBS=tables_chart_blobs -o "$T/er" "$SRC/tests/emit/emit_render.c" \
      "$T/tables_chart.c" "$LIB" -lm -lpthread 2>"$T/cc.err"; then
   pass "the emitted tables compile with a core-only program (-Wall -Wextra -Werror)"
