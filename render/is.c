@@ -45,7 +45,7 @@ int lt_is_shade(const lt_is_ctx *c, const float n[3], const float v[3], const lt
                 uint32_t seed, int spp, float out_rgb[3])
 {
     lt_isx_px p;
-    if (lt_isx_setup(&p, m, (lt_model_kind)m->model, n, v, c->lobes) != 0) {
+    if (lt_isx_setup(&p, m, n, v, c->lobes) != 0) {
         out_rgb[0] = out_rgb[1] = out_rgb[2] = 0.0f;
         return LT_IS_BAD_INPUT;
     }

@@ -55,10 +55,10 @@ void lt_is_mat_albedo(const lt_is_mat *m, float mu, lt_is_albedo *a)
     albedo_md(m, m->model, mu, a);
 }
 
-int lt_isx_setup(lt_isx_px *p, const lt_is_mat *m, lt_model_kind model, const float n[3], const float v[3], int lobes)
+int lt_isx_setup(lt_isx_px *p, const lt_is_mat *m, const float n[3], const float v[3], int lobes)
 {
     p->m = m;
-    p->model = (unsigned)model < LT_MODEL_COUNT ? model : LT_MODEL_DEFAULT;
+    p->model = m->model; /* the variant m was prepared for (lt_is_mat_set_model): m->wd follows it */
     p->lobes = lobes ? (lobes & LT_IS_LOBE_ALL) : LT_IS_LOBE_ALL;
     double nn[3] = {n[0], n[1], n[2]}, vv[3] = {v[0], v[1], v[2]};
     double ln = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);

@@ -20,7 +20,7 @@ typedef struct lt_isx_px {
 } lt_isx_px;
 
 /* Returns 0, or -1 when n or v is not usable (then nothing is shaded). */
-int lt_isx_setup(lt_isx_px *p, const lt_is_mat *m, lt_model_kind model, const float n[3], const float v[3], int lobes);
+int lt_isx_setup(lt_isx_px *p, const lt_is_mat *m, const float n[3], const float v[3], int lobes);
 void lt_isx_to_world(const lt_isx_px *p, const double l[3], double w[3]);
 void lt_isx_to_local(const lt_isx_px *p, const double w[3], double l[3]);
 /* The smooth lobes at local wi (wi[2] = mu_i): fss = f_ss, fcos = f_ms + f_d (per channel,

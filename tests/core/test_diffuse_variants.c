@@ -142,7 +142,7 @@ static void test_is_lobe_albedo(void **state)
         const double muo = 0.7;
         const float v[3] = {(float)sqrt(1 - muo * muo), 0.0f, (float)muo};
         lt_isx_px px;
-        assert_int_equal(lt_isx_setup(&px, &pm, (lt_model_kind)k, n, v, LT_IS_LOBE_D), 0);
+        assert_int_equal(lt_isx_setup(&px, &pm, n, v, LT_IS_LOBE_D), 0);
         double alb[3] = {0, 0, 0};
         for (int i = 0; i < NQ; i++) {
             double wi[3] = {sqrt(1 - x[i] * x[i]), 0.0, x[i]}, fss[3], fcos[3], pv;
@@ -160,7 +160,7 @@ static void test_is_lobe_albedo(void **state)
         lt_isx_eval(&px, wi, fss, f1, &pv, NULL, NULL);
         const float v2[3] = {(float)wi[0], 0.0f, (float)wi[2]};
         lt_isx_px px2;
-        assert_int_equal(lt_isx_setup(&px2, &pm, (lt_model_kind)k, n, v2, LT_IS_LOBE_D), 0);
+        assert_int_equal(lt_isx_setup(&px2, &pm, n, v2, LT_IS_LOBE_D), 0);
         double wo[3] = {px.wo[0], 0.0, px.wo[2]};
         lt_isx_eval(&px2, wo, fss, f2, &pv, NULL, NULL);
         for (int c = 0; c < 3; c++) {
