@@ -127,7 +127,7 @@ static int stage_raster(const bench_cfg *cfg, bench_scene *s, lt_simd_backend b,
                         bench_result *out, char *err, size_t errn)
 {
     lt_simd_set(b);
-    lt_raster_config rc = {cfg->width, cfg->height, tile, threads, 0, 0};
+    lt_raster_config rc = {cfg->width, cfg->height, tile, threads, 0, 0, 0};
     lt_raster *r = lt_raster_create(&rc, err, errn);
     if (!r) return -1;
     lt_pool *pool = threads > 1 ? lt_pool_create(threads) : NULL;

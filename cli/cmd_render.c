@@ -106,7 +106,7 @@ int lt_cmd_render(int argc, char **argv)
         "docs/render.md has the pipeline, the tables and the timings.",
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
     const char *path_s = "si-u16", *model_s = "original", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
-    const char *dump_rows = "top-down";
+    const char *dump_rows = "top-down", *raster_s = "float";
     const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "centroid", *diffuse_s = "map";
     int tile = 0;
     int alpha = 0;
@@ -146,6 +146,8 @@ int lt_cmd_render(int argc, char **argv)
         {"lformat", LT_OPT_CHOICE, &lfmt_s, "F", "si L_spec format f32|f16|rgb9e5 (default: the path's, docs/render.md)",
          .choices = "f32|f16|rgb9e5"},
         {"tile", LT_OPT_INT, &tile, "N", "tile size 32 or 64 (default 32)", .choices = "32|64"},
+        {"raster", LT_OPT_CHOICE, &raster_s, "R", "float (default) or fixed: the integer raster a firmware runs (docs/firmware.md)",
+         .choices = "float|fixed"},
         {"lspec-size", LT_OPT_INT, &lspec, "N", "L_spec level-0 size (default 256)", .min = 8, .max = 4096},
         LT_MODEL_COMMON_OPTS(&c),
         {0}};
@@ -165,6 +167,16 @@ int lt_cmd_render(int argc, char **argv)
         lt_cli_error(VERB, "--size %dx%d: each side must be at most %d", w, h, LT_RASTER_MAX_SIZE);
         return 2;
     }
+    const int raster_fixed = strcmp(raster_s, "fixed") == 0;
+    if (raster_fixed && (w > LT_RFX_MAX_SIZE || h > LT_RFX_MAX_SIZE)) {
+        lt_cli_error(VERB, "--raster fixed: --size %dx%d, each side must be at most %d (the integer raster's products must fit int64)",
+                     w, h, LT_RFX_MAX_SIZE);
+        return 2;
+    }
+    if (raster_fixed && aovs & LT_AOV_OVERDRAW) {
+        lt_cli_error(VERB, "--raster fixed: the integer raster counts no overdraw (drop overdraw from --aov)");
+        return 2;
+    }
 
     char err[2048];
     int ret = 1;
@@ -181,6 +193,11 @@ int lt_cmd_render(int argc, char **argv)
         return 1;
     }
     lt_session_set_diffuse(s, lt_cli_diffuse(diffuse_s));
+    if (lt_session_set_raster_fixed(s, raster_fixed, err, sizeof err) != 0) {
+        lt_cli_error(VERB, "%s", err);
+        lt_session_close(s);
+        return 1;
+    }
     const lt_scene *sc = lt_session_scene(s);
     /* the outputs are named (out/ made) and checked before any table is built or frame rendered: a
      * run that cannot write one of them fails at once and leaves nothing behind; the PNG also
@@ -320,7 +337,7 @@ int lt_cmd_render(int argc, char **argv)
             printf("; built in %.0f ms\n", prep_ms);
         } else
             printf("%s: %d spp, %s model; prepared in %.0f ms\n", lt_render_path_name(path), spp, model_s, prep_ms);
-        lt_frame_config fcfg = {sc->width, sc->height, 0, threads, so.aovs, so.color};
+        lt_frame_config fcfg = {sc->width, sc->height, 0, threads, so.aovs, so.color, 0};
         printf("memory: frame %.1f MB (colour, AOVs; display buffer %.1f MB), tables %.1f KB; "
                "peak of all lutra's allocations %.1f MB\n",
                (double)lt_frame_bytes(&fcfg) / 1048576.0, lt_frame_srgb8(fr) ? sc->width * (double)sc->height * 4 / 1048576.0 : 0.0,

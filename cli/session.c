@@ -42,6 +42,7 @@ typedef struct path_entry {
 struct lt_session {
     lt_session_opts o;
     int diffuse; /* lt_si_diffuse of the si paths (lt_session_set_diffuse) */
+    int raster_fixed; /* the frames' raster mode (lt_session_set_raster_fixed) */
     lt_scene sc;
     int have_sc;
     lt_mesh *meshes;
@@ -174,7 +175,7 @@ int lt_session_set_threads(lt_session *s, int threads, char *err, size_t errn)
         return -1;
     }
     lt_frame_config fc = {s->sc.width, s->sc.height, s->o.tile, lt_pool_threads(sl->pool),
-                          s->o.aovs | (s->o.no_mask ? 0 : LT_AOV_DRAW), s->o.color};
+                          s->o.aovs | (s->o.no_mask ? 0 : LT_AOV_DRAW), s->o.color, s->raster_fixed};
     sl->frame = lt_frame_create(&fc, err, errn);
     if (!sl->frame) {
         lt_pool_destroy(sl->pool);
@@ -310,6 +311,22 @@ void lt_session_drop_si(lt_session *s)
     /* release in reverse order of preparation would matter only for lent tables; every lender of
      * an si path is an si path too, and all of them go here together */
     s->npaths = n;
+}
+
+int lt_session_set_raster_fixed(lt_session *s, int fixed, char *err, size_t errn)
+{
+    fixed = fixed != 0;
+    if (fixed == s->raster_fixed) return 0;
+    s->raster_fixed = fixed;
+    /* the mode is the frames': remake them (and their pools) at the current thread count */
+    int threads = s->nslots ? s->slots[s->cur].threads : 1;
+    for (int i = 0; i < s->nslots; i++) {
+        lt_frame_destroy(s->slots[i].frame);
+        if (s->slots[i].pool) lt_pool_destroy(s->slots[i].pool);
+    }
+    s->nslots = s->cur = 0;
+    s->rendered = 0;
+    return lt_session_set_threads(s, threads, err, errn);
 }
 
 void lt_session_set_diffuse(lt_session *s, int diffuse)

@@ -73,6 +73,9 @@ int lt_session_select(lt_session *s, const lt_session_shade *sh, char *err, size
 void lt_session_drop_si(lt_session *s);
 /* How the si paths read L_ms and L_d (render/si.h lt_si_diffuse; 0, the small maps, when never
  * called). A change drops the si tables built so far. */
+/* The frames' raster: 0 float (default), 1 the integer mode (lt_frame_config.raster_fixed,
+ * docs/firmware.md). Remakes the session's frames; 0, or -1 (err) when one cannot be made. */
+int lt_session_set_raster_fixed(lt_session *s, int fixed, char *err, size_t errn);
 void lt_session_set_diffuse(lt_session *s, int diffuse);
 /* Renders `frames` frames (>= 0; 0 renders nothing) with the selected shading. times may be NULL. */
 int lt_session_render(lt_session *s, int frames, lt_session_times *times, char *err, size_t errn);

@@ -79,6 +79,8 @@ struct lt_raster {
     void *hook_ctx;
     lt_raster_vis vis;
     lt_raster_stats st;
+    lt_rfx_vert *fxv; /* fixed mode: the integer vertices of the frame */
+    size_t fxcap;
     /* the frame being set up */
     const lt_raster_draw *draws;
     int ndraws;
@@ -186,6 +188,11 @@ lt_raster *lt_raster_create(const lt_raster_config *cfg, char *err, unsigned lon
         snprintf(err, errn, "raster: tile size %d (expected 32 or 64)", cfg->tile_size);
         return NULL;
     }
+    if (cfg->fixed && (cfg->width > LT_RFX_MAX_SIZE || cfg->height > LT_RFX_MAX_SIZE || cfg->overdraw)) {
+        snprintf(err, errn, "raster: the fixed mode takes viewports up to %d pixels a side and no overdraw",
+                 LT_RFX_MAX_SIZE);
+        return NULL;
+    }
     if (cfg->workers < 0 || cfg->workers > 1024) {
         snprintf(err, errn, "raster: workers %d (expected 0..1024)", cfg->workers);
         return NULL;
@@ -266,6 +273,7 @@ void lt_raster_destroy(lt_raster *r)
     lt_free(r->vbase);
     lt_free(r->tbase);
     lt_free(r->mvp);
+    lt_free(r->fxv);
     lt_free(r);
 }
 
@@ -830,6 +838,106 @@ static void run_pool(lt_pool *pool, int count, lt_pool_fn fn, void *ctx)
         for (int i = 0; i < count; i++) fn(ctx, i, 0);
 }
 
+/* ---- fixed mode (raster/fixed.h) ---- */
+
+/* The snapped vertices as lt_rfx_vert (float allowed: this is the host's side of the integer
+ * boundary), and the triangle counts of the frame. */
+static int fixed_setup(lt_raster *r)
+{
+    const size_t nv = (size_t)r->nv_total;
+    if (grow((void **)&r->fxv, &r->fxcap, nv ? nv : 1, sizeof *r->fxv) != 0) {
+        r->nchunks = 0;
+        return -1;
+    }
+    for (size_t i = 0; i < nv; i++) {
+        const rs_vert *s = &r->verts[i];
+        lt_rfx_vert *o = &r->fxv[i];
+        o->x = LT_RFX_INVALID;
+        o->y = o->z = o->iw = 0;
+        if (s->oc & (OC_CLIP | OC_NAN)) continue;
+        double iw = lt_rs_clampd(s->s.iw * LT_RFX_IW_ONE, 0.0, 2147483647.0);
+        int32_t w = (int32_t)lt_rs_round_even(iw);
+        if (w < 1 || w > (1 << 30) || s->s.X < -LT_RFX_COORD_MAX || s->s.X > LT_RFX_COORD_MAX ||
+            s->s.Y < -LT_RFX_COORD_MAX || s->s.Y > LT_RFX_COORD_MAX)
+            continue;
+        o->x = s->s.X;
+        o->y = s->s.Y;
+        o->z = (int32_t)lt_rs_round_even(s->s.z * LT_RASTER_DEPTH_ONE);
+        o->iw = w;
+    }
+    for (int d = 0; d < r->ndraws; d++) {
+        const lt_raster_draw *dr = &r->draws[d];
+        const lt_rfx_vert *v = &r->fxv[r->vbase[d]];
+        r->st.tris_in += dr->nt;
+        for (uint32_t t = 0; t < dr->nt; t++) {
+            const uint32_t *ix = &dr->indices[3 * (size_t)t];
+            if (ix[0] >= dr->nv || ix[1] >= dr->nv || ix[2] >= dr->nv) {
+                r->st.bad_index++;
+                continue;
+            }
+            if (v[ix[0]].x == LT_RFX_INVALID || v[ix[1]].x == LT_RFX_INVALID || v[ix[2]].x == LT_RFX_INVALID) {
+                r->st.clipped++; /* the fixed mode drops what would need clipping */
+                continue;
+            }
+            r->st.setup_tris++;
+        }
+    }
+    r->nchunks = 0;
+    r->st.bin_ms = 0;
+    return 0;
+}
+
+/* One tile: every draw's triangles through lt_rfx_draw into the view, then the barycentrics of
+ * each covered pixel and the packed list, as the float resolve hands them over. */
+static void fixed_tile(lt_raster *r, int tile, int worker, const lt_raster_view *out)
+{
+    int x0, y0, x1, y1;
+    lt_raster_tile_rect(r, tile, &x0, &y0, &x1, &y1);
+    const size_t S = (size_t)out->stride;
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++) {
+            size_t o = (size_t)(y - y0) * S + (size_t)(x - x0);
+            out->depth[o] = LT_RASTER_DEPTH_CLEAR;
+            out->draw[o] = out->tri[o] = LT_RASTER_NONE;
+            out->b1[o] = out->b2[o] = 0.0f;
+        }
+    lt_rfx_count c = {0, 0, 0, 0};
+    for (int d = 0; d < r->ndraws; d++) {
+        const lt_raster_draw *dr = &r->draws[d];
+        lt_rfx_draw(&r->fxv[r->vbase[d]], dr->nv, dr->indices, dr->nt, dr->cull_back, (uint32_t)d, x0, y0, x1, y1, S,
+                    out->depth, out->draw, out->tri, &c);
+    }
+    r->ws[worker].fragments += c.fragments;
+    int n = 0;
+    uint32_t one = 0xfffffffeu;
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++) {
+            size_t o = (size_t)(y - y0) * S + (size_t)(x - x0);
+            const uint32_t d = out->draw[o];
+            if (d == LT_RASTER_NONE) continue;
+            const lt_rfx_vert *v = &r->fxv[r->vbase[d]];
+            const uint32_t *ix = &r->draws[d].indices[3 * (size_t)out->tri[o]];
+            int32_t b[2];
+            lt_rfx_bary(&v[ix[0]], &v[ix[1]], &v[ix[2]], x, y, b);
+            /* exact: b has at most 24 significant bits (lt_rfx_round24) */
+            out->b1[o] = (float)b[0] * (1.0f / 1073741824.0f);
+            out->b2[o] = (float)b[1] * (1.0f / 1073741824.0f);
+            if (out->cov) out->cov[n++] = (int32_t)o;
+            one = one == 0xfffffffeu || one == d ? d : LT_RASTER_NONE;
+        }
+    if (out->cov) {
+        *out->ncov = n;
+        *out->one = one == 0xfffffffeu ? LT_RASTER_NONE : one;
+    }
+}
+
+const lt_rfx_vert *lt_raster_fixed_verts(const lt_raster *r, size_t *n)
+{
+    if (!r->cfg.fixed) return NULL;
+    if (n) *n = (size_t)r->nv_total;
+    return r->fxv;
+}
+
 int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_draw *draws, int ndraws,
                     lt_pool *pool)
 {
@@ -878,6 +986,7 @@ int lt_raster_setup(lt_raster *r, const lt_raster_camera *cam, const lt_raster_d
     run_pool(pool, r->vpieces, vertex_task, r);
     uint64_t t1 = lt_clock_ns();
     r->st.vertex_ms = (double)(t1 - t0) / 1e6;
+    if (r->cfg.fixed) return fixed_setup(r);
 
     /* setup and binning: chunks of the triangle sequence, each kept in submission order */
     int nch = threads > 1 ? threads * 2 : 1;
@@ -958,6 +1067,10 @@ static lt_rs_setup_batch_fn setup_batch_for(lt_simd_backend b)
 void lt_raster_tile_into(lt_raster *r, int tile, int worker, const lt_raster_view *out)
 {
     if (tile < 0 || tile >= r->ntiles || worker < 0 || worker >= r->cfg.workers) return;
+    if (r->cfg.fixed) {
+        fixed_tile(r, tile, worker, out);
+        return;
+    }
     rs_worker *w = &r->ws[worker];
     const int T = r->T;
     int x0, y0, x1, y1;

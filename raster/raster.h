@@ -27,6 +27,7 @@
 #include <stdint.h>
 
 #include "platform/threads.h"
+#include "raster/fixed.h"
 
 #define LT_RASTER_SUBPIXEL_BITS 4
 #define LT_RASTER_NONE 0xffffffffu           /* draw/tri of an empty pixel */
@@ -41,6 +42,10 @@ typedef struct lt_raster_config {
     int overdraw;  /* also fill vis.overdraw: fragments passing coverage, before the depth test */
     int tile_only; /* no frame-sized visibility buffer: tiles are only rastered with lt_raster_tile_into
                       (lt_raster_vis_get then holds NULL arrays) */
+    int fixed;     /* the integer raster of raster/fixed.h after the vertex snap: no clipping (a
+                      triangle needing it is dropped, counted as clipped), sides up to
+                      LT_RFX_MAX_SIZE, no overdraw; the draws' indices must then stay valid until
+                      the frame's tiles are rastered (docs/firmware.md) */
 } lt_raster_config;
 #define LT_RASTER_DEFAULT_TILE 32 /* measured ~6% faster than 64 on the chart (docs/render.md) */
 
@@ -137,6 +142,9 @@ void lt_raster_tile_into(lt_raster *r, int tile, int worker, const lt_raster_vie
 void lt_raster_run(lt_raster *r, lt_pool *pool);
 
 const lt_raster_vis *lt_raster_vis_get(const lt_raster *r);
+/* Fixed mode: the snapped integer vertices of the last lt_raster_setup, draw after draw (what a
+ * firmware reads from flash to raster the same frame); *n their count. NULL otherwise. */
+const lt_rfx_vert *lt_raster_fixed_verts(const lt_raster *r, size_t *n);
 lt_raster_stats lt_raster_stats_get(const lt_raster *r);
 
 /* Matrix helpers, column-major. */

@@ -133,7 +133,8 @@ lt_frame *lt_frame_create(const lt_frame_config *cfg, char *err, unsigned long e
         lt_free(f);
         return NULL;
     }
-    lt_raster_config rc = {cfg->width, cfg->height, f->cfg.tile_size, f->cfg.workers, (cfg->aovs & LT_AOV_OVERDRAW) != 0, 1};
+    lt_raster_config rc = {cfg->width, cfg->height, f->cfg.tile_size, f->cfg.workers, (cfg->aovs & LT_AOV_OVERDRAW) != 0, 1,
+                          cfg->raster_fixed};
     f->r = lt_raster_create(&rc, err, errn);
     if (!f->r) {
         lt_free(f);
@@ -585,3 +586,11 @@ const uint32_t *lt_frame_draw(const lt_frame *f) { return f->draw; }
 lt_frame_stats lt_frame_stats_get(const lt_frame *f) { return f->st; }
 int lt_frame_width(const lt_frame *f) { return f->cfg.width; }
 int lt_frame_height(const lt_frame *f) { return f->cfg.height; }
+
+const lt_raster *lt_frame_raster(const lt_frame *f) { return f->r; }
+
+const float *lt_frame_world(const lt_frame *f, size_t *nv)
+{
+    if (nv) *nv = f->nv;
+    return f->wv;
+}

@@ -46,6 +46,7 @@ typedef struct lt_frame_config {
     int workers;   /* threads of the pool that will run frames (0: 1) */
     int aovs;      /* LT_AOV_* */
     int color;     /* LT_COLOR_* */
+    int raster_fixed; /* the raster's integer mode (lt_raster_config.fixed, docs/firmware.md) */
 } lt_frame_config;
 
 typedef struct lt_render_draw {
@@ -110,6 +111,11 @@ const uint32_t *lt_frame_overdraw(const lt_frame *f); /* LT_AOV_OVERDRAW: fragme
 const uint32_t *lt_frame_draw(const lt_frame *f);  /* LT_AOV_DRAW: draw index per pixel (LT_RASTER_NONE on background) */
 lt_frame_stats lt_frame_stats_get(const lt_frame *f);
 int lt_frame_width(const lt_frame *f);
+/* What the last frame computed, for a program that renders it elsewhere (firmware/gen_frame.c):
+ * its raster, and the world-space position and normal of every vertex (6 floats each, draw after
+ * draw; *nv their count). */
+const lt_raster *lt_frame_raster(const lt_frame *f);
+const float *lt_frame_world(const lt_frame *f, size_t *nv);
 int lt_frame_height(const lt_frame *f);
 
 #endif

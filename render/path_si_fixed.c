@@ -16,6 +16,7 @@
 #include "render/frame.h"
 #include "render/path_si_tables.h"
 #include "render/si_fixed.h"
+#include "render/si_fixed_frame.h"
 
 typedef struct fx_state {
     lt_path_si_own si;
@@ -80,23 +81,6 @@ static int prepare(lt_path_made *out, const lt_path_opts *o, char *err, size_t e
     return 0;
 }
 
-/* the power of two that brings max |x| below 2^29 */
-static double scale_for(double mx)
-{
-    if (!(mx > 0) || !isfinite(mx)) return 1.0;
-    int e;
-    frexp(mx, &e); /* mx < 2^e */
-    return ldexp(1.0, 29 - e);
-}
-
-static int32_t to_int(double x, double s)
-{
-    double v = floor(x * s + 0.5);
-    if (!(v > -536870912.0)) v = v < 0 ? -536870912.0 : 0.0; /* NaN -> 0 */
-    if (v > 536870912.0) v = 536870912.0;
-    return (int32_t)v;
-}
-
 static int begin_frame(void *state, const lt_path_frame *f, char *err, size_t errn)
 {
     fx_state *s = state;
@@ -112,37 +96,13 @@ static int begin_frame(void *state, const lt_path_frame *f, char *err, size_t er
         s->vert = v;
         s->vcap = nv;
     }
-    /* vertices: position - eye and normal, each at one power-of-two scale for the frame */
-    const float *eye = sc->camera.eye;
-    double pm = 0, nmx = 0;
-    for (size_t i = 0; i < nv; i++)
-        for (int k = 0; k < 3; k++) {
-            double p = fabs((double)wv[6 * i + k] - eye[k]), q = fabs((double)wv[6 * i + 3 + k]);
-            if (p > pm && isfinite(p)) pm = p;
-            if (q > nmx && isfinite(q)) nmx = q;
-        }
-    double ps = scale_for(pm), ns = scale_for(nmx);
-    for (size_t i = 0; i < nv; i++)
-        for (int k = 0; k < 3; k++) {
-            s->vert[6 * i + k] = to_int((double)wv[6 * i + k] - eye[k], ps);
-            s->vert[6 * i + 3 + k] = to_int((double)wv[6 * i + 3 + k], ns);
-        }
+    lt_sifx_frame_verts(wv, nv, sc->camera.eye, s->vert);
     s->width = f->width;
-    /* camera: the primary ray of pixel (x, y) (the frame's background rays) = A + x Bx + y By */
-    const float *v = sc->camera.raster.view;
-    double R[9];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) R[i * 3 + j] = v[i * 4 + j];
-    double th = lt_dm_tan(sc->camera.fov_deg * 3.14159265358979323846 / 360.0),
-           asp = (double)f->width / (double)f->height;
-    double sx = 2.0 * th * asp / f->width, sy = 2.0 * th / f->height, ox = th * asp;
-    const double S = 1099511627776.0; /* 2^40 */
-    for (int k = 0; k < 3; k++) {
-        double a = R[3 * k] * (0.5 * sx - ox) + R[3 * k + 1] * (th - 0.5 * sy) - R[3 * k + 2];
-        s->A[k] = (int64_t)floor(a * S + 0.5);
-        s->Bx[k] = (int64_t)floor(R[3 * k] * sx * S + 0.5);
-        s->By[k] = (int64_t)floor(-R[3 * k + 1] * sy * S + 0.5);
-    }
+    lt_sifx_camera c;
+    lt_sifx_frame_camera(&sc->camera, f->width, f->height, &c);
+    memcpy(s->A, c.A, sizeof c.A);
+    memcpy(s->Bx, c.Bx, sizeof c.Bx);
+    memcpy(s->By, c.By, sizeof c.By);
     return 0;
 }
 

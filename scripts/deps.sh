@@ -1,7 +1,7 @@
 #!/bin/sh
 # Installs the Debian packages lutra needs, when they are missing.
 # As root it runs apt-get; otherwise it prints the exact apt-get line and fails.
-# Usage: scripts/deps.sh [host|cross|peer|fuzz|all]   (default: host)
+# Usage: scripts/deps.sh [host|cross|peer|fuzz|firmware|all]   (default: host)
 set -u
 what=${1:-host}
 host_pkgs="pkg-config libopenexr-dev openexr libstb-dev libcmocka-dev zlib1g-dev"
@@ -9,13 +9,16 @@ cross_pkgs="qemu-user gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf gcc-i686-lin
 peer_pkgs="libosmesa6-dev"
 # clang and its compiler-rt (libFuzzer, ASan, UBSan runtimes) for make fuzz
 fuzz_pkgs="clang libclang-rt-dev"
+# bare-metal Cortex-M toolchain, newlib (rdimon semihosting) and the MPS2 board for make firmware-test
+firmware_pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
 case "$what" in
   host) pkgs=$host_pkgs ;;
   cross) pkgs=$cross_pkgs ;;
   peer) pkgs=$peer_pkgs ;;
   fuzz) pkgs="$host_pkgs $fuzz_pkgs" ;;
-  all) pkgs="$host_pkgs $cross_pkgs $peer_pkgs $fuzz_pkgs" ;;
-  *) echo "deps.sh: unknown set '$what' (expected host, cross, peer, fuzz or all)" >&2; exit 2 ;;
+  firmware) pkgs="$host_pkgs $firmware_pkgs" ;;
+  all) pkgs="$host_pkgs $cross_pkgs $peer_pkgs $fuzz_pkgs $firmware_pkgs" ;;
+  *) echo "deps.sh: unknown set '$what' (expected host, cross, peer, fuzz, firmware or all)" >&2; exit 2 ;;
 esac
 missing=""
 for p in $pkgs; do

@@ -81,7 +81,7 @@ static void sub_to_ndc(int64_t X, int64_t Y, int W, int H, float *out)
 
 static lt_raster *mk(int W, int H, int T, int workers)
 {
-    lt_raster_config c = {W, H, T, workers, 1, 0};
+    lt_raster_config c = {W, H, T, workers, 1, 0, 0};
     lt_raster *r = lt_raster_create(&c, NULL, 0);
     assert_non_null(r);
     return r;
@@ -471,13 +471,13 @@ static void test_config(void **state)
 {
     (void)state;
     char err[128];
-    lt_raster_config bad = {0, 10, 32, 1, 0, 0};
+    lt_raster_config bad = {0, 10, 32, 1, 0, 0, 0};
     assert_null(lt_raster_create(&bad, err, sizeof err));
     assert_non_null(strstr(err, "viewport"));
     lt_raster_config bad2 = {10, 10, 48, 1, 0, 0};
     assert_null(lt_raster_create(&bad2, err, sizeof err));
     assert_non_null(strstr(err, "tile size 48"));
-    lt_raster_config ok = {37, 29, 0, 0, 0, 0};
+    lt_raster_config ok = {37, 29, 0, 0, 0, 0, 0};
     lt_raster *r = lt_raster_create(&ok, err, sizeof err);
     assert_non_null(r);
     const int T = LT_RASTER_DEFAULT_TILE;

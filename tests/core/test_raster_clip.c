@@ -125,7 +125,7 @@ static int ideal_classify(const dp *q, int n, double px, double py, double margi
 
 static lt_raster *mk(int W, int H, int T, int workers)
 {
-    lt_raster_config c = {W, H, T, workers, 1, 0};
+    lt_raster_config c = {W, H, T, workers, 1, 0, 0};
     lt_raster *r = lt_raster_create(&c, NULL, 0);
     assert_non_null(r);
     return r;
@@ -444,7 +444,7 @@ static uint64_t render_hash(int T, int threads, lt_simd_backend b)
 {
     const int W = 150, H = 100;
     lt_simd_set(b);
-    lt_raster_config cfg = {W, H, T, threads, 1, 0};
+    lt_raster_config cfg = {W, H, T, threads, 1, 0, 0};
     lt_raster *r = lt_raster_create(&cfg, NULL, 0);
     assert_non_null(r);
     lt_pool *pool = threads > 1 ? lt_pool_create(threads) : NULL;

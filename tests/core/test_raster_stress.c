@@ -194,7 +194,7 @@ static void test_exactly_once(void **state)
     lt_raster *rs[3];
     const int tiles[3] = {32, 64, 32}, threads[3] = {1, 1, 2};
     for (int i = 0; i < 3; i++) {
-        lt_raster_config c = {W, H, tiles[i], threads[i], 1, 0};
+        lt_raster_config c = {W, H, tiles[i], threads[i], 1, 0, 0};
         rs[i] = lt_raster_create(&c, NULL, 0);
         assert_non_null(rs[i]);
     }

@@ -129,7 +129,7 @@ static void build(lt_si_tables *t, const fixture *f, lt_render_path p, lt_pool *
 static lt_frame *render(const fixture *f, const lt_si_tables *t, lt_render_path p, lt_pool *pool)
 {
     char err[256];
-    lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, LT_AOV_DRAW | LT_AOV_ID, LT_COLOR_F32};
+    lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, LT_AOV_DRAW | LT_AOV_ID, LT_COLOR_F32, 0};
     lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
     assert_non_null(fr);
     lt_path *pa = lt_path_prepare(&(lt_path_opts){.path = p, .si = t}, err, sizeof err);
@@ -338,7 +338,7 @@ static void test_bad_input(void **state)
     lt_si_tables t;
     build(&t, &f, LT_PATH_SI_F32, NULL);
     char err[256];
-    lt_frame_config fc = {W, H, 32, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW | LT_AOV_DRAW, LT_COLOR_F32};
+    lt_frame_config fc = {W, H, 32, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW | LT_AOV_DRAW, LT_COLOR_F32, 0};
     lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
     assert_non_null(fr);
     lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_F32, .si = &t}, err, sizeof err);
@@ -420,17 +420,17 @@ static void test_rebuild_d(void **state)
 static void test_frame_memory_cap(void **state)
 {
     (void)state;
-    lt_frame_config a = {1280, 720, 0, 1, 0, LT_COLOR_F32};
+    lt_frame_config a = {1280, 720, 0, 1, 0, LT_COLOR_F32, 0};
     assert_true(lt_frame_bytes(&a) == (size_t)1280 * 720 * 16);
-    lt_frame_config none = {1280, 720, 0, 1, 0, LT_COLOR_NONE};
+    lt_frame_config none = {1280, 720, 0, 1, 0, LT_COLOR_NONE, 0};
     assert_true(lt_frame_bytes(&none) == 0);
-    lt_frame_config b = {1280, 720, 0, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW, LT_COLOR_F32};
+    lt_frame_config b = {1280, 720, 0, 1, LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW, LT_COLOR_F32, 0};
     assert_true(lt_frame_bytes(&b) == (size_t)1280 * 720 * 36);
     const int all = LT_AOV_DEPTH | LT_AOV_NORMAL | LT_AOV_OVERDRAW | LT_AOV_ID | LT_AOV_DRAW;
-    lt_frame_config c = {1280, 720, 0, 1, all, LT_COLOR_F32};
+    lt_frame_config c = {1280, 720, 0, 1, all, LT_COLOR_F32, 0};
     assert_true(lt_frame_bytes(&c) == (size_t)1280 * 720 * 44);
     char err[256] = "";
-    lt_frame_config big = {16384, 16384, 0, 1, all, LT_COLOR_F32};
+    lt_frame_config big = {16384, 16384, 0, 1, all, LT_COLOR_F32, 0};
     assert_true(lt_frame_bytes(&big) > LT_FRAME_MAX_BYTES);
     assert_null(lt_frame_create(&big, err, sizeof err));
     assert_non_null(strstr(err, "cap"));
@@ -485,7 +485,7 @@ static void test_tile_local_outputs(void **state)
             if (d8[4 * i + c] != want) fail_msg("pixel %zu channel %d: display %u, tone map %u", i, c, d8[4 * i + c], want);
         }
     /* against the raster alone, into its frame-sized buffer */
-    lt_raster *r = lt_raster_create(&(lt_raster_config){W, H, 32, 1, 0, 0}, err, sizeof err);
+    lt_raster *r = lt_raster_create(&(lt_raster_config){W, H, 32, 1, 0, 0, 0}, err, sizeof err);
     assert_non_null(r);
     lt_raster_draw rd[2] = {f.draws[0].raster, f.draws[1].raster};
     assert_int_equal(lt_raster_setup(r, &f.sc.camera.raster, rd, f.sc.ndraws, NULL), 0);

@@ -114,7 +114,7 @@ static void compare_rf(const lt_material *m, const lt_image *env, int spp, lt_si
     lt_si_tables t;
     lt_si_opts o = {LT_TAB_F32, (lt_lfmt)-1, 64, 128, 0, pool, rf, LT_SI_DIFFUSE_MAP, 0, LT_MODEL_DEFAULT};
     assert_int_equal(lt_si_build(&t, env, &s.mat, 1, &o, err, sizeof err), 0);
-    lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, LT_AOV_DRAW | LT_AOV_ID, LT_COLOR_F32};
+    lt_frame_config fc = {W, H, 32, pool ? lt_pool_threads(pool) : 1, LT_AOV_DRAW | LT_AOV_ID, LT_COLOR_F32, 0};
     lt_frame *a = lt_frame_create(&fc, err, sizeof err), *b = lt_frame_create(&fc, err, sizeof err);
     assert_non_null(a);
     assert_non_null(b);
@@ -281,7 +281,7 @@ static void test_is_furnace(void **state)
     assert_int_equal(lt_si_lmap_from(&bg, &m0, LT_LFMT_F32), 0);
     lt_lmap_free(&m0);
     char err[256];
-    lt_frame_config fc = {W, H, 32, 2, LT_AOV_DRAW, LT_COLOR_F32};
+    lt_frame_config fc = {W, H, 32, 2, LT_AOV_DRAW, LT_COLOR_F32, 0};
     lt_frame *fr = lt_frame_create(&fc, err, sizeof err);
     lt_path *sh = lt_path_prepare(&(lt_path_opts){.path = LT_PATH_IS, .nmat = 1, .spp = 256, .seed = 3, .is = &isc,
                                                   .is_mats = &im, .background = &bg},
