@@ -110,7 +110,7 @@ TEST_SUPPORT_OBJS := $(TEST_SUPPORT:%.c=$(BUILD)/obj/%.o)
 SHARED_DATA ?= $(abspath $(CURDIR)/../shared/data)
 TEST_CPPFLAGS := -DLT_TEST_DATA=\"$(SHARED_DATA)\" -DLT_SOURCE_DIR=\"$(CURDIR)\"
 
-.PHONY: all lib deps test core-test host-test demo bench bench-insn bench-qemu-insn cross-test sanitize fuzz clean layers \
+.PHONY: firmware-test all lib deps test core-test host-test demo bench bench-insn bench-qemu-insn cross-test sanitize fuzz clean layers \
         check-layers
 
 all: $(LIBCORE) $(LUTRA)
@@ -118,6 +118,10 @@ lib: $(LIBCORE)
 
 deps:
 	@sh scripts/deps.sh host
+
+# the bare-metal Cortex-M build, run under qemu and compared with the host (firmware/README.md)
+firmware-test: $(LIBCORE) $(LUTRA)
+	@LUTRA=$(LUTRA) BUILD=$(BUILD) CC=$(CC) sh firmware/test.sh
 
 # ---- compile rules ----
 wconv = $(if $(filter $(WCONV_DIRS),$(firstword $(subst /, ,$(1)))),-Wconversion,)

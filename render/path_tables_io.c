@@ -188,7 +188,7 @@ static const lt_blob *want(const lt_blobs *in, const char *name, size_t count, i
     const lt_blob *b = lt_blobs_find(in, name);
     if (!b) return fail(err, errn, "the set has no blob '%s'", name), NULL;
     if ((size_t)b->count != count || (int)lt_blob_elem_size(b->type) != esize) {
-        if (err && errn) snprintf(err, errn, "blob '%s' holds %u elements of %d bytes, the code expects %zu of %d", name, b->count,
+        if (err && errn) snprintf(err, errn, "blob '%s' holds %u elements of %d bytes, the code expects %zu of %d", name, (unsigned)b->count,
                                   (int)lt_blob_elem_size(b->type), count, esize);
         return NULL;
     }
