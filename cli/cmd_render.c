@@ -193,12 +193,18 @@ int lt_cmd_render(int argc, char **argv)
         return 1;
     }
     lt_session_set_diffuse(s, lt_cli_diffuse(diffuse_s));
+    const lt_scene *sc = lt_session_scene(s);
+    if (raster_fixed && (sc->width > LT_RFX_MAX_SIZE || sc->height > LT_RFX_MAX_SIZE)) {
+        lt_cli_error(VERB, "--raster fixed: the scene's %dx%d is larger than %d a side: give --size", sc->width, sc->height,
+                     LT_RFX_MAX_SIZE);
+        lt_session_close(s);
+        return 2;
+    }
     if (lt_session_set_raster_fixed(s, raster_fixed, err, sizeof err) != 0) {
         lt_cli_error(VERB, "%s", err);
         lt_session_close(s);
         return 1;
     }
-    const lt_scene *sc = lt_session_scene(s);
     /* the outputs are named (out/ made) and checked before any table is built or frame rendered: a
      * run that cannot write one of them fails at once and leaves nothing behind; the PNG also
      * decides the display buffer */

@@ -1,8 +1,11 @@
 #!/bin/sh
-# firmware/figures.sh DIR TABLES.c W H: the figures of the README's low-end table from one firmware
+# firmware/figures.sh DIR TABLES.c W H NUM DEN: the figures of the README's low-end table from one firmware
 # build and run (DIR holds fw.elf, fw_frame.o and run.log; TABLES.c is what emit-c wrote).
+# Under -icount shift=6 one instruction takes 2^6 ns of virtual time, so instructions = ticks x
+# (ns per timer tick) / 64 = ticks x NUM / DEN (40 / 64 for the MPS2's 25 MHz timer0, 125 / 128
+# for the nRF51's 16 MHz TIMER0).
 set -u
-D=$1 T=$2 W=$3 H=$4
+D=$1 T=$2 W=$3 H=$4 NUM=$5 DEN=$6
 sec() { arm-none-eabi-size -A "$D/fw.elf" | awk -v s="$1" '$1 == s {print $2}'; }
 log() { sed -n "s/^fw: $1 \([0-9]*\)$/\1/p" "$D/run.log"; }
 # blob name and bytes from the emitted list: {"fx.d", LT_BLOB_U16, 12768u, {12768u, 1u}, tables_b22, 25536, NULL},
@@ -19,15 +22,14 @@ stack=$(log "stack bytes") arena=$(log "arena bytes")
 ticks=$(log "frame ticks") tr=$(log "raster ticks") ts=$(log "shade ticks") tb=$(log "background ticks")
 ns=$(log "shaded pixels") nf=$(log "fragments")
 px=$((W * H))
-# -icount shift=6: one instruction per 2^6 ns of virtual time; timer0 ticks at 25 MHz (40 ns)
-insn() { echo $(( $1 * 40 / 64 )); }
+insn() { echo $(( $1 * NUM / DEN )); }
 I=$(insn "$ticks")
 echo "figures ($(basename "$D"), chart ${W}x$H):"
 echo "  flash: code $text B (.vectors .text .ARM.exidx), tables $tab B (D slices + material records), environment $env B"
 echo "         (RGBM16 L_spec + L_ms/L_d maps), frame geometry $geo B (fw_frame.o), other constants $other B"
 echo "  ram:   framebuffer $fb B (RGB565), depth + visibility $vis B (depth, draw, triangle: 3 x uint32 per pixel),"
 echo "         stack $stack B used (high-water of 32768), arena $arena B (the tables' view), other .data/.bss $((bss - fb - vis - 65536)) B"
-echo "  insn:  frame $I (ticks $ticks x 40 / 64), raster $(insn "$tr") ($nf fragments),"
+echo "  insn:  frame $I (ticks $ticks x $NUM / $DEN), raster $(insn "$tr") ($nf fragments),"
 echo "         shade $(insn "$ts") = $(( $(insn "$ts") / ns )) per shaded pixel ($ns), background $(insn "$tb") = $(( $(insn "$tb") / (px - ns) )) per background pixel,"
 echo "         $(( I / px )) per pixel of the frame"
 echo "  ms at 100 MHz, one instruction per cycle (zero-wait-state memory): $(( I / 100000 )).$(( I / 10000 % 10 )) ms/frame"

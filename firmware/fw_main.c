@@ -37,6 +37,23 @@ static struct {
     int pix[FW_CHUNK];
 } ck;
 
+#ifdef FW_BOARD_NRF51
+/* nRF51 TIMER0 (qemu's micro:bit): 32-bit, prescaler 0 = 16 MHz, read by a capture into CC[0] */
+#define TIMER0 ((volatile uint32_t *)0x40008000u)
+static void timer_start(void)
+{
+    TIMER0[0x504 / 4] = 0; /* MODE timer */
+    TIMER0[0x508 / 4] = 3; /* BITMODE 32 */
+    TIMER0[0x510 / 4] = 0; /* PRESCALER */
+    TIMER0[0x00c / 4] = 1; /* CLEAR */
+    TIMER0[0x000 / 4] = 1; /* START */
+}
+static uint32_t timer_ticks(void)
+{
+    TIMER0[0x040 / 4] = 1; /* CAPTURE[0] */
+    return TIMER0[0x540 / 4];
+}
+#else
 /* CMSDK APB timer0 of the MPS2 boards: counts down at 25 MHz */
 #define TIMER0 ((volatile uint32_t *)0x40000000u)
 static void timer_start(void)
@@ -47,6 +64,7 @@ static void timer_start(void)
     TIMER0[0] = 1;           /* enable */
 }
 static uint32_t timer_ticks(void) { return 0xffffffffu - TIMER0[1]; }
+#endif
 
 /* the dump's 8-bit sRGB code of a Q16.16 channel: the count of thresholds <= q */
 static unsigned code8(int32_t q)
