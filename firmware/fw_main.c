@@ -37,7 +37,11 @@ static struct {
     int pix[FW_CHUNK];
 } ck;
 
-#ifdef FW_BOARD_NRF51
+#if defined(FW_HOST)
+/* the host build (firmware/fw_host.c, tests/cli/test_firmware_host.sh): no board timer */
+static void timer_start(void) {}
+static uint32_t timer_ticks(void) { return 0; }
+#elif defined(FW_BOARD_NRF51)
 /* nRF51 TIMER0 (qemu's micro:bit): 32-bit, prescaler 0 = 16 MHz, read by a capture into CC[0] */
 #define TIMER0 ((volatile uint32_t *)0x40008000u)
 static void timer_start(void)

@@ -58,6 +58,8 @@ if ! "$O/gen_frame" "$W" "$H" "$SEG" "$O/fw_frame" >"$O/gen.log" 2>&1; then
 fi
 "$LUTRA" render --scene chart $F --size "${W}x$H" --path si-fixed --raster fixed --dump "$O/host.raw" \
   --dump-format rgb565 --quiet -o "$O/host.exr" >"$O/host.log" 2>&1 || { fail "host render" "$(cat "$O/host.log")"; finish; }
+"$LUTRA" render --scene chart $F --size "${W}x$H" --path si-fixed --dump "$O/float.raw" \
+  --dump-format rgb565 --quiet -o "$O/float.exr" >"$O/float.log" 2>&1 || { fail "host render (float raster)" "$(cat "$O/float.log")"; finish; }
 
 # ---- the firmware: the core sources it links (the rest of the core is not needed on the target) ----
 CORE="raster/fixed.nofp.c render/si_fixed_px.nofp.c render/si_fixed_dispatch.c render/path_tables_io.c
@@ -87,7 +89,7 @@ for target in $TARGETS; do
       -o "$D/$(basename "$f" .simd.c).scalar.o" 2>>"$D/cc.err" || ok=0
   done
   # shellcheck disable=SC2086
-  arm-none-eabi-gcc $CF -Wno-error -c "$O/tables.c" -o "$D/tables.o" 2>>"$D/cc.err" || ok=0
+  arm-none-eabi-gcc $CF -c "$O/tables.c" -o "$D/tables.o" 2>>"$D/cc.err" || ok=0
   # shellcheck disable=SC2086
   arm-none-eabi-gcc $CF -c "$O/fw_frame.c" -o "$D/fw_frame.o" 2>>"$D/cc.err" || ok=0
   # shellcheck disable=SC2086
@@ -126,6 +128,10 @@ for target in $TARGETS; do
   if cmp -s "$D/fw.raw" "$O/host.raw"; then
     pass "$cpu: the firmware's RGB565 framebuffer is bit-identical to lutra render --raster fixed --dump-format rgb565 ($(wc -c <"$O/host.raw") bytes)"
   else fail "$cpu: framebuffer bit-identical to the host" "$(cmp "$D/fw.raw" "$O/host.raw" 2>&1 | head -1)"; fi
+
+  # not part of the claim (the float raster's barycentrics differ by up to 3.5e-6): said, not asserted
+  if cmp -s "$D/fw.raw" "$O/float.raw"; then echo "  (also identical to the float raster's dump, lutra render without --raster fixed)"
+  else echo "  (differs from the float raster's dump in $(cmp -l "$D/fw.raw" "$O/float.raw" | wc -l) bytes)"; fi
 
   # ---- figures ----
   # shellcheck disable=SC2086

@@ -10,7 +10,7 @@
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 CHECK="$SRC/scripts/check_nofp.sh"
 OBJ=$(dirname "$LUTRA")/obj
-NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o $OBJ/render/*.nofp.o $OBJ/render/si_fixed_geo.*.o $OBJ/render/si_fixed_bg.*.o"
+NOFP_OBJS="$OBJ/fixedpoint/fx.*.o $OBJ/fixedpoint/*.nofp.o $OBJ/render/*.nofp.o $OBJ/raster/*.nofp.o $OBJ/render/si_fixed_geo.*.o $OBJ/render/si_fixed_bg.*.o"
 
 n=0
 for f in $NOFP_OBJS; do [ -e "$f" ] && n=$((n + 1)); done
