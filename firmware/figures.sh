@@ -19,7 +19,8 @@ other=$((rodata - env - tab - geo))
 fb=$((W * H * 2)) vis=$((W * H * 12))
 bss=$(( $(sec .bss) + $(sec .data) ))
 stack=$(log "stack bytes") arena=$(log "arena bytes")
-ticks=$(log "frame ticks") tr=$(log "raster ticks") ts=$(log "shade ticks") tb=$(log "background ticks")
+ticks=$(log "frame ticks") tr=$(log "raster ticks") tc=$(log "barycentrics ticks") ts=$(log "shade ticks")
+tb=$(log "background ticks")
 ns=$(log "shaded pixels") nf=$(log "fragments")
 px=$((W * H))
 insn() { echo $(( $1 * NUM / DEN )); }
@@ -29,7 +30,11 @@ echo "  flash: code $text B (.vectors .text .ARM.exidx), tables $tab B (D slices
 echo "         (RGBM16 L_spec + L_ms/L_d maps), frame geometry $geo B (fw_frame.o), other constants $other B"
 echo "  ram:   framebuffer $fb B (RGB565), depth + visibility $vis B (depth, draw, triangle: 3 x uint32 per pixel),"
 echo "         stack $stack B used (high-water of 32768), arena $arena B (the tables' view), other .data/.bss $((bss - fb - vis - 65536)) B"
-echo "  insn:  frame $I (ticks $ticks x $NUM / $DEN), raster $(insn "$tr") ($nf fragments),"
-echo "         shade $(insn "$ts") = $(( $(insn "$ts") / ns )) per shaded pixel ($ns), background $(insn "$tb") = $(( $(insn "$tb") / (px - ns) )) per background pixel,"
-echo "         $(( I / px )) per pixel of the frame"
+# the shading pass computes the barycentrics again: shading alone = shade - barycentrics
+sh_=$(( $(insn "$ts") - $(insn "$tc") ))
+echo "  insn:  frame $I (ticks $ticks x $NUM / $DEN; $(( I - $(insn "$tc") )) without the timing-only barycentrics pass),"
+echo "         raster $(insn "$tr") ($nf fragments), per shaded pixel ($ns): $(( $(insn "$ts") / ns )) ="
+echo "         $(( $(insn "$tc") / ns )) barycentrics + $(( sh_ / ns )) shading; background $(insn "$tb") = $(( $(insn "$tb") / (px - ns) )) per background pixel"
+I=$(( I - $(insn "$tc") ))
+echo "         $(( I / px )) per pixel of the frame (without the timing pass)"
 echo "  ms at 100 MHz, one instruction per cycle (zero-wait-state memory): $(( I / 100000 )).$(( I / 10000 % 10 )) ms/frame"

@@ -4,7 +4,8 @@
  * buffers, si-fixed's per-frame integers, the display thresholds). Per frame, integer only:
  *   1. raster (raster/fixed.h lt_rfx_draw) into the depth + visibility buffers;
  *   2. per covered pixel its Q0.30 barycentrics (lt_rfx_bary) and lt_sifx_shade_px in runs of one
- *      draw, per empty pixel lt_sifx_background_px, in chunks of FW_CHUNK pixels;
+ *      draw, per empty pixel lt_sifx_background_px, in chunks of FW_CHUNK pixels (a timed pass of
+ *      the barycentrics alone comes first, for the figures: docs/firmware.md);
  *   3. each pixel's Q16.16 RGB to RGB565 through the thresholds (the host dump's tone map).
  * Then it writes the framebuffer (raw RGB565, the dump format of `lutra render --dump F
  * --dump-format rgb565`) to FW_DUMP through semihosting (fw_platform.c), prints the frame's timer0 ticks, and exits
@@ -41,8 +42,10 @@ static struct {
 /* the host build (firmware/fw_host.c, tests/cli/test_firmware_host.sh): no board timer */
 static void timer_start(void) {}
 static uint32_t timer_ticks(void) { return 0; }
+#define FW_TICK_NS_X64 0 /* no instruction count on the host */
 #elif defined(FW_BOARD_NRF51)
 /* nRF51 TIMER0 (qemu's micro:bit): 32-bit, prescaler 0 = 16 MHz, read by a capture into CC[0] */
+#define FW_TICK_NS_X64 4000 /* 62.5 ns a tick, times 64 */
 #define TIMER0 ((volatile uint32_t *)0x40008000u)
 static void timer_start(void)
 {
@@ -59,6 +62,7 @@ static uint32_t timer_ticks(void)
 }
 #else
 /* CMSDK APB timer0 of the MPS2 boards: counts down at 25 MHz */
+#define FW_TICK_NS_X64 2560 /* 40 ns a tick, times 64 */
 #define TIMER0 ((volatile uint32_t *)0x40000000u)
 static void timer_start(void)
 {
@@ -101,8 +105,27 @@ static void flush_bg(int n)
 }
 
 static uint64_t frags;
-static uint32_t t_raster, t_shade; /* timer0 ticks at the end of each phase */
+static uint32_t t_raster, t_bary, t_shade; /* timer ticks at the end of each phase */
 static int nshaded;
+
+/* Timing only: the barycentrics of every covered pixel, discarded, so that the figures can split
+ * the covered pixels' cost into barycentrics and shading (the shading pass computes them again). */
+static volatile int32_t sink;
+static void bary_alone(const lt_rfx_vert *verts)
+{
+    int32_t acc = 0;
+    for (int p = 0; p < NPX; p++) {
+        const uint32_t d = vdraw[p];
+        if (d == LT_RASTER_NONE) continue;
+        const fw_draw *dr = &fw_draws[d];
+        const uint32_t *ix = dr->idx + 3 * (size_t)vtri[p];
+        const lt_rfx_vert *v = verts + dr->vfirst;
+        int32_t b[2];
+        lt_rfx_bary(&v[ix[0]], &v[ix[1]], &v[ix[2]], p % FW_W, p / FW_W, b);
+        acc ^= b[0] ^ b[1];
+    }
+    sink = acc;
+}
 
 static void render(void)
 {
@@ -119,6 +142,8 @@ static void render(void)
     }
     frags = c.fragments;
     t_raster = timer_ticks();
+    bary_alone(verts);
+    t_bary = timer_ticks();
     /* shading: background pixels in chunks, covered ones in runs of one draw (the order of the
      * pixels does not matter: each one's value is a function of its own inputs) */
     int nb = 0, n = 0;
@@ -188,8 +213,12 @@ int main(void)
     render();
     uint32_t ticks = timer_ticks();
     say_u("fw: frame ticks ", ticks);
+    /* under qemu -icount shift=6 one instruction takes 64 ns: instructions = ticks x ns / 64 */
+    say_u("fw: frame instructions (-icount shift=6, without the timing-only pass) ",
+          (uint64_t)(ticks - (t_bary - t_raster)) * FW_TICK_NS_X64 / 4096);
     say_u("fw: raster ticks ", t_raster);
-    say_u("fw: shade ticks ", t_shade - t_raster);
+    say_u("fw: barycentrics ticks ", t_bary - t_raster);
+    say_u("fw: shade ticks ", t_shade - t_bary);
     say_u("fw: background ticks ", ticks - t_shade);
     say_u("fw: shaded pixels ", (uint64_t)nshaded);
     say_u("fw: fragments ", frags);
