@@ -129,7 +129,7 @@ static void bary_alone(const lt_rfx_vert *verts)
 
 static void render(void)
 {
-    const lt_rfx_vert *verts = (const lt_rfx_vert *)(const void *)fw_verts;
+    const lt_rfx_vert *verts = fw_verts;
     for (int p = 0; p < NPX; p++) {
         depth[p] = LT_RASTER_DEPTH_CLEAR;
         vdraw[p] = vtri[p] = LT_RASTER_NONE;

@@ -107,7 +107,11 @@ int main(int argc, char **argv)
             put_i32(f, "uint32_t", nm, (const int32_t *)(const void *)rd->indices, 3 * (size_t)rd->nt);
         }
     }
-    put_i32(f, "int32_t", "fw_verts", (const int32_t *)(const void *)fxv, 4 * nfx);
+    fprintf(f, "const lt_rfx_vert fw_verts[%zu] = {", nfx ? nfx : 1);
+    for (size_t i = 0; i < nfx; i++)
+        fprintf(f, "%s{%ld, %ld, %ld, %ld},", i % 4 ? " " : "\n    ", (long)fxv[i].x, (long)fxv[i].y, (long)fxv[i].z,
+                (long)fxv[i].iw);
+    fprintf(f, "%s\n};\n", nfx ? "" : "{0, 0, 0, 0}");
     put_i32(f, "int32_t", "fw_vert6", v6, 6 * nwv);
     int64_t c9[9];
     for (int k = 0; k < 3; k++) c9[k] = cam.A[k], c9[3 + k] = cam.Bx[k], c9[6 + k] = cam.By[k];
@@ -132,10 +136,10 @@ int main(int argc, char **argv)
     f = fopen(path, "w");
     if (!f) return fprintf(stderr, "gen_frame: cannot write %s\n", path), 1;
     fprintf(f, "/* %s: written by firmware/gen_frame.c; do not edit. */\n#ifndef FW_FRAME_H\n#define FW_FRAME_H\n\n"
-               "#include <stdint.h>\n\n#define FW_W %d\n#define FW_H %d\n#define FW_NDRAWS %d\n#define FW_NVERTS %zu\n\n"
+               "#include <stdint.h>\n\n#include \"raster/fixed.h\"\n\n#define FW_W %d\n#define FW_H %d\n#define FW_NDRAWS %d\n#define FW_NVERTS %zu\n\n"
                "typedef struct fw_draw {\n    const uint32_t *idx;\n    uint32_t vfirst, nv, nt;\n    int cull;\n"
                "    uint32_t material;\n} fw_draw;\n\n"
-               "extern const int32_t fw_verts[4 * FW_NVERTS]; /* lt_rfx_vert x, y, z, iw */\n"
+               "extern const lt_rfx_vert fw_verts[FW_NVERTS]; /* the raster's snapped vertices */\n"
                "extern const int32_t fw_vert6[6 * FW_NVERTS];\nextern const int64_t fw_cam[9]; /* A, Bx, By */\n"
                "extern const int32_t fw_thr8[256];\nextern const fw_draw fw_draws[FW_NDRAWS];\n\n#endif\n",
             path, w, h, sc->ndraws, nwv);
