@@ -5,7 +5,7 @@
  *   - per draw: the snapped integer vertices of the raster (lt_raster_fixed_verts), its index
  *     buffer (shared ones once), vertex count, cull flag and material;
  *   - si-fixed's per-frame boundary: 6 int32 per world vertex and the primary-ray camera
- *     (render/si_fixed_frame.h, the very calls path_si_fixed.c makes);
+ *     (render/si_fixed_inputs.h, the very calls path_si_fixed.c makes);
  *   - the display code: the 255 Q16.16 thresholds at which the dump's 8-bit sRGB code steps,
  *     found by bisection over the integers through the float chain the dump runs
  *     (lt_fx_out_float, then lt_tonemap_lut_apply at exposure 0; both non-decreasing, so the
@@ -22,7 +22,7 @@
 #include "render/path.h"
 #include "render/path_tables_io.h"
 #include "render/si_fixed.h"
-#include "render/si_fixed_frame.h"
+#include "render/si_fixed_inputs.h"
 #include "render/tonemap.h"
 #include EMITTED_H
 

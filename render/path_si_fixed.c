@@ -16,7 +16,7 @@
 #include "render/frame.h"
 #include "render/path_si_tables.h"
 #include "render/si_fixed.h"
-#include "render/si_fixed_frame.h"
+#include "render/si_fixed_inputs.h"
 
 typedef struct fx_state {
     lt_path_si_own si;

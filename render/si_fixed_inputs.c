@@ -1,6 +1,6 @@
-/* render/si_fixed_frame.c: render/si_fixed_frame.h (moved out of path_si_fixed.c's begin_frame,
+/* render/si_fixed_inputs.c: render/si_fixed_inputs.h (moved out of path_si_fixed.c's begin_frame,
  * same operations, so the path's output is unchanged). */
-#include "render/si_fixed_frame.h"
+#include "render/si_fixed_inputs.h"
 
 #include <math.h>
 

@@ -1,9 +1,9 @@
-/* render/si_fixed_frame.h: the per-frame integer boundary of si-fixed (render/si_fixed.h), shared
+/* render/si_fixed_inputs.h: the per-frame integer boundary of si-fixed (render/si_fixed.h), shared
  * by the path (path_si_fixed.c, begin_frame) and by the programs that render the same frame
  * elsewhere from these integers (firmware/gen_frame.c writes them into the firmware's flash).
  * Float allowed: it runs once per frame, outside every per-pixel loop. */
-#ifndef LT_RENDER_SI_FIXED_FRAME_H
-#define LT_RENDER_SI_FIXED_FRAME_H
+#ifndef LT_RENDER_SI_FIXED_INPUTS_H
+#define LT_RENDER_SI_FIXED_INPUTS_H
 
 #include <stddef.h>
 #include <stdint.h>
