@@ -474,7 +474,7 @@ static void test_config(void **state)
     lt_raster_config bad = {0, 10, 32, 1, 0, 0, 0};
     assert_null(lt_raster_create(&bad, err, sizeof err));
     assert_non_null(strstr(err, "viewport"));
-    lt_raster_config bad2 = {10, 10, 48, 1, 0, 0};
+    lt_raster_config bad2 = {10, 10, 48, 1, 0, 0, 0};
     assert_null(lt_raster_create(&bad2, err, sizeof err));
     assert_non_null(strstr(err, "tile size 48"));
     lt_raster_config ok = {37, 29, 0, 0, 0, 0, 0};
