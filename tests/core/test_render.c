@@ -458,8 +458,8 @@ static void test_tile_local_outputs(void **state)
     lt_pool *pool = lt_pool_create(2);
     assert_non_null(pool);
     lt_frame *fr[3];
-    const lt_frame_config cf[3] = {{W, H, 32, 2, all, LT_COLOR_F32}, {W, H, 64, 2, all, LT_COLOR_F32},
-                                   {W, H, 32, 2, 0, LT_COLOR_NONE}};
+    const lt_frame_config cf[3] = {{W, H, 32, 2, all, LT_COLOR_F32, 0}, {W, H, 64, 2, all, LT_COLOR_F32, 0},
+                                   {W, H, 32, 2, 0, LT_COLOR_NONE, 0}};
     for (int i = 0; i < 3; i++) {
         fr[i] = lt_frame_create(&cf[i], err, sizeof err);
         assert_non_null(fr[i]);
