@@ -328,6 +328,7 @@ int lt_si_from_blobs(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn
             }
         }
     }
+    lt_si_classify(t); /* the kernels are derived, never read from the file */
     return 0;
 bad:
     lt_si_free(t);

@@ -60,6 +60,8 @@ typedef struct lt_si_mat {
     int equi;                     /* level 0 is read from lspec's equirect source (lvl_off[0] is level 0) */
     int cen;                      /* LT_SI_REFLECT_CENTROID: read along mix(R, n, cenw(mu)), not dom */
     float cenw[LT_SI_CEN_N];
+    int grey;                     /* its SS and MS slices are the same in R, G and B (lt_si_classify sets
+                                     it from the slices; never stored, and 0 is always safe) */
 } lt_si_mat;
 
 /* An L map in the kernels' layout: texel t of f32 is floats [3t, 3t+3); of f16 the words
@@ -173,13 +175,45 @@ int lt_si_lmap_add_equi(lt_si_lmap *m, const lt_image *env);
 int lt_si_lmap_from(lt_si_lmap *out, const lt_lmap *src, lt_lfmt fmt);
 void lt_si_lmap_free(lt_si_lmap *m);
 
+/* ---- material classes (si_class.c, docs/render.md "Specialised kernels") ----
+ * A class is what the kernel must run for a material; each has its own instantiation of the
+ * kernel template (si_shade_tmp.h), with no branch on material properties in its loop. Features: */
+enum {
+    LT_SIK_MIRROR = 1, /* s = 0: SS (and D) only, one L_spec level, read along R from the equirect source */
+    LT_SIK_D = 2,      /* the diffuse lobe is present */
+    LT_SIK_GREY = 4,   /* the SS and MS slices are equal in R, G and B: one fetch each, not three */
+    LT_SIK_TWO = 8,    /* rough: L_spec lerps two levels */
+    LT_SIK_GENERAL = -1 /* (the template's general instance: every feature read at run time) */
+};
+#define LT_SI_KERNELS 17 /* kernel indices 0 (general) .. 16 (1 + every combination of the bits) */
+typedef enum lt_si_class {
+    LT_SI_CLASS_GENERAL = 0,   /* anything else: the general kernel (a non-default --reflect or
+                                  --env-diffuse, no SS lobe, two levels with level 0 from the source) */
+    LT_SI_CLASS_DIELECTRIC,    /* s > 0, diffuse, grey Fresnel (g = 0 and one r, e.g. plastic) */
+    LT_SI_CLASS_SEMICONDUCTOR, /* s > 0, diffuse, chromatic Fresnel (0 < g < 1, or r differs per channel) */
+    LT_SI_CLASS_CONDUCTOR,     /* s > 0, no diffuse (rho = 0 or g = 1), chromatic Fresnel (metals) */
+    LT_SI_CLASS_DIFFUSE_FREE,  /* s > 0, no diffuse, grey Fresnel (a clear coat: rho = 0, g = 0) */
+    LT_SI_CLASS_MIRROR,        /* s = 0: no MS lobe, one level */
+    LT_SI_CLASSES
+} lt_si_class;
+/* The kernel index of material m of t: 0 general, else 1 + its LT_SIK_* bits. Cheap (a few field
+ * tests), so the kernel entry asks it once per run and a class always matches the fields as they
+ * are; only grey is cached, by lt_si_classify. */
+int lt_si_kernel_of(const lt_si_tables *t, int m);
+/* Sets every material's grey from its slices; lt_si_build, lt_si_rebuild_d and the .ltset reader
+ * call it. */
+void lt_si_classify(lt_si_tables *t);
+lt_si_class lt_si_kernel_class(int kern);
+const char *lt_si_class_name(lt_si_class c); /* "general", "dielectric", ... */
+
 /* ---- kernels (si_shade.simd.c), dispatched on lt_simd_active() ----
  * Shades n pixels of material m: positions p (world) and unnormalised normals nrm (world) in SoA
  * (p[0][i], p[1][i], p[2][i]); eye the camera position; out[c][i] linear radiance, finite and >= 0.
  * The arrays hold at least n rounded up to 16 entries (the tail lanes are computed and ignored). */
 void lt_si_shade(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
                  const float eye[3], float *const out[3]);
-/* The same, writing (r, g, b, 1) of slot i straight to rgba + 4 pix[i] for i < n (nothing else). */
+/* The same, writing (r, g, b, 1) of slot i straight to rgba + 4 pix[i] for i < n (nothing else),
+ * by the kernel of the material's class (lt_si_kernel_of; lt_si_shade is the general kernel). */
 void lt_si_shade_rgba(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3],
                       const float eye[3], const int32_t *pix, float *rgba);
 /* The background lookup: level 0 of map (the mirror level, bilinear; its equirect source when it

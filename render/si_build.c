@@ -504,6 +504,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         mm->cen = o->reflect == LT_SI_REFLECT_CENTROID && s > 0;
         if (mm->cen) lt_si_centroid_weights(s, LT_SI_CEN_N, mm->cenw);
     }
+    lt_si_classify(t);
     t->build_ms = lt_clock_ms_since(t0);
     return 0;
 }
@@ -533,5 +534,6 @@ int lt_si_rebuild_d(lt_si_tables *out, const lt_si_tables *base, const lt_materi
         return fail(err, errn, "out of memory rebaking the material slices");
     }
     lt_free(vals);
+    lt_si_classify(out); /* grey is a property of the slices, which changed */
     return 0;
 }

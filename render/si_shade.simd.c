@@ -262,107 +262,6 @@ static inline lt_vf sh_dot(const float c[9], const lt_vf b[9])
 
 static inline lt_vf finite_pos(lt_vf x) { return lt_vf_min(lt_vf_max(x, lt_vf_zero()), lt_vf_set1(3.0e38f)); }
 
-/* One chunk of LT_W pixels of material mm from SoA slots [i, i + LT_W). */
-/* always inlined: as a call it re-made every broadcast per chunk (measured 2.6 % more instructions) */
-static inline __attribute__((always_inline)) rgb_v shade_chunk(const lt_si_tables *t, const int df, const int lf, const lt_si_mat *mm,
-                                                              const float *const p[3], const float *const nrm[3],
-                                                              const float eye[3], int i)
-{
-    const int lobes = mm->lobes;
-    const int N = t->mu_res;
-    /* present-slot index of each lobe's first channel */
-    int slot_ss = 0, slot_ms = (lobes & LT_SI_LOBE_SS) ? 3 : 0;
-    int slot_d = slot_ms + ((lobes & LT_SI_LOBE_MS) ? 3 : 0);
-    const lt_vf ex = lt_vf_set1(eye[0]), ey = lt_vf_set1(eye[1]), ez = lt_vf_set1(eye[2]);
-    const lt_vf zero = lt_vf_zero(), one = lt_vf_set1(1.0f);
-    const lt_vf lvt = lt_vf_set1(mm->lvl_t);
-    lt_vf vx = lt_vf_sub(ex, lt_vf_loadu(p[0] + i));
-    lt_vf vy = lt_vf_sub(ey, lt_vf_loadu(p[1] + i));
-    lt_vf vz = lt_vf_sub(ez, lt_vf_loadu(p[2] + i));
-    normalize_or(&vx, &vy, &vz, zero, zero, one);
-    lt_vf nx = lt_vf_loadu(nrm[0] + i), ny = lt_vf_loadu(nrm[1] + i), nz = lt_vf_loadu(nrm[2] + i);
-    normalize_or(&nx, &ny, &nz, vx, vy, vz);
-    lt_vf d = lt_vf_fma(nx, vx, lt_vf_fma(ny, vy, lt_vf_mul(nz, vz)));
-    lt_vf mu = lt_vf_clamp(d, zero, one);
-    /* mu slice coordinate */
-    lt_vf x = lt_vf_mul(mu, lt_vf_set1((float)(N - 1)));
-    lt_vf xf = lt_vf_min(lt_vf_floor(x), lt_vf_set1((float)(N - 2)));
-    lt_vi xi = lt_vf_to_vi(xf);
-    lt_vf fr = lt_vf_sub(x, xf);
-    lt_vf acc_r = zero, acc_g = zero, acc_b = zero;
-    if (lobes & LT_SI_LOBE_SS) {
-        lt_vf d2 = lt_vf_add(d, d);
-        lt_vf rx = lt_vf_sub(lt_vf_mul(d2, nx), vx), ry = lt_vf_sub(lt_vf_mul(d2, ny), vy);
-        lt_vf rz = lt_vf_sub(lt_vf_mul(d2, nz), vz);
-        if (mm->cen) { /* the centroid direction: w(mu) from the material's table */
-            const float cn = (float)(LT_SI_CEN_N - 1);
-            lt_vf cx = lt_vf_mul(mu, lt_vf_set1(cn));
-            lt_vf cf = lt_vf_min(lt_vf_floor(cx), lt_vf_set1(cn - 1.0f));
-            lt_vi ci = lt_vf_to_vi(cf);
-            lt_vf w = lt_vf_lerp(lt_vf_gather(mm->cenw, ci), lt_vf_gather(mm->cenw, lt_vi_add(ci, lt_vi_set1(1))),
-                                 lt_vf_sub(cx, cf));
-            rx = lt_vf_lerp(rx, nx, w), ry = lt_vf_lerp(ry, ny, w), rz = lt_vf_lerp(rz, nz, w);
-        } else if (mm->dom > 0) { /* the dominant direction (render/si.h); octa() is scale-invariant */
-            lt_vf f = lt_vf_set1(mm->dom);
-            rx = lt_vf_lerp(rx, nx, f), ry = lt_vf_lerp(ry, ny, f), rz = lt_vf_lerp(rz, nz, f);
-        }
-        lt_vf u, v;
-        octa(rx, ry, rz, &u, &v);
-        rgb_v L = mm->equi ? equi_bilinear(&t->lspec, lf, rx, ry, rz) : bilinear(&t->lspec, lf, mm->lvl_off[0], mm->lvl_n[0], u, v);
-        if (mm->lvl_t > 0) {
-            rgb_v L1 = bilinear(&t->lspec, lf, mm->lvl_off[1], mm->lvl_n[1], u, v);
-            L.r = lt_vf_lerp(L.r, L1.r, lvt);
-            L.g = lt_vf_lerp(L.g, L1.g, lvt);
-            L.b = lt_vf_lerp(L.b, L1.b, lvt);
-        }
-        acc_r = lt_vf_mul(L.r, dfetch(t, df, mm, slot_ss + 0, 0, xi, fr));
-        acc_g = lt_vf_mul(L.g, dfetch(t, df, mm, slot_ss + 1, 1, xi, fr));
-        acc_b = lt_vf_mul(L.b, dfetch(t, df, mm, slot_ss + 2, 2, xi, fr));
-    }
-    if ((lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) && t->diffuse == LT_SI_DIFFUSE_MAP) {
-        /* the material's own L_ms / L_d maps at n (si_diffuse.c), in L_spec's format */
-        lt_vf u, v;
-        octa(nx, ny, nz, &u, &v);
-        if (lobes & LT_SI_LOBE_MS) {
-            rgb_v L = bilinear(&t->ldiff, lf, mm->dmap_off[0], t->ldiff_n, u, v);
-            acc_r = lt_vf_fma(L.r, dfetch(t, df, mm, slot_ms + 0, 3, xi, fr), acc_r);
-            acc_g = lt_vf_fma(L.g, dfetch(t, df, mm, slot_ms + 1, 4, xi, fr), acc_g);
-            acc_b = lt_vf_fma(L.b, dfetch(t, df, mm, slot_ms + 2, 5, xi, fr), acc_b);
-        }
-        if (lobes & LT_SI_LOBE_D) {
-            rgb_v L = bilinear(&t->ldiff, lf, mm->dmap_off[1], t->ldiff_n, u, v);
-            acc_r = lt_vf_fma(L.r, dfetch(t, df, mm, slot_d + 0, 6, xi, fr), acc_r);
-            acc_g = lt_vf_fma(L.g, dfetch(t, df, mm, slot_d + 1, 7, xi, fr), acc_g);
-            acc_b = lt_vf_fma(L.b, dfetch(t, df, mm, slot_d + 2, 8, xi, fr), acc_b);
-        }
-    } else if (lobes & (LT_SI_LOBE_MS | LT_SI_LOBE_D)) {
-        lt_vf b[9];
-        b[0] = lt_vf_set1(0.28209479177387814f);
-        lt_vf k1 = lt_vf_set1(0.48860251190291992f), k2 = lt_vf_set1(1.0925484305920792f);
-        b[1] = lt_vf_mul(k1, ny);
-        b[2] = lt_vf_mul(k1, nz);
-        b[3] = lt_vf_mul(k1, nx);
-        b[4] = lt_vf_mul(k2, lt_vf_mul(nx, ny));
-        b[5] = lt_vf_mul(k2, lt_vf_mul(ny, nz));
-        b[6] = lt_vf_mul(lt_vf_set1(0.31539156525252005f),
-                         lt_vf_sub(lt_vf_mul(lt_vf_set1(3.0f), lt_vf_mul(nz, nz)), one));
-        b[7] = lt_vf_mul(k2, lt_vf_mul(nx, nz));
-        b[8] = lt_vf_mul(lt_vf_set1(0.54627421529603959f), lt_vf_sub(lt_vf_mul(nx, nx), lt_vf_mul(ny, ny)));
-        if (lobes & LT_SI_LOBE_MS) {
-            acc_r = lt_vf_fma(sh_dot(mm->sh[0][0], b), dfetch(t, df, mm, slot_ms + 0, 3, xi, fr), acc_r);
-            acc_g = lt_vf_fma(sh_dot(mm->sh[0][1], b), dfetch(t, df, mm, slot_ms + 1, 4, xi, fr), acc_g);
-            acc_b = lt_vf_fma(sh_dot(mm->sh[0][2], b), dfetch(t, df, mm, slot_ms + 2, 5, xi, fr), acc_b);
-        }
-        if (lobes & LT_SI_LOBE_D) {
-            acc_r = lt_vf_fma(sh_dot(mm->sh[1][0], b), dfetch(t, df, mm, slot_d + 0, 6, xi, fr), acc_r);
-            acc_g = lt_vf_fma(sh_dot(mm->sh[1][1], b), dfetch(t, df, mm, slot_d + 1, 7, xi, fr), acc_g);
-            acc_b = lt_vf_fma(sh_dot(mm->sh[1][2], b), dfetch(t, df, mm, slot_d + 2, 8, xi, fr), acc_b);
-        }
-    }
-    rgb_v o = {finite_pos(acc_r), finite_pos(acc_g), finite_pos(acc_b)};
-    return o;
-}
-
 /* Pixels' (r, g, b, 1) interleaved: AVX2 and SSE2 transpose in registers. */
 #if defined(LT_SIMD_BACKEND_AVX2)
 #include <immintrin.h>
@@ -459,26 +358,88 @@ static inline void store_rgba_row(float *dst, rgb_v c)
 }
 #endif
 
-/* The loops, one instance per (D format, L format class) */
+typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const[3], const float *const[3],
+                              const float[3], const int32_t *, float *);
+
+/* The general kernel: every feature read from the material at run time. It shades any material no
+ * class fits, and is what every class is tested against. */
+#define SIK_NAME general
+#define SIK_BITS LT_SIK_GENERAL
+#include "render/si_shade_tmp.h"
+
+/* The twelve classes (render/si_class.c picks one per material, docs/render.md says what each
+ * saves): dielectric, semiconductor, conductor and diffuse-free with one or two L_spec levels,
+ * and mirror with or without the diffuse lobe, grey or chromatic. */
+#define SIK_NAME dielectric1
+#define SIK_BITS (LT_SIK_D | LT_SIK_GREY)
+#include "render/si_shade_tmp.h"
+#define SIK_NAME dielectric2
+#define SIK_BITS (LT_SIK_D | LT_SIK_GREY | LT_SIK_TWO)
+#include "render/si_shade_tmp.h"
+#define SIK_NAME semiconductor1
+#define SIK_BITS LT_SIK_D
+#include "render/si_shade_tmp.h"
+#define SIK_NAME semiconductor2
+#define SIK_BITS (LT_SIK_D | LT_SIK_TWO)
+#include "render/si_shade_tmp.h"
+#define SIK_NAME conductor1
+#define SIK_BITS 0
+#include "render/si_shade_tmp.h"
+#define SIK_NAME conductor2
+#define SIK_BITS LT_SIK_TWO
+#include "render/si_shade_tmp.h"
+#define SIK_NAME dfree1
+#define SIK_BITS LT_SIK_GREY
+#include "render/si_shade_tmp.h"
+#define SIK_NAME dfree2
+#define SIK_BITS (LT_SIK_GREY | LT_SIK_TWO)
+#include "render/si_shade_tmp.h"
+#define SIK_NAME mirror
+#define SIK_BITS LT_SIK_MIRROR
+#include "render/si_shade_tmp.h"
+#define SIK_NAME mirror_grey
+#define SIK_BITS (LT_SIK_MIRROR | LT_SIK_GREY)
+#include "render/si_shade_tmp.h"
+#define SIK_NAME mirror_d
+#define SIK_BITS (LT_SIK_MIRROR | LT_SIK_D)
+#include "render/si_shade_tmp.h"
+#define SIK_NAME mirror_d_grey
+#define SIK_BITS (LT_SIK_MIRROR | LT_SIK_D | LT_SIK_GREY)
+#include "render/si_shade_tmp.h"
+
+/* By kernel index (lt_si_kernel_of: 0 general, else 1 + LT_SIK_* bits); mirror with two levels
+ * does not exist and takes the general kernel. */
+typedef const shade_rgba_fn (*kernel_rows)[3];
+static const kernel_rows kernels[LT_SI_KERNELS] = {
+    row_general,
+    [1 + 0] = row_conductor1,
+    [1 + LT_SIK_TWO] = row_conductor2,
+    [1 + LT_SIK_GREY] = row_dfree1,
+    [1 + (LT_SIK_GREY | LT_SIK_TWO)] = row_dfree2,
+    [1 + LT_SIK_D] = row_semiconductor1,
+    [1 + (LT_SIK_D | LT_SIK_TWO)] = row_semiconductor2,
+    [1 + (LT_SIK_D | LT_SIK_GREY)] = row_dielectric1,
+    [1 + (LT_SIK_D | LT_SIK_GREY | LT_SIK_TWO)] = row_dielectric2,
+    [1 + LT_SIK_MIRROR] = row_mirror,
+    [1 + (LT_SIK_MIRROR | LT_SIK_GREY)] = row_mirror_grey,
+    [1 + (LT_SIK_MIRROR | LT_SIK_D)] = row_mirror_d,
+    [1 + (LT_SIK_MIRROR | LT_SIK_D | LT_SIK_GREY)] = row_mirror_d_grey,
+};
+
+static int lclass(int lf) { return lf == LT_LFMT_F32 ? 0 : lf == LT_LFMT_F16 ? 1 : 2; }
+static int dclass(int df) { return df >= LT_TAB_F32 && df <= LT_TAB_U8 ? df : LT_TAB_U8; }
+
+/* The SoA entry (tests and tools): the general kernel. */
 #define LT_SI_LOOPS(DF, LF, sfx)                                                                                 \
     static void shade_##sfx(const lt_si_tables *t, int m, int n, const float *const p[3], const float *const nrm[3], \
                             const float eye[3], float *const out[3])                                           \
     {                                                                                                          \
         const lt_si_mat *mm = &t->mat[m];                                                                      \
         for (int i = 0; i < n; i += LT_W) {                                                                    \
-            rgb_v c = shade_chunk(t, DF, LF, mm, p, nrm, eye, i);                                              \
+            rgb_v c = chunk_general(t, DF, LF, mm, p, nrm, eye, i);                                            \
             lt_vf_storeu(out[0] + i, c.r);                                                                     \
             lt_vf_storeu(out[1] + i, c.g);                                                                     \
             lt_vf_storeu(out[2] + i, c.b);                                                                     \
-        }                                                                                                      \
-    }                                                                                                          \
-    static void shade_rgba_##sfx(const lt_si_tables *t, int m, int n, const float *const p[3],                  \
-                                 const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba) \
-    {                                                                                                          \
-        const lt_si_mat *mm = &t->mat[m];                                                                      \
-        for (int i = 0; i < n; i += LT_W) {                                                                    \
-            rgb_v c = shade_chunk(t, DF, LF, mm, p, nrm, eye, i);                                              \
-            store_rgba_scatter(rgba, pix + i, n - i < LT_W ? n - i : LT_W, c);                                 \
         }                                                                                                      \
     }
 #define LT_SI_LOOPS_L(DF, dn)                                                                                    \
@@ -494,10 +455,6 @@ LT_SI_LOOPS_L(LT_TAB_U8, u8)
 
 typedef void (*shade_fn)(const lt_si_tables *, int, int, const float *const[3], const float *const[3], const float[3],
                          float *const[3]);
-typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const[3], const float *const[3],
-                              const float[3], const int32_t *, float *);
-static int lclass(int lf) { return lf == LT_LFMT_F32 ? 0 : lf == LT_LFMT_F16 ? 1 : 2; }
-static int dclass(int df) { return df >= LT_TAB_F32 && df <= LT_TAB_U8 ? df : LT_TAB_U8; }
 
 void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
                                const float *const nrm[3], const float eye[3], float *const out[3])
@@ -509,14 +466,13 @@ void LT_SIMD_FN(lt_si_shade_k)(const lt_si_tables *t, int m, int n, const float 
     fns[dclass(t->dfmt)][lclass(t->lspec.fmt)](t, m, n, p, nrm, eye, out);
 }
 
+/* The run's one choice: the material's class instantiation (render/si_class.c). */
 void LT_SIMD_FN(lt_si_shade_rgba_k)(const lt_si_tables *t, int m, int n, const float *const p[3],
                                     const float *const nrm[3], const float eye[3], const int32_t *pix, float *rgba)
 {
-    static const shade_rgba_fn fns[4][3] = {{shade_rgba_f32_lf32, shade_rgba_f32_lf16, shade_rgba_f32_le5},
-                                            {shade_rgba_f16_lf32, shade_rgba_f16_lf16, shade_rgba_f16_le5},
-                                            {shade_rgba_u16_lf32, shade_rgba_u16_lf16, shade_rgba_u16_le5},
-                                            {shade_rgba_u8_lf32, shade_rgba_u8_lf16, shade_rgba_u8_le5}};
-    fns[dclass(t->dfmt)][lclass(t->lspec.fmt)](t, m, n, p, nrm, eye, pix, rgba);
+    const int k = lt_si_kernel_of(t, m);
+    const kernel_rows rows = k > 0 && k < LT_SI_KERNELS && kernels[k] ? kernels[k] : row_general;
+    rows[dclass(t->dfmt)][lclass(t->lspec.fmt)](t, m, n, p, nrm, eye, pix, rgba);
 }
 
 /* Directions to L_spec level 0, n of them (SoA). */
