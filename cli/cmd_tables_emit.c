@@ -9,7 +9,11 @@
  *   lt_path_prepare(&(lt_path_opts){.path = LT_PATH_SI_FIXED, .sifx = &fx}, err, sizeof err);
  *
  * Only the L_spec levels some material reads (and level 0, the background's) are emitted (the
- * plan's environment terms, render/si_plan.h): lt_sifx_prune_levels. */
+ * plan's environment terms, render/si_plan.h): lt_sifx_prune_levels.
+ *
+ * --path si-u16 (or any float si path) writes that path's tables instead, the blobs of
+ * lt_si_to_blobs (the .ltset's), every level; the program reads them with lt_si_from_blobs and
+ * lends them to lt_path_prepare (.path = the path, .si = &t). */
 #include <ctype.h>
 #include <stdio.h>
 #include <string.h>
@@ -70,7 +74,7 @@ static int write_c(const char *file, const char *hname, const char *id, const lt
     return lt_io_atomic_commit(&a, err, errn);
 }
 
-static int write_h(const char *file, const char *id, int n, const char *about, char *err, size_t errn)
+static int write_h(const char *file, const char *id, int n, const char *about, int fixed, char *err, size_t errn)
 {
     char up[256];
     size_t k = 0;
@@ -80,28 +84,31 @@ static int write_h(const char *file, const char *id, int n, const char *about, c
     if (lt_io_atomic_open(&a, file, err, errn) != 0) return -1;
     fprintf(a.f,
             "/* %s: emitted by `lutra tables emit-c` (%s); do not edit.\n%s\n"
-            " * The si-fixed tables as blobs (docs/tables-format.md, \"si-fixed's integer blobs\"): copy\n"
-            " * %s_blobs into an lt_blobs and call lt_sifx_view_blobs (render/path_tables_io.h). */\n"
+            " * The %s tables as blobs (docs/tables-format.md, \"%s\"): copy\n"
+            " * %s_blobs into an lt_blobs and call %s (render/path_tables_io.h). */\n"
             "#ifndef %s_H\n#define %s_H\n\n#include <stdint.h>\n\n#include \"render/path_tables_io.h\"\n\n"
             "#define %s_NBLOBS %d\nextern const lt_blob %s_blobs[%s_NBLOBS];\n\n#endif\n",
-            file, lt_tables_code_version(), about, id, up, up, up, n, id, up);
+            file, lt_tables_code_version(), about, fixed ? "si-fixed" : "float si", fixed ? "si-fixed's integer blobs" : "The float si blobs",
+            id, fixed ? "lt_sifx_view_blobs" : "lt_si_from_blobs", up, up, up, n, id, up);
     return lt_io_atomic_commit(&a, err, errn);
 }
 
 int lt_cmd_tables_emit(int argc, char **argv)
 {
     static const lt_verb_info v = {
-        "tables emit-c", "[--scene S] [--env E] [--lspec-size N] [--reflect D] -o OUT",
+        "tables emit-c", "[--scene S] [--env E] [--path P] [--lspec-size N] [--reflect D] -o OUT",
         "Writes si-fixed's integer tables of the scene under the environment (the tables a si-fixed\n"
         "render builds, with only the L_spec levels the materials read) as OUT.h and OUT.c: const\n"
-        "arrays and a blob list a program linking only liblutra.a renders from (docs/tables-format.md).",
+        "arrays and a blob list a program linking only liblutra.a renders from (docs/tables-format.md).\n"
+        "--path si-u16 (or another float si path) writes that path's tables instead (every level).",
         "lutra tables emit-c --scene chart -o out/tables_chart"};
-    const char *scene = "chart", *env = NULL, *out = NULL, *reflect_s = "centroid";
+    const char *scene = "chart", *env = NULL, *out = NULL, *reflect_s = "centroid", *path_s = "si-fixed";
     int lspec = 0, segments = 0;
     lt_cli_common c = {0};
     const lt_opt opts[] = {
         {"scene", LT_OPT_STRING, &scene, "NAME|FILE", "chart (default), bunny, dragon, extremes, or a scene file", .dst2 = NULL},
         {"env", LT_OPT_STRING, &env, "FILE|studio", "environment (default: the scene's)", .dst2 = NULL},
+        {"path", LT_OPT_STRING, &path_s, "P", "si-fixed (default) or a float si path: si-f32|si-f16|si-u16|si-u8", .dst2 = NULL},
         {"lspec-size", LT_OPT_INT, &lspec, "N", "L_spec level-0 size (default 256)", .min = 8, .max = 4096},
         {"segments", LT_OPT_INT, &segments, "N", "chart/extremes sphere segments (default 32)", .min = 4, .max = 4096},
         LT_CLI_REFLECT_OPT(&reflect_s),
@@ -112,6 +119,10 @@ int lt_cmd_tables_emit(int argc, char **argv)
     if (rc) return rc > 0 ? 0 : 2;
     if (lt_cli_apply_common("tables emit-c", &c) != 0) return 2;
     if (!out) return lt_cli_error("tables emit-c", "-o OUT is required (writes OUT.h and OUT.c)"), 2;
+    const int path = lt_render_path_parse(path_s);
+    if (path < 0 || !lt_render_path_is_si((lt_render_path)path))
+        return lt_cli_error("tables emit-c", "--path %s: emit-c writes an si path's tables (si-fixed, si-f32, si-f16, si-u16 or si-u8)", path_s), 2;
+    const int fixed = path == LT_PATH_SI_FIXED;
     char id[128], hfile[4096], cfile[4096], err[1024], about[4096];
     ident_of(out, id, sizeof id);
     if (snprintf(hfile, sizeof hfile, "%s.h", out) >= (int)sizeof hfile || snprintf(cfile, sizeof cfile, "%s.c", out) >= (int)sizeof cfile)
@@ -127,9 +138,11 @@ int lt_cmd_tables_emit(int argc, char **argv)
     memset(&fx, 0, sizeof fx);
     memset(&pr, 0, sizeof pr);
     memset(&bl, 0, sizeof bl);
-    lt_session_shade sh = {.path = LT_PATH_SI_FIXED};
-    if (lt_session_select(s, &sh, err, sizeof err) != 0 || lt_sifx_build(&fx, lt_session_si(s), err, sizeof err) != 0 ||
-        lt_sifx_prune_levels(&pr, &fx, err, sizeof err) != 0 || lt_sifx_to_blobs(&pr, &bl, err, sizeof err) != 0) {
+    lt_session_shade sh = {.path = (lt_render_path)path};
+    if (lt_session_select(s, &sh, err, sizeof err) != 0 ||
+        (fixed ? lt_sifx_build(&fx, lt_session_si(s), err, sizeof err) != 0 || lt_sifx_prune_levels(&pr, &fx, err, sizeof err) != 0 ||
+                     lt_sifx_to_blobs(&pr, &bl, err, sizeof err) != 0
+               : lt_si_to_blobs(lt_session_si(s), &bl, err, sizeof err) != 0)) {
         lt_cli_error("tables emit-c", "%s", err);
         goto done;
     }
@@ -141,11 +154,23 @@ int lt_cmd_tables_emit(int argc, char **argv)
              lt_session_scene(s)->name, lt_session_scene(s)->source, lt_session_env_spec(s), k.lspec_size, lt_tables_reflect_name(k.reflect),
              (unsigned long long)k.mat_hash, (unsigned long long)k.env_hash, lt_sifx_bytes(&pr), pr.d_bytes, pr.env_bytes, pr.levels,
              fx.levels, pr.sh_bytes);
-    if (write_c(cfile, hbase, id, &bl, about, err, sizeof err) != 0 || write_h(hfile, id, bl.n, about, err, sizeof err) != 0) {
+    if (!fixed) {
+        const lt_si_tables *t = lt_session_si(s);
+        snprintf(about, sizeof about,
+                 " * scene %s (%s), environment %s, path %s, L_spec size %d, reflect %s: material hash %016llx, environment hash %016llx.\n"
+                 " * %zu bytes: D slices %zu, L_spec %zu (%d levels), its equirect source %zu, L_ms/L_d maps %zu, SH %zu.",
+                 lt_session_scene(s)->name, lt_session_scene(s)->source, lt_session_env_spec(s), lt_render_path_name((lt_render_path)path),
+                 k.lspec_size, lt_tables_reflect_name(k.reflect), (unsigned long long)k.mat_hash, (unsigned long long)k.env_hash,
+                 lt_si_bytes(t), t->d_bytes, t->lspec.bytes, t->lspec.levels, t->lspec.equi_bytes, t->ldiff.bytes, t->sh_bytes);
+    }
+    if (write_c(cfile, hbase, id, &bl, about, err, sizeof err) != 0 || write_h(hfile, id, bl.n, about, fixed, err, sizeof err) != 0) {
         lt_cli_error("tables emit-c", "%s", err);
         goto done;
     }
-    if (!c.quiet)
+    if (!c.quiet && !fixed)
+        printf("wrote %s and %s: %d blobs, %zu bytes of %s tables (every level)\n", hfile, cfile, bl.n, lt_si_bytes(lt_session_si(s)),
+               lt_render_path_name((lt_render_path)path));
+    else if (!c.quiet)
         printf("wrote %s and %s: %d blobs, %zu bytes of tables (D %zu, L_spec %zu in %d of %d levels, SH %zu; all levels: %zu)\n", hfile,
                cfile, bl.n, lt_sifx_bytes(&pr), pr.d_bytes, pr.env_bytes, pr.levels, fx.levels, pr.sh_bytes, lt_sifx_bytes(&fx));
     ret = 0;

@@ -27,6 +27,27 @@ for sz in "96 64" "160 90"; do
   if [ -n "$a" ] && [ "$a" = "$b" ]; then pass "emitted si-fixed chart ${1}x${2} is bit-identical to the host render"
   else fail "emitted si-fixed chart ${1}x${2} is bit-identical" "emitted: $a, host: $b"; fi
 done
+# --path si-u16: the float set as const arrays, read by lt_si_from_blobs and lent to the si-u16 path
+expect_ok "emit-c --path si-u16 chart" "$LUTRA" tables emit-c --scene chart $F --path si-u16 -o "$T/tables_u16" --quiet
+# shellcheck disable=SC2086
+if "$CC" -std=c11 -O1 -Wall -Wextra -Werror ${LT_TEST_SAN:-} -D_POSIX_C_SOURCE=200809L -I"$SRC" -I"$T" '-DEMITTED_H="tables_u16.h"' \
+     -DEMITTED_N=TABLES_U16_NBLOBS -DEMITTED_BLOBS=tables_u16_blobs -o "$T/eru" "$SRC/tests/emit/emit_render.c" \
+     "$T/tables_u16.c" "$LIB" -lm -lpthread 2>"$T/cc.err"; then
+  pass "the emitted si-u16 tables compile with a core-only program (-Wall -Wextra -Werror)"
+else fail "the emitted si-u16 tables compile with a core-only program" "$(head -5 "$T/cc.err")"; fi
+for sz in "96 64" "160 90"; do
+  set -- $sz
+  o=$("$T/eru" "$1" "$2" 2>&1)
+  a=$(echo "$o" | grep '^hash rgba')
+  b=$("$LUTRA" render --scene chart $F --path si-u16 --size "${1}x${2}" --hash --quiet -o "$T/h.exr" | grep '^hash rgba')
+  if [ -n "$a" ] && [ "$a" = "$b" ] && echo "$o" | grep -q '^path si-u16$'; then
+    pass "emitted si-u16 chart ${1}x${2} is bit-identical to the host render"
+  else fail "emitted si-u16 chart ${1}x${2} is bit-identical" "emitted: $o, host: $b"; fi
+done
+# and it is not the si-fixed image (the two programs really read different sets)
+a=$("$T/eru" 96 64 | grep '^hash rgba'); b=$("$T/er" 96 64 | grep '^hash rgba')
+[ -n "$a" ] && [ "$a" != "$b" ] && pass "the si-u16 and si-fixed programs render different images" || fail "si-u16 vs si-fixed programs" "$a / $b"
+expect_fail "emit-c refuses a path without tables" "--path is: emit-c writes an si path's tables" "$LUTRA" tables emit-c --scene chart --path is -o "$T/x"
 # only the levels some material reads: single.scene (s = 0.3 of 11 levels) keeps 2
 expect_out "emit-c single keeps the mirror level and s = 0.3 only" "in 2 of 11 levels" "$LUTRA" tables emit-c --scene "$SRC/scenes/single.scene" $F -o "$T/tables_single"
 # what emit-c writes is what the plan computes from its formulas (render/si_plan.c), byte for byte
