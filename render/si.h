@@ -182,8 +182,7 @@ enum {
     LT_SIK_MIRROR = 1, /* s = 0: SS (and D) only, one L_spec level, read along R from the equirect source */
     LT_SIK_D = 2,      /* the diffuse lobe is present */
     LT_SIK_GREY = 4,   /* the SS and MS slices are equal in R, G and B: one fetch each, not three */
-    LT_SIK_TWO = 8,    /* rough: L_spec lerps two levels */
-    LT_SIK_GENERAL = -1 /* (the template's general instance: every feature read at run time) */
+    LT_SIK_TWO = 8     /* rough: L_spec lerps two levels */
 };
 #define LT_SI_KERNELS 17 /* kernel indices 0 (general) .. 16 (1 + every combination of the bits) */
 typedef enum lt_si_class {

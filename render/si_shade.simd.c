@@ -363,8 +363,7 @@ typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const
 
 /* The general kernel: every feature read from the material at run time. It shades any material no
  * class fits, and is what every class is tested against. */
-#define SIK_NAME general
-#define SIK_BITS LT_SIK_GENERAL
+#define SIK_NAME general /* no SIK_BITS: every feature read at run time */
 #include "render/si_shade_tmp.h"
 
 /* The twelve classes (render/si_class.c picks one per material, docs/render.md says what each

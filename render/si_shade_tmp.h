@@ -10,7 +10,7 @@
  *
  * Parameters (#undef'd at the end):
  *   SIK_NAME   suffix of the generated names
- *   SIK_BITS   LT_SIK_GENERAL, or the class's features, LT_SIK_* of render/si.h:
+ *   SIK_BITS   the class's features, LT_SIK_* of render/si.h (left undefined: the general kernel):
  *     MIRROR   s = 0: no MS lobe, one L_spec level read along R from the equirect source; else
  *              L_ms, two lobes' worth of maps, L_spec along the centroid from the octahedral map
  *     D        the diffuse lobe is present
@@ -20,9 +20,10 @@
  * From them, the features the body tests (each a constant, or the general kernel's run-time
  * expression): LOBES (LT_SI_LOBE_*), GREY, TWO, EQUI (level 0 from the source), CEN (L_spec
  * along the centroid), DOM (else along mix(R, n, mm->dom)), MAP (L_ms / L_d from the maps, else SH9).
- * Generates chunk_<NAME> (one chunk of LT_W pixels), shade_rgba_<NAME>_<D>_<L> for the twelve
- * (D format, L format class) pairs, and the table row_<NAME>[4][3] of them. */
-#if SIK_BITS == LT_SIK_GENERAL
+ * Generates chunk_<NAME> (one chunk of LT_W pixels), shade_rgba_<D>_<L>_<NAME> for the (D format,
+ * L format class) pairs (the general kernel: all twelve; a class: the paths' own four), and the
+ * table row_<NAME>[4][3] of them (a class's other pairs: the general kernel's). */
+#ifndef SIK_BITS /* (LT_SIK_* are enum constants: #if would read them as 0) */
 #define SIK_LOBES (mm->lobes)
 #define SIK_GREY 0
 #define SIK_TWO (mm->lvl_t > 0)
@@ -171,12 +172,27 @@ static inline __attribute__((always_inline)) rgb_v SIK_FN(chunk_)(const lt_si_ta
     SIK_LOOP(DF, LT_LFMT_F32, dn##_lf32)                                                                       \
     SIK_LOOP(DF, LT_LFMT_F16, dn##_lf16)                                                                       \
     SIK_LOOP(DF, LT_LFMT_RGB9E5, dn##_le5)
+#ifndef SIK_BITS
 SIK_LOOP_L(LT_TAB_F32, f32)
 SIK_LOOP_L(LT_TAB_F16, f16)
 SIK_LOOP_L(LT_TAB_U16, u16)
 SIK_LOOP_L(LT_TAB_U8, u8)
 #define SIK_ROW_L(dn) {SIK_FN(shade_rgba_##dn##_lf32_), SIK_FN(shade_rgba_##dn##_lf16_), SIK_FN(shade_rgba_##dn##_le5_)}
 static const shade_rgba_fn SIK_FN(row_)[4][3] = {SIK_ROW_L(f32), SIK_ROW_L(f16), SIK_ROW_L(u16), SIK_ROW_L(u8)};
+#else
+/* A class is instantiated for each path's own L format only (si-f32: f32, si-f16 and si-u16: f16,
+ * si-u8: RGB9E5; lt_si_default_lfmt); a --lformat other than the path's takes the general kernel
+ * (compile time and code size: 12 x 4 loops instead of 12 x 12). */
+SIK_LOOP(LT_TAB_F32, LT_LFMT_F32, f32_lf32)
+SIK_LOOP(LT_TAB_F16, LT_LFMT_F16, f16_lf16)
+SIK_LOOP(LT_TAB_U16, LT_LFMT_F16, u16_lf16)
+SIK_LOOP(LT_TAB_U8, LT_LFMT_RGB9E5, u8_le5)
+static const shade_rgba_fn SIK_FN(row_)[4][3] = {
+    {SIK_FN(shade_rgba_f32_lf32_), shade_rgba_f32_lf16_general, shade_rgba_f32_le5_general},
+    {shade_rgba_f16_lf32_general, SIK_FN(shade_rgba_f16_lf16_), shade_rgba_f16_le5_general},
+    {shade_rgba_u16_lf32_general, SIK_FN(shade_rgba_u16_lf16_), shade_rgba_u16_le5_general},
+    {shade_rgba_u8_lf32_general, shade_rgba_u8_lf16_general, SIK_FN(shade_rgba_u8_le5_)}};
+#endif
 
 #undef SIK_ROW_L
 #undef SIK_LOOP_L
