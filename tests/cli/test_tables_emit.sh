@@ -11,39 +11,34 @@ if ! command -v "$CC" >/dev/null 2>&1 || [ ! -f "$LIB" ]; then
   skip "emit-c program" "no C compiler or no $LIB"
   exit 0
 fi
-expect_ok "emit-c chart" "$LUTRA" tables emit-c --scene chart $F -o "$T/tables_chart" --quiet
-[ -s "$T/tables_chart.c" ] && [ -s "$T/tables_chart.h" ] && pass "emit-c writes OUT.c and OUT.h" || fail "emit-c writes OUT.c and OUT.h"
-# LT_TEST_SAN: the sanitizer flags the library was built with (scripts/sanitize.sh), else empty
-# shellcheck disable=SC2086
-if "$CC" -std=c11 -O1 -Wall -Wextra -Werror ${LT_TEST_SAN:-} -D_POSIX_C_SOURCE=200809L -I"$SRC" -I"$T" '-DEMITTED_H="tables_chart.h"' \
-     -DEMITTED_N=TABLES_CHART_NBLOBS -DEMITTED_BLOBS=tables_chart_blobs -o "$T/er" "$SRC/tests/emit/emit_render.c" \
-     "$T/tables_chart.c" "$LIB" -lm -lpthread 2>"$T/cc.err"; then
-  pass "the emitted tables compile with a core-only program (-Wall -Wextra -Werror)"
-else fail "the emitted tables compile with a core-only program" "$(head -5 "$T/cc.err")"; fi
-for sz in "96 64" "160 90"; do
-  set -- $sz
-  a=$("$T/er" "$1" "$2" 2>&1 | grep '^hash rgba')
-  b=$("$LUTRA" render --scene chart $F --path si-fixed --size "${1}x${2}" --hash --quiet -o "$T/h.exr" | grep '^hash rgba')
-  if [ -n "$a" ] && [ "$a" = "$b" ]; then pass "emitted si-fixed chart ${1}x${2} is bit-identical to the host render"
-  else fail "emitted si-fixed chart ${1}x${2} is bit-identical" "emitted: $a, host: $b"; fi
-done
+# emitted PATH OUT PROG: emit-c --path PATH to $T/OUT, compile it into $T/PROG with the core-only
+# program, and compare its chart hash with the host render's at two sizes
+emitted() {
+  path=$1 out=$2 prog=$3
+  id=$(echo "$out" | tr 'a-z' 'A-Z')
+  expect_ok "emit-c --path $path chart" "$LUTRA" tables emit-c --scene chart $F --path "$path" -o "$T/$out" --quiet
+  [ -s "$T/$out.c" ] && [ -s "$T/$out.h" ] && pass "emit-c $path writes OUT.c and OUT.h" || fail "emit-c $path writes OUT.c and OUT.h"
+  # LT_TEST_SAN: the sanitizer flags the library was built with (scripts/sanitize.sh), else empty
+  # shellcheck disable=SC2086
+  if "$CC" -std=c11 -O1 -Wall -Wextra -Werror ${LT_TEST_SAN:-} -D_POSIX_C_SOURCE=200809L -I"$SRC" -I"$T" "-DEMITTED_H=\"$out.h\"" \
+       -DEMITTED_N="${id}_NBLOBS" -DEMITTED_BLOBS="${out}_blobs" -o "$T/$prog" "$SRC/tests/emit/emit_render.c" \
+       "$T/$out.c" "$LIB" -lm -lpthread 2>"$T/cc.err"; then
+    pass "the emitted $path tables compile with a core-only program (-Wall -Wextra -Werror)"
+  else fail "the emitted $path tables compile with a core-only program" "$(head -5 "$T/cc.err")"; fi
+  for sz in "96 64" "160 90"; do
+    set -- $sz
+    o=$("$T/$prog" "$1" "$2" 2>&1)
+    a=$(echo "$o" | grep '^hash rgba')
+    b=$("$LUTRA" render --scene chart $F --path "$path" --size "${1}x${2}" --hash --quiet -o "$T/h.exr" | grep '^hash rgba')
+    # the float set's program names the path it chose from the set's D format
+    if [ -n "$a" ] && [ "$a" = "$b" ] && { [ "$path" = si-fixed ] || echo "$o" | grep -q "^path $path\$"; }; then
+      pass "emitted $path chart ${1}x${2} is bit-identical to the host render"
+    else fail "emitted $path chart ${1}x${2} is bit-identical" "emitted: $o, host: $b"; fi
+  done
+}
+emitted si-fixed tables_chart er
 # --path si-u16: the float set as const arrays, read by lt_si_from_blobs and lent to the si-u16 path
-expect_ok "emit-c --path si-u16 chart" "$LUTRA" tables emit-c --scene chart $F --path si-u16 -o "$T/tables_u16" --quiet
-# shellcheck disable=SC2086
-if "$CC" -std=c11 -O1 -Wall -Wextra -Werror ${LT_TEST_SAN:-} -D_POSIX_C_SOURCE=200809L -I"$SRC" -I"$T" '-DEMITTED_H="tables_u16.h"' \
-     -DEMITTED_N=TABLES_U16_NBLOBS -DEMITTED_BLOBS=tables_u16_blobs -o "$T/eru" "$SRC/tests/emit/emit_render.c" \
-     "$T/tables_u16.c" "$LIB" -lm -lpthread 2>"$T/cc.err"; then
-  pass "the emitted si-u16 tables compile with a core-only program (-Wall -Wextra -Werror)"
-else fail "the emitted si-u16 tables compile with a core-only program" "$(head -5 "$T/cc.err")"; fi
-for sz in "96 64" "160 90"; do
-  set -- $sz
-  o=$("$T/eru" "$1" "$2" 2>&1)
-  a=$(echo "$o" | grep '^hash rgba')
-  b=$("$LUTRA" render --scene chart $F --path si-u16 --size "${1}x${2}" --hash --quiet -o "$T/h.exr" | grep '^hash rgba')
-  if [ -n "$a" ] && [ "$a" = "$b" ] && echo "$o" | grep -q '^path si-u16$'; then
-    pass "emitted si-u16 chart ${1}x${2} is bit-identical to the host render"
-  else fail "emitted si-u16 chart ${1}x${2} is bit-identical" "emitted: $o, host: $b"; fi
-done
+emitted si-u16 tables_u16 eru
 # and it is not the si-fixed image (the two programs really read different sets)
 a=$("$T/eru" 96 64 | grep '^hash rgba'); b=$("$T/er" 96 64 | grep '^hash rgba')
 [ -n "$a" ] && [ "$a" != "$b" ] && pass "the si-u16 and si-fixed programs render different images" || fail "si-u16 vs si-fixed programs" "$a / $b"
