@@ -366,6 +366,7 @@ typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const
 #define SIK_NAME general /* no SIK_BITS: every feature read at run time */
 #include "render/si_shade_tmp.h"
 
+#ifndef LT_SIMD_BACKEND_SCALAR
 /* The twelve classes (render/si_class.c picks one per material, docs/render.md says what each
  * saves): dielectric, semiconductor, conductor and diffuse-free with one or two L_spec levels,
  * and mirror with or without the diffuse lobe, grey or chromatic. */
@@ -406,9 +407,17 @@ typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const
 #define SIK_BITS (LT_SIK_MIRROR | LT_SIK_D | LT_SIK_GREY)
 #include "render/si_shade_tmp.h"
 
+#endif
+
 /* By kernel index (lt_si_kernel_of: 0 general, else 1 + LT_SIK_* bits); mirror with two levels
  * does not exist and takes the general kernel. */
 typedef const shade_rgba_fn (*kernel_rows)[3];
+#ifdef LT_SIMD_BACKEND_SCALAR
+/* The scalar backend keeps the general kernel alone: it is the fallback, not a fast path, and its
+ * twelve class instances took 3 min 20 s to compile in each build (2.1 MB of code) against 45-50 s
+ * for a SIMD backend's. Its runs take the general kernel, which gives every class's bits. */
+static const kernel_rows kernels[LT_SI_KERNELS] = {row_general};
+#else
 static const kernel_rows kernels[LT_SI_KERNELS] = {
     row_general,
     [1 + 0] = row_conductor1,
@@ -424,6 +433,7 @@ static const kernel_rows kernels[LT_SI_KERNELS] = {
     [1 + (LT_SIK_MIRROR | LT_SIK_D)] = row_mirror_d,
     [1 + (LT_SIK_MIRROR | LT_SIK_D | LT_SIK_GREY)] = row_mirror_d_grey,
 };
+#endif
 
 static int lclass(int lf) { return lf == LT_LFMT_F32 ? 0 : lf == LT_LFMT_F16 ? 1 : 2; }
 static int dclass(int df) { return df >= LT_TAB_F32 && df <= LT_TAB_U8 ? df : LT_TAB_U8; }
