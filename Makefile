@@ -180,8 +180,12 @@ $(HOST_TESTS): $(BUILD)/tests/%: $(BUILD)/obj/tests/host/%.o $(TEST_SUPPORT_OBJS
 core-test: $(CORE_TESTS)
 	@sh tests/run.sh "$(RUN)" $(CORE_TESTS)
 
+# The build under `make test` uses every core unless make was given -j (then its jobserver decides).
+JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+PAR   = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(JOBS))
+
 test: deps
-	@$(MAKE) --no-print-directory $(LUTRA) $(CORE_TESTS) $(HOST_TESTS)
+	@$(MAKE) --no-print-directory $(PAR) $(LUTRA) $(CORE_TESTS) $(HOST_TESTS)
 	@LUTRA=$(abspath $(LUTRA)) sh tests/run.sh "$(RUN)" $(CORE_TESTS) $(HOST_TESTS) tests/cli/test_*.sh
 
 host-test: $(LUTRA) $(HOST_TESTS)
@@ -192,7 +196,7 @@ check-layers layers:
 
 # ---- the main job ----
 demo: deps
-	@$(MAKE) --no-print-directory $(LUTRA)
+	@$(MAKE) --no-print-directory $(PAR) $(LUTRA)
 	$(LUTRA) render
 
 bench: $(LUTRA)

@@ -12,7 +12,7 @@
 #     tolerance, docs/si-fixed.md).
 # Usage: scripts/cross-render.sh TARGET CC "RUN"   (TARGET aarch64 | armv7 | i386 | x86_64)
 # Called by scripts/cross-test.sh for each target. Builds into ${CROSS_RENDER_BUILD:-build}/cross-TARGET
-# (the same library cross-test builds) and ${CROSS_RENDER_BUILD:-build}/cross-x86_64 for the reference.
+# (the same library cross-test builds); the x86-64 reference links ${CROSS_RENDER_BUILD:-build}/liblutra.a.
 set -u
 cd "$(dirname "$0")/.." || exit 1
 t=${1:?target}; cc=${2:?compiler}; run=${3:-}
@@ -27,10 +27,13 @@ esac
 ARGS="--size 320x180"
 build() { # target cc flags -> prints the program path
   bt=$1; bcc=$2; shift 2
-  make --no-print-directory -j2 BUILD="$B/cross-$bt" CC="$bcc" WERROR="${CROSS_WERROR:-0}" lib >/dev/null 2>"$B/cross-render.err" || {
+  # the host's reference links the host's own library ($B, which make test has built), not a copy
+  lb="$B/cross-$bt"; [ "$bt" = x86_64 ] && lb="$B"
+  mkdir -p "$B/cross-$bt"
+  make --no-print-directory -j2 BUILD="$lb" CC="$bcc" WERROR="${CROSS_WERROR:-0}" lib >/dev/null 2>"$B/cross-render.err" || {
     echo "cross-render: building liblutra for $bt failed:" >&2; tail -5 "$B/cross-render.err" >&2; return 1; }
   "$bcc" -std=c11 -O2 -ffp-contract=off -fno-strict-aliasing -D_POSIX_C_SOURCE=200809L -I. "$@" \
-    bench/cross_render.c "$B/cross-$bt/liblutra.a" -lpthread -lm -o "$B/cross-$bt/cross_render" 2>"$B/cross-render.err" || {
+    bench/cross_render.c "$lb/liblutra.a" -lpthread -lm -o "$B/cross-$bt/cross_render" 2>"$B/cross-render.err" || {
     echo "cross-render: compiling bench/cross_render.c for $bt failed:" >&2; tail -5 "$B/cross-render.err" >&2; return 1; }
 }
 mkdir -p "$B"

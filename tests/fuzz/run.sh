@@ -16,7 +16,9 @@ CC=${FUZZ_CC:-clang}
 command -v "$CC" >/dev/null || { echo "fuzz: $CC not found (scripts/deps.sh fuzz installs it)" >&2; exit 1; }
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 echo "== fuzz: building the libraries with $CC (libFuzzer instrumentation, ASan, UBSan)"
-make --no-print-directory -j2 BUILD=$B CC="$CC" SAN="-fsanitize=fuzzer-no-link $san" OPT="-O1" WERROR=0 EXTRA_CFLAGS=-DLT_FUZZING \
+# SIMD=scalar: the targets parse files, options and sidecars, and never shade, so the SSE2 and AVX2
+# kernels (about 2 min of compiling) would only be built to be linked unused
+make --no-print-directory -j2 BUILD=$B CC="$CC" SIMD=scalar SAN="-fsanitize=fuzzer-no-link $san" OPT="-O1" WERROR=0 EXTRA_CFLAGS=-DLT_FUZZING \
   $B/liblutra.a $B/liblutra_io.a $B/liblutra_cli.a $B/lutra >$B.log 2>&1 || { tail -30 $B.log; exit 1; }
 pkg=$(pkg-config --cflags --libs OpenEXR zlib)
 targets=${*:-$(ls tests/fuzz/fuzz_*.c | sed 's#.*/fuzz_\(.*\)\.c#\1#')}
