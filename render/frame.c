@@ -300,7 +300,7 @@ static int tile_background(lt_frame *f, worker *w, int x0, int y0, int x1, int y
     const float sx = 2.0f * f->tan_half * f->aspect / (float)W, sy = 2.0f * f->tan_half / (float)f->cfg.height;
     const float ox = f->tan_half * f->aspect;
     /* camera ray (nx, ny, -1) with nx = (x + 1/2) sx - ox, ny = tan - (y + 1/2) sy, rotated to world */
-    lt_tile_bg br = {x0, y0, x1, y1, f->cfg.tile_size, w->vdraw, w->rgba, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    lt_tile_bg br = {.x0 = x0, .y0 = y0, .x1 = x1, .y1 = y1, .stride = f->cfg.tile_size, .draw = w->vdraw, .rgba = w->rgba};
     for (int i = 0; i < 3; i++) {
         br.base[i] = -ox * R[i * 3] + f->tan_half * R[i * 3 + 1] - R[i * 3 + 2];
         br.ystep[i] = -sy * R[i * 3 + 1];

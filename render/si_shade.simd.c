@@ -179,13 +179,19 @@ static inline lt_vf atan2_v(lt_vf y, lt_vf x)
 
 /* Bilinear on map's equirect source along (x, y, z) (need not be unit): lt_env_bilinear at
  * lt_env_uv_from_dirf's (u, v), on the padded layout of render/si.h. */
-LT_FETCH rgb_v equi_bilinear(const lt_si_lmap *map, const int lf, lt_vf x, lt_vf y, lt_vf z)
+static inline void equi_uv(lt_vf x, lt_vf y, lt_vf z, lt_vf *u, lt_vf *v)
+{
+    const lt_vf zero = lt_vf_zero();
+    *u = lt_vf_fma(atan2_v(x, lt_vf_sub(zero, z)), lt_vf_set1(0.159154943091895336f), lt_vf_set1(0.5f));
+    lt_vf rxz = lt_vf_sqrt(lt_vf_fma(x, x, lt_vf_mul(z, z)));
+    *v = lt_vf_mul(atan2_v(rxz, y), lt_vf_set1(0.318309886183790672f));
+}
+
+/* The bilinear lookup of equi_bilinear at (u, v), clamped to [0, 1] first. */
+LT_FETCH rgb_v equi_fetch(const lt_si_lmap *map, const int lf, lt_vf u, lt_vf v)
 {
     const lt_vf zero = lt_vf_zero(), one = lt_vf_set1(1.0f), h = lt_vf_set1(0.5f);
     const int W = map->equi_w, H = map->equi_h;
-    lt_vf u = lt_vf_fma(atan2_v(x, lt_vf_sub(zero, z)), lt_vf_set1(0.159154943091895336f), h);
-    lt_vf rxz = lt_vf_sqrt(lt_vf_fma(x, x, lt_vf_mul(z, z)));
-    lt_vf v = lt_vf_mul(atan2_v(rxz, y), lt_vf_set1(0.318309886183790672f));
     u = lt_vf_clamp(u, zero, one);
     v = lt_vf_clamp(v, zero, one);
     lt_vf fx = lt_vf_fma(u, lt_vf_set1((float)W), h);              /* padded column: source + 1 */
@@ -207,6 +213,13 @@ LT_FETCH rgb_v equi_bilinear(const lt_si_lmap *map, const int lf, lt_vf x, lt_vf
     o.g = lt_vf_lerp(lt_vf_lerp(a.g, b.g, tx), lt_vf_lerp(c.g, d.g, tx), ty);
     o.b = lt_vf_lerp(lt_vf_lerp(a.b, b.b, tx), lt_vf_lerp(c.b, d.b, tx), ty);
     return o;
+}
+
+LT_FETCH rgb_v equi_bilinear(const lt_si_lmap *map, const int lf, lt_vf x, lt_vf y, lt_vf z)
+{
+    lt_vf u, v;
+    equi_uv(x, y, z, &u, &v);
+    return equi_fetch(map, lf, u, v);
 }
 
 /* Lerped slice value of one D quantity in present-slot order. */
@@ -512,12 +525,91 @@ void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *c
     }
 }
 
+/* Background spans (docs/render.md, "The background's spans"). Along a row the ray direction is
+ * linear in x, so the equirect (u, v) is smooth there: it is computed exactly (equi_uv) at knots
+ * every SPAN pixels and lerped between them, which takes the two atan2 and the sqrt off 7 pixels
+ * of 8. A span is lerped only where a bound on the lerp's error (the second derivatives of the
+ * azimuth and polar angle along a straight line of directions, bounded from the two knots) is
+ * within SPAN_TOL texels of the source in u and in v; elsewhere (near the poles, where the
+ * azimuth turns fast, or on rays that are not finite) its pixels take the exact path. Knot
+ * pixels get the exact bits; u wraps across the seam. */
+#define SPAN 8
+#define SPAN_MAX 32 /* spans per row: rows up to 256 pixels, more than the largest tile */
+#define SPAN_TOL (1.0f / 128.0f)
+
+typedef struct {
+    float u[SPAN_MAX + 2 * LT_W], v[SPAN_MAX + 2 * LT_W], d[3][SPAN_MAX + 2 * LT_W];
+    float du[SPAN_MAX + LT_W], dv[SPAN_MAX + LT_W];
+    int32_t lerp[SPAN_MAX + LT_W];
+} row_knots;
+
+/* The bound for the spans between knots A and B (directions, not unit), per lane: all ones where
+ * the span may be lerped. */
+static inline lt_vi span_ok(const lt_vf A[3], const lt_vf B[3], lt_vf wt, lt_vf ht)
+{
+    const lt_vf zero = lt_vf_zero(), h = lt_vf_set1(0.5f);
+    lt_vf cx = lt_vf_sub(B[0], A[0]), cy = lt_vf_sub(B[1], A[1]), cz = lt_vf_sub(B[2], A[2]);
+    lt_vf c2 = lt_vf_fma(cx, cx, lt_vf_mul(cz, cz)), c3 = lt_vf_fma(cy, cy, c2);
+    lt_vf pa2 = lt_vf_fma(A[0], A[0], lt_vf_mul(A[2], A[2])), pb2 = lt_vf_fma(B[0], B[0], lt_vf_mul(B[2], B[2]));
+    lt_vf la = lt_vf_sqrt(lt_vf_fma(A[1], A[1], pa2)), lb = lt_vf_sqrt(lt_vf_fma(B[1], B[1], pb2));
+    /* the least distance from the y axis (pmin) and from the origin (dmin) along the chord */
+    lt_vf pmin = lt_vf_sub(lt_vf_sqrt(lt_vf_min(pa2, pb2)), lt_vf_mul(h, lt_vf_sqrt(c2)));
+    lt_vf dmin = lt_vf_sub(lt_vf_min(la, lb), lt_vf_mul(h, lt_vf_sqrt(c3)));
+    lt_vi pos = lt_vi_and(lt_vf_gt(pmin, zero), lt_vf_gt(dmin, zero));
+    pmin = lt_vf_select(pos, pmin, lt_vf_set1(1.0f));
+    dmin = lt_vf_select(pos, dmin, lt_vf_set1(1.0f));
+    lt_vf ymax = lt_vf_max(lt_vf_abs(A[1]), lt_vf_abs(B[1]));
+    lt_vf eu = lt_vf_div(lt_vf_mul(wt, c2), lt_vf_mul(lt_vf_set1(4.0f), lt_vf_mul(pmin, pmin))); /* azimuth */
+    lt_vf ev = lt_vf_mul(lt_vf_div(lt_vf_mul(ht, c3), lt_vf_mul(lt_vf_set1(8.0f), lt_vf_mul(dmin, dmin))),
+                         lt_vf_add(lt_vf_div(ymax, pmin), lt_vf_set1(2.0f))); /* polar angle */
+    lt_vf tol = lt_vf_set1(SPAN_TOL);
+    /* NaN fails every comparison, so a span of non-finite rays takes the exact path */
+    return lt_vi_and(pos, lt_vi_and(lt_vf_lt(eu, tol), lt_vf_lt(ev, tol)));
+}
+
+/* The knots of the row at x0 + SPAN j (frame pixels), j = 0..ns, and each span's verdict. */
+static void row_knots_make(row_knots *k, int x0, int ns, lt_vf bx, lt_vf by, lt_vf bz, lt_vf sx, lt_vf sy, lt_vf sz,
+                           lt_vf wt, lt_vf ht)
+{
+    int j = 0;
+    for (; j <= ns; j += LT_W) {
+        lt_vi px = lt_vi_add(lt_vi_mullo(lt_vi_iota(), lt_vi_set1(SPAN)), lt_vi_set1(x0 + SPAN * j));
+        lt_vf fx = lt_vf_add(lt_vi_to_vf(px), lt_vf_set1(0.5f)), u, v;
+        lt_vf dx = lt_vf_fma(fx, sx, bx), dy = lt_vf_fma(fx, sy, by), dz = lt_vf_fma(fx, sz, bz);
+        equi_uv(dx, dy, dz, &u, &v);
+        lt_vf_storeu(k->u + j, u);
+        lt_vf_storeu(k->v + j, v);
+        lt_vf_storeu(k->d[0] + j, dx);
+        lt_vf_storeu(k->d[1] + j, dy);
+        lt_vf_storeu(k->d[2] + j, dz);
+    }
+    /* the lanes past knot ns that the spans' loads below read: defined, and never used */
+    const lt_vf zero = lt_vf_zero();
+    lt_vf_storeu(k->u + j, zero);
+    lt_vf_storeu(k->v + j, zero);
+    for (int c = 0; c < 3; c++) lt_vf_storeu(k->d[c] + j, zero);
+    const lt_vf half = lt_vf_set1(0.5f), one = lt_vf_set1(1.0f);
+    for (j = 0; j < ns; j += LT_W) {
+        lt_vf A[3], B[3];
+        for (int c = 0; c < 3; c++) A[c] = lt_vf_loadu(k->d[c] + j), B[c] = lt_vf_loadu(k->d[c] + j + 1);
+        lt_vf du = lt_vf_sub(lt_vf_loadu(k->u + j + 1), lt_vf_loadu(k->u + j)); /* across the seam: the short way */
+        du = lt_vf_select(lt_vf_gt(du, half), lt_vf_sub(du, one), lt_vf_select(lt_vf_lt(du, lt_vf_neg(half)), lt_vf_add(du, one), du));
+        lt_vf_storeu(k->du + j, du);
+        lt_vf_storeu(k->dv + j, lt_vf_sub(lt_vf_loadu(k->v + j + 1), lt_vf_loadu(k->v + j)));
+        lt_vi_storeu(k->lerp + j, span_ok(A, B, wt, ht));
+    }
+}
+
 /* Background over a rectangle of the framebuffer: chunks of LT_W pixels of a row, skipped when
  * every pixel is covered; ray directions made in registers (d = base_y + (x + 1/2) step); only the
  * uncovered lanes are written. Returns the number of pixels written. */
 LT_FETCH int tile_background(const lt_si_lmap *map, const int lf, const lt_tile_bg *r)
 {
     int written = 0;
+    const int ns = (r->x1 - r->x0 + SPAN - 1) / SPAN;
+    const int spans = map->equi && ns <= SPAN_MAX && !r->exact;
+    const lt_vf wt = lt_vf_set1((float)map->equi_w * 0.159154943f), ht = lt_vf_set1((float)map->equi_h * 0.318309886f);
+    row_knots k;
     const lt_vi none = lt_vi_set1((int32_t)0xffffffff);
     const lt_vf sx = lt_vf_set1(r->step[0]), sy = lt_vf_set1(r->step[1]), sz = lt_vf_set1(r->step[2]);
     float tr[LT_W], tg[LT_W], tb[LT_W];
@@ -530,6 +622,7 @@ LT_FETCH int tile_background(const lt_si_lmap *map, const int lf, const lt_tile_
         lt_vf bx = lt_vf_set1(r->base[0] + fy * r->ystep[0]);
         lt_vf by = lt_vf_set1(r->base[1] + fy * r->ystep[1]);
         lt_vf bz = lt_vf_set1(r->base[2] + fy * r->ystep[2]);
+        int knots = 0; /* made on the row's first background chunk */
         for (int x = r->x0; x < r->x1; x += LT_W) {
             int left = r->x1 - x;
             lt_vi lane = lt_vi_lt(lt_vi_iota(), lt_vi_set1(left < LT_W ? left : LT_W));
@@ -539,7 +632,19 @@ LT_FETCH int tile_background(const lt_si_lmap *map, const int lf, const lt_tile_
             lt_vf fx = lt_vf_add(lt_vi_to_vf(lt_vi_add(lt_vi_iota(), lt_vi_set1(x))), lt_vf_set1(0.5f));
             lt_vf u, v, dx = lt_vf_fma(fx, sx, bx), dy = lt_vf_fma(fx, sy, by), dz = lt_vf_fma(fx, sz, bz);
             rgb_v L;
-            if (map->equi) {
+            const int j = (x - r->x0) / SPAN;
+            if (spans && !knots) {
+                row_knots_make(&k, r->x0, ns, bx, by, bz, sx, sy, sz, wt, ht);
+                knots = 1;
+            }
+            if (spans && k.lerp[j]) {
+                lt_vf t = lt_vf_mul(lt_vf_add(lt_vf_iota(), lt_vf_set1((float)(x - r->x0 - SPAN * j))),
+                                    lt_vf_set1(1.0f / SPAN));
+                u = lt_vf_fma(t, lt_vf_set1(k.du[j]), lt_vf_set1(k.u[j]));
+                u = lt_vf_sub(u, lt_vf_floor(u)); /* the seam */
+                v = lt_vf_fma(t, lt_vf_set1(k.dv[j]), lt_vf_set1(k.v[j]));
+                L = equi_fetch(map, lf, u, v);
+            } else if (map->equi) {
                 L = equi_bilinear(map, lf, dx, dy, dz);
             } else {
                 octa(dx, dy, dz, &u, &v);

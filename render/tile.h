@@ -27,6 +27,7 @@ typedef struct lt_tile_bg {
     const uint32_t *draw;    /* the visibility buffer's draw per pixel (LT_RASTER_NONE = background), at (x0, y0) */
     float *rgba;             /* the colour, 4 floats per pixel, at (x0, y0) */
     float base[3], ystep[3], step[3];
+    int exact;               /* 1: every pixel takes the exact (u, v), no spans (0, the default: spans) */
 } lt_tile_bg;
 
 #endif
