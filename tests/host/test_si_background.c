@@ -88,21 +88,28 @@ static double psnr_view(const lt_si_lmap *map, const lt_image *env, const lt_til
     return mse > 0 ? 10 * log10(255.0 * 255.0 / mse) : 99.0;
 }
 
-static void test_background_vs_bilinear_source(void **state)
+/* venice_sunset and a rough dielectric to build the tables with; skips the test without the map. */
+static void venice(lt_image *env, lt_material *m)
 {
-    (void)state;
     const char *path = LT_TEST_DATA "/envmaps/venice_sunset_1k.hdr";
     if (access(path, R_OK) != 0) {
         print_message("SKIP: %s absent\n", path);
         skip();
     }
-    lt_image env;
     char err[512];
-    assert_int_equal(lt_io_load_image(path, &env, NULL, err, sizeof err), 0);
+    assert_int_equal(lt_io_load_image(path, env, NULL, err, sizeof err), 0);
+    memset(m, 0, sizeof *m);
+    m->s = 0.5f;
+    for (int c = 0; c < 3; c++) m->r[c] = 0.04f;
+}
+
+static void test_background_vs_bilinear_source(void **state)
+{
+    (void)state;
+    lt_image env;
     lt_material m;
-    memset(&m, 0, sizeof m);
-    m.s = 0.5f;
-    for (int c = 0; c < 3; c++) m.r[c] = 0.04f;
+    char err[512];
+    venice(&env, &m);
     static uint32_t draw[W * H];
     static float rgba[4 * W * H];
     for (int i = 0; i < W * H; i++) draw[i] = 0xffffffffu; /* every pixel background */
@@ -145,17 +152,10 @@ static void test_background_vs_bilinear_source(void **state)
 static void test_spans_match_exact(void **state)
 {
     (void)state;
-    const char *path = LT_TEST_DATA "/envmaps/venice_sunset_1k.hdr";
-    if (access(path, R_OK) != 0) {
-        print_message("SKIP: %s absent\n", path);
-        skip();
-    }
     lt_image env;
-    char err[512];
-    assert_int_equal(lt_io_load_image(path, &env, NULL, err, sizeof err), 0);
     lt_material m;
-    memset(&m, 0, sizeof m);
-    m.s = 0.5f;
+    char err[512];
+    venice(&env, &m);
     lt_si_opts o = {.dfmt = LT_TAB_F16, .lfmt = (lt_lfmt)-1, .lspec_size = 64, .lspec_samples = 4,
                     .diffuse = LT_SI_DIFFUSE_SH9};
     lt_si_tables t;
