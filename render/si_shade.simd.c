@@ -177,8 +177,7 @@ static inline lt_vf atan2_v(lt_vf y, lt_vf x)
     return lt_vf_select(lt_vf_lt(y, zero), lt_vf_sub(zero, r), r);
 }
 
-/* Bilinear on map's equirect source along (x, y, z) (need not be unit): lt_env_bilinear at
- * lt_env_uv_from_dirf's (u, v), on the padded layout of render/si.h. */
+/* lt_env_uv_from_dirf's equirect (u, v) of (x, y, z) (need not be unit), not yet clamped. */
 static inline void equi_uv(lt_vf x, lt_vf y, lt_vf z, lt_vf *u, lt_vf *v)
 {
     const lt_vf zero = lt_vf_zero();
@@ -187,7 +186,8 @@ static inline void equi_uv(lt_vf x, lt_vf y, lt_vf z, lt_vf *u, lt_vf *v)
     *v = lt_vf_mul(atan2_v(rxz, y), lt_vf_set1(0.318309886183790672f));
 }
 
-/* The bilinear lookup of equi_bilinear at (u, v), clamped to [0, 1] first. */
+/* Bilinear on map's equirect source at (u, v), clamped to [0, 1] first: lt_env_bilinear on the
+ * padded layout of render/si.h. */
 LT_FETCH rgb_v equi_fetch(const lt_si_lmap *map, const int lf, lt_vf u, lt_vf v)
 {
     const lt_vf zero = lt_vf_zero(), one = lt_vf_set1(1.0f), h = lt_vf_set1(0.5f);
@@ -215,6 +215,7 @@ LT_FETCH rgb_v equi_fetch(const lt_si_lmap *map, const int lf, lt_vf u, lt_vf v)
     return o;
 }
 
+/* Bilinear on map's equirect source along (x, y, z) (need not be unit). */
 LT_FETCH rgb_v equi_bilinear(const lt_si_lmap *map, const int lf, lt_vf x, lt_vf y, lt_vf z)
 {
     lt_vf u, v;
@@ -538,7 +539,7 @@ void LT_SIMD_FN(lt_si_background_k)(const lt_si_lmap *map, int n, const float *c
 #define SPAN_TOL (1.0f / 128.0f)
 
 typedef struct {
-    float u[SPAN_MAX + 2 * LT_W], v[SPAN_MAX + 2 * LT_W], d[3][SPAN_MAX + 2 * LT_W];
+    float u[SPAN_MAX + 2 * LT_W], v[SPAN_MAX + 2 * LT_W];
     float du[SPAN_MAX + LT_W], dv[SPAN_MAX + LT_W];
     int32_t lerp[SPAN_MAX + LT_W];
 } row_knots;
@@ -567,31 +568,34 @@ static inline lt_vi span_ok(const lt_vf A[3], const lt_vf B[3], lt_vf wt, lt_vf 
     return lt_vi_and(pos, lt_vi_and(lt_vf_lt(eu, tol), lt_vf_lt(ev, tol)));
 }
 
-/* The knots of the row at x0 + SPAN j (frame pixels), j = 0..ns, and each span's verdict. */
-static void row_knots_make(row_knots *k, int x0, int ns, lt_vf bx, lt_vf by, lt_vf bz, lt_vf sx, lt_vf sy, lt_vf sz,
-                           lt_vf wt, lt_vf ht)
+/* The ray directions at knots j .. j + LT_W - 1 of the row: frame pixels x0 + SPAN j, ... */
+static inline void knot_dirs(int x0, int j, const lt_vf b[3], const lt_vf st[3], lt_vf d[3])
+{
+    lt_vi px = lt_vi_add(lt_vi_mullo(lt_vi_iota(), lt_vi_set1(SPAN)), lt_vi_set1(x0 + SPAN * j));
+    lt_vf fx = lt_vf_add(lt_vi_to_vf(px), lt_vf_set1(0.5f));
+    for (int c = 0; c < 3; c++) d[c] = lt_vf_fma(fx, st[c], b[c]);
+}
+
+/* The knots of the row (j = 0..ns), and each span's deltas and verdict. b: the row's base
+ * direction, st: the step per pixel. */
+static void row_knots_make(row_knots *k, int x0, int ns, const lt_vf b[3], const lt_vf st[3], lt_vf wt, lt_vf ht)
 {
     int j = 0;
     for (; j <= ns; j += LT_W) {
-        lt_vi px = lt_vi_add(lt_vi_mullo(lt_vi_iota(), lt_vi_set1(SPAN)), lt_vi_set1(x0 + SPAN * j));
-        lt_vf fx = lt_vf_add(lt_vi_to_vf(px), lt_vf_set1(0.5f)), u, v;
-        lt_vf dx = lt_vf_fma(fx, sx, bx), dy = lt_vf_fma(fx, sy, by), dz = lt_vf_fma(fx, sz, bz);
-        equi_uv(dx, dy, dz, &u, &v);
+        lt_vf d[3], u, v;
+        knot_dirs(x0, j, b, st, d);
+        equi_uv(d[0], d[1], d[2], &u, &v);
         lt_vf_storeu(k->u + j, u);
         lt_vf_storeu(k->v + j, v);
-        lt_vf_storeu(k->d[0] + j, dx);
-        lt_vf_storeu(k->d[1] + j, dy);
-        lt_vf_storeu(k->d[2] + j, dz);
     }
     /* the lanes past knot ns that the spans' loads below read: defined, and never used */
-    const lt_vf zero = lt_vf_zero();
-    lt_vf_storeu(k->u + j, zero);
-    lt_vf_storeu(k->v + j, zero);
-    for (int c = 0; c < 3; c++) lt_vf_storeu(k->d[c] + j, zero);
+    lt_vf_storeu(k->u + j, lt_vf_zero());
+    lt_vf_storeu(k->v + j, lt_vf_zero());
     const lt_vf half = lt_vf_set1(0.5f), one = lt_vf_set1(1.0f);
     for (j = 0; j < ns; j += LT_W) {
         lt_vf A[3], B[3];
-        for (int c = 0; c < 3; c++) A[c] = lt_vf_loadu(k->d[c] + j), B[c] = lt_vf_loadu(k->d[c] + j + 1);
+        knot_dirs(x0, j, b, st, A);
+        knot_dirs(x0, j + 1, b, st, B);
         lt_vf du = lt_vf_sub(lt_vf_loadu(k->u + j + 1), lt_vf_loadu(k->u + j)); /* across the seam: the short way */
         du = lt_vf_select(lt_vf_gt(du, half), lt_vf_sub(du, one), lt_vf_select(lt_vf_lt(du, lt_vf_neg(half)), lt_vf_add(du, one), du));
         lt_vf_storeu(k->du + j, du);
@@ -634,7 +638,8 @@ LT_FETCH int tile_background(const lt_si_lmap *map, const int lf, const lt_tile_
             rgb_v L;
             const int j = (x - r->x0) / SPAN;
             if (spans && !knots) {
-                row_knots_make(&k, r->x0, ns, bx, by, bz, sx, sy, sz, wt, ht);
+                const lt_vf b3[3] = {bx, by, bz}, s3[3] = {sx, sy, sz};
+                row_knots_make(&k, r->x0, ns, b3, s3, wt, ht);
                 knots = 1;
             }
             if (spans && k.lerp[j]) {
