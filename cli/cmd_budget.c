@@ -250,7 +250,7 @@ int lt_cmd_budget(int argc, char **argv)
     int w = 320, h = 180, refspp = LT_CLI_REFERENCE_SPP, segments = 0, conv_l = 0, conv_r = 0, no_noise = 0;
     double target = 40, clamp = 0, fail_below = NAN;
     const char *fail_against = "converged";
-    const char *reflect_s = "centroid";
+    const char *reflect_s = "taps";
     lt_cli_common c = {0};
     const char *tables_dir = NULL;
     const lt_opt opts[] = {

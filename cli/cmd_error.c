@@ -87,7 +87,8 @@ int lt_cmd_error(int argc, char **argv)
         "environment (path, size, mtime), spp, seed, model, size and code version; \"cached\" or\n"
         "\"rendered\" is printed). Metrics over covered pixels: RMSE, PSNR (peak 1), max and 99th\n"
         "percentile absolute error. The parts: si-f32 vs reference (split-sum error); si-f16, si-u16,\n"
-        "si-u8 vs si-f32 (quantization); si-fixed vs si-u16 (arithmetic, once that path exists);\n"
+        "si-u8 vs si-f32 (quantization); si-fixed vs si-u16 (arithmetic and lookup: si-fixed reads\n"
+        "L_spec as --reflect centroid does, at its material's own levels);\n"
         "is --model reduced vs the (original) reference at the reference spp (the paper's reduction); the\n"
         "reference against a second seed (its own noise). Beside the linear figures, as a viewer sees\n"
         "them: display PSNR (the 8-bit sRGB bytes of the PNG, after its tone map) and the mean relative\n"
@@ -105,7 +106,7 @@ int lt_cmd_error(int argc, char **argv)
     const char *models_s = NULL;
     int refspp = LT_CLI_REFERENCE_SPP, spp = 16, w = 640, h = 360, no_noise = 0, segments = 0, lspec = 0, by_sphere = 0;
     double fail_below = NAN;
-    const char *reflect_s = "centroid";
+    const char *reflect_s = "taps";
     lt_cli_common c = {0};
     const char *tables_dir = NULL;
     const lt_opt opts[] = {

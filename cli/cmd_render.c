@@ -107,7 +107,7 @@ int lt_cmd_render(int argc, char **argv)
         "lutra render --scene chart --path si-u8 --size 640x360 --png chart.png"};
     const char *path_s = "si-u16", *model_s = "original", *scene_s = "chart", *env_s = NULL, *out = NULL, *png = NULL;
     const char *dump_rows = "top-down", *raster_s = "float";
-    const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "centroid", *diffuse_s = "map";
+    const char *dump = NULL, *dump_fmt = "rgba8888", *aov_s = NULL, *lfmt_s = NULL, *reflect_s = "taps", *diffuse_s = "map";
     int tile = 0;
     int alpha = 0;
     int spp = 16, w = 0, h = 0, as_float = 0, frames = 1, seed = 1, segments = 0, lspec = 0, hash = 0;

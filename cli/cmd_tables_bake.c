@@ -19,7 +19,7 @@ int lt_cmd_tables_bake(int argc, char **argv)
         "(and bench, error, budget, report) then read them instead of baking, refusing a set baked for\n"
         "other materials, another environment, path, L_spec size or format, or another lutra build.",
         "lutra tables bake --scene bunny --path si-u16,si-fixed -o out/tables/bunny"};
-    const char *scene = "chart", *env = NULL, *paths_s = "si-u16", *out = NULL, *reflect_s = "centroid", *lfmt_s = NULL, *model_s = "original", *diff_s = NULL;
+    const char *scene = "chart", *env = NULL, *paths_s = "si-u16", *out = NULL, *reflect_s = "taps", *lfmt_s = NULL, *model_s = "original", *diff_s = NULL;
     int lspec = 0, segments = 0;
     lt_cli_common c = {0};
     const lt_opt opts[] = {

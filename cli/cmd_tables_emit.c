@@ -102,7 +102,7 @@ int lt_cmd_tables_emit(int argc, char **argv)
         "arrays and a blob list a program linking only liblutra.a renders from (docs/tables-format.md).\n"
         "--path si-u16 (or another float si path) writes that path's tables instead (every level).",
         "lutra tables emit-c --scene chart -o out/tables_chart"};
-    const char *scene = "chart", *env = NULL, *out = NULL, *reflect_s = "centroid", *path_s = "si-fixed";
+    const char *scene = "chart", *env = NULL, *out = NULL, *reflect_s = "taps", *path_s = "si-fixed";
     int lspec = 0, segments = 0;
     lt_cli_common c = {0};
     const lt_opt opts[] = {

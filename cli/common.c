@@ -87,6 +87,8 @@ int lt_cli_reflect(const char *s)
 {
     if (s && strcmp(s, "mirror") == 0) return LT_SI_REFLECT_MIRROR;
     if (s && strcmp(s, "dominant") == 0) return LT_SI_REFLECT_DOMINANT;
-    return LT_SI_REFLECT_CENTROID;
+    if (s && strcmp(s, "centroid") == 0) return LT_SI_REFLECT_CENTROID;
+    if (s && strcmp(s, "width") == 0) return LT_SI_REFLECT_WIDTH;
+    return LT_SI_REFLECT_TAPS;
 }
 int lt_cli_diffuse(const char *s) { return s && strcmp(s, "sh9") == 0 ? LT_SI_DIFFUSE_SH9 : LT_SI_DIFFUSE_MAP; }

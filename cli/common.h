@@ -26,13 +26,14 @@ typedef struct lt_cli_common {
      .help = "worker threads (default: LUTRA_THREADS, else online cores)", .min = 1, .max = 256},                   \
     {.name = "quiet", .kind = LT_OPT_FLAG, .dst = &(c)->quiet, .help = "no progress output"}
 
-/* The --reflect option of the verbs that build si tables (render, error, budget): the direction
- * L_spec is read along (render/si.h lt_si_reflect). var: const char ** defaulting to "centroid"
- * (render; error and budget still default to "dominant" in their own variables). */
+/* The --reflect option of the verbs that build si tables (render, error, budget, report, bench,
+ * tables): how L_spec is read (render/si.h lt_si_reflect). var: const char ** defaulting to "taps". */
 #define LT_CLI_REFLECT_OPT(var)                                                                 \
     {.name = "reflect", .kind = LT_OPT_CHOICE, .dst = (var), .metavar = "D",                    \
-     .help = "si: L_spec read along the dominant direction, the mirror one or the lobe's centroid", .choices = "dominant|mirror|centroid"}
-/* lt_si_reflect of that option's value (NULL: the default, centroid). */
+     .help = "si: L_spec read along the lobe's centroid at its width by two taps (taps), by one (width), "  \
+             "at the material's level along the centroid, the dominant direction or the mirror one",      \
+     .choices = "taps|width|centroid|dominant|mirror"}
+/* lt_si_reflect of that option's value (NULL: the default, taps). */
 int lt_cli_reflect(const char *s);
 /* The --env-diffuse option (render/si.h lt_si_diffuse): L_ms and L_d from small maps or SH9.
  * var: const char ** defaulting to "map". */

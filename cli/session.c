@@ -238,7 +238,7 @@ static int lend_baked(lt_session *s, const lt_session_shade *k, lt_path_opts *o,
     char lsz[32] = "";
     if (k->lspec_size != LT_LSPEC_DEFAULT_SIZE) snprintf(lsz, sizeof lsz, " --lspec-size %d", k->lspec_size);
     char mdl[64] = "", rfl[48] = "";
-    if (s->o.reflect != LT_SI_REFLECT_CENTROID) snprintf(rfl, sizeof rfl, " --reflect %s", lt_tables_reflect_name(s->o.reflect));
+    if (s->o.reflect != LT_SI_REFLECT_TAPS) snprintf(rfl, sizeof rfl, " --reflect %s", lt_tables_reflect_name(s->o.reflect));
     if (s->diffuse != LT_SI_DIFFUSE_MAP) snprintf(rfl + strlen(rfl), sizeof rfl - strlen(rfl), " --env-diffuse sh9");
     if (k->model != LT_MODEL_DEFAULT) snprintf(mdl, sizeof mdl, " --model %s", lt_model_kind_name(k->model));
     snprintf(rebake, sizeof rebake, "lutra tables bake --scene %s --env %s --path %s%s%s%s -o %s",

@@ -89,8 +89,8 @@ uint64_t lt_tables_hash_env(const lt_image *env)
 
 const char *lt_tables_reflect_name(int r)
 {
-    static const char *const n[] = {"centroid", "mirror", "dominant"}; /* lt_si_reflect */
-    return (unsigned)r < 3 ? n[r] : "?";
+    static const char *const n[] = {"taps", "mirror", "dominant", "centroid", "width"}; /* lt_si_reflect */
+    return (unsigned)r < sizeof n / sizeof n[0] ? n[r] : "?";
 }
 
 const char *lt_tables_code_version(void) { return "lutra " LT_VERSION " (" LT_GITREV ")"; }

@@ -52,6 +52,9 @@ static const field si_mat_fields[] = {
     {"mat.equi", LT_BLOB_I32, offsetof(lt_si_mat, equi), 1},
     {"mat.cen", LT_BLOB_I32, offsetof(lt_si_mat, cen), 1},
     {"mat.cenw", LT_BLOB_F32, offsetof(lt_si_mat, cenw), LT_SI_CEN_N},
+    {"mat.lw", LT_BLOB_I32, offsetof(lt_si_mat, lw), 1},
+    {"mat.lw_s", LT_BLOB_F32, offsetof(lt_si_mat, lw_s), LT_SI_CEN_N},
+    {"mat.lw_d", LT_BLOB_F32, offsetof(lt_si_mat, lw_d), LT_SI_CEN_N},
 };
 
 static const scalar fx_scalars[] = {
@@ -270,6 +273,16 @@ static int maps_from(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn
     return 0;
 }
 
+/* The per-pixel level and taps (--reflect width|taps) stay inside L_spec's levels and near C. */
+static int lw_bad(const lt_si_mat *mm, int levels)
+{
+    if (!mm->lw) return 0;
+    if ((mm->lw != LT_SI_LW_WIDTH && mm->lw != LT_SI_LW_TAPS) || levels < 2) return 1;
+    for (int i = 0; i < LT_SI_CEN_N; i++)
+        if (!(mm->lw_s[i] >= 0 && mm->lw_s[i] <= 1) || !(mm->lw_d[i] >= 0 && mm->lw_d[i] <= 1)) return 1;
+    return 0;
+}
+
 int lt_si_from_blobs(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn)
 {
     memset(t, 0, sizeof *t);
@@ -326,6 +339,10 @@ int lt_si_from_blobs(lt_si_tables *t, const lt_blobs *in, char *err, size_t errn
                 fail(err, errn, "%s", "a material's L_spec level lies outside the map");
                 goto bad;
             }
+        }
+        if (lw_bad(mm, t->lspec.levels)) {
+            fail(err, errn, "%s", "a material's lobe-width table is out of range");
+            goto bad;
         }
     }
     lt_si_classify(t); /* the kernels are derived, never read from the file */

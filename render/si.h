@@ -58,8 +58,12 @@ typedef struct lt_si_mat {
     float dom;                    /* L_spec is read along mix(R, n, dom): s^2 (dominant), or 0 (mirror; and centroid) */
     int32_t dmap_off[2];          /* LT_SI_DIFFUSE_MAP: first padded texel of the [ms|d] map in ldiff */
     int equi;                     /* level 0 is read from lspec's equirect source (lvl_off[0] is level 0) */
-    int cen;                      /* LT_SI_REFLECT_CENTROID: read along mix(R, n, cenw(mu)), not dom */
+    int cen;                      /* --reflect centroid, width, taps: read along mix(R, n, cenw(mu)), not dom */
     float cenw[LT_SI_CEN_N];
+    int lw;                       /* LT_SI_LW_WIDTH | LT_SI_LW_TAPS (si_lobe_width.c): L_spec's level from lw_s(mu)
+                                     per pixel instead of lvl_*, and with TAPS two lookups at +-lw_d(mu) */
+    float lw_s[LT_SI_CEN_N];      /* the roughness L_spec is read at, per mu node */
+    float lw_d[LT_SI_CEN_N];      /* the taps' offset along the n-v plane's axis (unit-vector units) */
     int grey;                     /* its SS and MS slices are the same in R, G and B (lt_si_classify sets
                                      it from the slices; never stored, and 0 is always safe) */
 } lt_si_mat;
@@ -113,15 +117,32 @@ typedef struct lt_si_tables {
  * is at 4096 spp: 23.3 -> 26.4 dB (25.2 -> 33.6 dB clamped to [0, 1]); under studio clamped
  * 21.4 -> 25.0 dB, unclamped 4.0 -> 3.3 dB (its tiny 5000 sun); docs/render.md. */
 typedef enum lt_si_reflect {
-    LT_SI_REFLECT_CENTROID = 0, /* the default: mix(R, n, w(mu)) along the lobe's centroid, w tabulated
-                                   per material over mu (si_centroid.c; docs/accuracy.md part 3) */
+    LT_SI_REFLECT_TAPS = 0,     /* the default: the centroid direction, L_spec's level matched to the lobe's
+                                   width across the n-v plane, and two taps along it (si_lobe_width.c;
+                                   docs/accuracy.md part 3b) */
     LT_SI_REFLECT_MIRROR = 1,   /* the plain mirror direction R, for measuring the difference */
-    LT_SI_REFLECT_DOMINANT = 2, /* mix(R, n, s^2), the former default */
+    LT_SI_REFLECT_DOMINANT = 2, /* mix(R, n, s^2), the default before the centroid */
+    LT_SI_REFLECT_CENTROID = 3, /* mix(R, n, w(mu)) along the lobe's centroid, w tabulated per material
+                                   over mu (si_centroid.c; docs/accuracy.md part 3), one level per material */
+    LT_SI_REFLECT_WIDTH = 4,    /* the centroid and the width-matched level, one lookup */
 } lt_si_reflect;
 
 /* w(mu_i), mu_i = i / (n - 1), for roughness s: L_spec read along mix(R, n, w) points along the
  * lobe's centroid (si_centroid.c). */
 void lt_si_centroid_weights(double s, int n, float *w);
+
+/* The lobe's width and taps (si_lobe_width.c). */
+enum { LT_SI_LW_WIDTH = 1, LT_SI_LW_TAPS = 2 }; /* lt_si_mat.lw */
+#define LT_SI_LW_KS 65    /* roughness nodes of the prefilter kernel's moment */
+#define LT_SI_LW_K 0.5    /* the taps' offset in units of the missing in-plane deviation */
+#define LT_SI_LW_S0 0.6   /* s' and d blend back to s and 0 from here ... */
+#define LT_SI_LW_S1 0.8   /* ... to here */
+/* The prefilter kernel's second moment per axis at s_i = i / (KS - 1). */
+void lt_si_lw_kernel_moments(double km[LT_SI_LW_KS]);
+/* The s whose kernel has moment m (0 below km[0], 1 above km[KS - 1]). */
+double lt_si_lw_s_of_moment(const double km[LT_SI_LW_KS], double m);
+/* ls[i], ld[i] at mu_i = i / (n - 1): the roughness to read L_spec at and the taps' offset. */
+void lt_si_lw_tables(const double km[LT_SI_LW_KS], double s, int n, float *ls, float *ld);
 
 /* How L_ms and L_d are read (the header's comment; docs/accuracy.md has bytes and errors). */
 typedef enum lt_si_diffuse {
@@ -137,7 +158,7 @@ typedef struct lt_si_opts {
     int lspec_samples; /* per texel (0: 128) */
     int lspec_levels;  /* 0: chosen from the materials' roughness */
     lt_pool *pool;
-    lt_si_reflect reflect; /* 0: the centroid direction */
+    lt_si_reflect reflect; /* 0: the centroid direction with the lobe's width and taps */
     lt_si_diffuse diffuse; /* 0: maps */
     int diffuse_size;      /* L_ms / L_d map size (0: LT_SI_DIFFUSE_SIZE) */
     lt_model_kind model;   /* the diffuse variant (0: the original Imageworks diffuse) */
@@ -181,13 +202,12 @@ void lt_si_lmap_free(lt_si_lmap *m);
 enum {
     LT_SIK_MIRROR = 1, /* s = 0: SS (and D) only, one L_spec level, read along R from the equirect source */
     LT_SIK_D = 2,      /* the diffuse lobe is present */
-    LT_SIK_GREY = 4,   /* the SS and MS slices are equal in R, G and B: one fetch each, not three */
-    LT_SIK_TWO = 8     /* rough: L_spec lerps two levels */
-};
-#define LT_SI_KERNELS 17 /* kernel indices 0 (general) .. 16 (1 + every combination of the bits) */
+    LT_SIK_GREY = 4    /* the SS and MS slices are equal in R, G and B: one fetch each, not three */
+};                     /* (without MIRROR: L_spec read the default way, --reflect taps) */
+#define LT_SI_KERNELS 9 /* kernel indices 0 (general) .. 8 (1 + every combination of the bits) */
 typedef enum lt_si_class {
     LT_SI_CLASS_GENERAL = 0,   /* anything else: the general kernel (a non-default --reflect or
-                                  --env-diffuse, no SS lobe, two levels with level 0 from the source) */
+                                  --env-diffuse, no SS lobe, a single L_spec level) */
     LT_SI_CLASS_DIELECTRIC,    /* s > 0, diffuse, grey Fresnel (g = 0 and one r, e.g. plastic) */
     LT_SI_CLASS_SEMICONDUCTOR, /* s > 0, diffuse, chromatic Fresnel (0 < g < 1, or r differs per channel) */
     LT_SI_CLASS_CONDUCTOR,     /* s > 0, no diffuse (rho = 0 or g = 1), chromatic Fresnel (metals) */

@@ -378,6 +378,24 @@ static int fail(char *err, size_t errn, const char *msg)
     return -1;
 }
 
+/* Material m's tables over mu (the centroid's weights, the lobe's width), which depend on s
+ * alone: copied from an earlier material of the same s (a chart row shares one), else computed. */
+static void mu_tables(lt_si_tables *t, const lt_material *mats, int m, const double *km)
+{
+    lt_si_mat *mm = &t->mat[m];
+    for (int j = 0; j < m; j++) {
+        const lt_si_mat *mj = &t->mat[j];
+        if (mats[j].s != mats[m].s || mj->cen != mm->cen || mj->lw != mm->lw) continue;
+        memcpy(mm->cenw, mj->cenw, sizeof mm->cenw);
+        memcpy(mm->lw_s, mj->lw_s, sizeof mm->lw_s);
+        memcpy(mm->lw_d, mj->lw_d, sizeof mm->lw_d);
+        return;
+    }
+    float s = mats[m].s > 0 ? (mats[m].s < 1 ? mats[m].s : 1) : 0;
+    if (mm->cen) lt_si_centroid_weights(s, LT_SI_CEN_N, mm->cenw);
+    if (mm->lw) lt_si_lw_tables(km, s, LT_SI_CEN_N, mm->lw_s, mm->lw_d);
+}
+
 int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, int nmat, const lt_si_opts *o,
                 char *err, size_t errn)
 {
@@ -481,6 +499,9 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         return fail(err, errn, "out of memory converting L_spec");
     }
     t->lspec_ms = lt_clock_ms_since(tl) - t->ldiff_ms;
+    const int lw = o->reflect == LT_SI_REFLECT_TAPS ? LT_SI_LW_TAPS : o->reflect == LT_SI_REFLECT_WIDTH ? LT_SI_LW_WIDTH : 0;
+    double km[LT_SI_LW_KS];
+    if (lw) lt_si_lw_kernel_moments(km);
     for (int m = 0; m < nmat; m++) {
         lt_si_mat *mm = &t->mat[m];
         float s = mats[m].s > 0 ? (mats[m].s < 1 ? mats[m].s : 1) : 0;
@@ -501,8 +522,10 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         mm->lvl_t = ft;
         mm->equi = k0 == 0 && t->lspec.equi != NULL;
         mm->dom = o->reflect == LT_SI_REFLECT_DOMINANT ? s * s : 0.0f;
-        mm->cen = o->reflect == LT_SI_REFLECT_CENTROID && s > 0;
-        if (mm->cen) lt_si_centroid_weights(s, LT_SI_CEN_N, mm->cenw);
+        mm->cen = (o->reflect == LT_SI_REFLECT_CENTROID || lw) && s > 0;
+        /* the per-pixel level lerps two levels, so it needs two; a mirror reads R at level 0 */
+        mm->lw = mm->cen && M >= 2 ? lw : 0;
+        mu_tables(t, mats, m, km);
     }
     lt_si_classify(t);
     t->build_ms = lt_clock_ms_since(t0);

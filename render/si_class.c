@@ -9,8 +9,9 @@
  *     same in every channel, as for any dielectric with one F0); compared code by code once, when
  *     the tables are made or read (lt_si_classify), and cached in lt_si_mat.grey (a stale 0 only
  *     costs the two fetches it would save; a 1 reads R's slice, which every SS material has);
- *   - the direction and levels: rough materials must read along the centroid (the default
- *     --reflect) from the octahedral levels, s = 0 ones along R from the equirect source, one level;
+ *   - the direction and levels: rough materials must read L_spec the default way (--reflect taps:
+ *     the centroid, the lobe's width, two taps), s = 0 ones along R from the equirect source, one
+ *     level;
  *   - L_ms / L_d from the maps (the default --env-diffuse).
  * Anything else takes the general kernel, which reads all of this at run time. */
 #include <string.h>
@@ -58,9 +59,8 @@ int lt_si_kernel_of(const lt_si_tables *t, int m)
     const int ms = (lobes & LT_SI_LOBE_MS) != 0;
     int bits = (lobes & LT_SI_LOBE_D) ? LT_SIK_D : 0;
     if (mm->grey) bits |= LT_SIK_GREY;
-    if (ms) { /* rough */
-        if (!mm->cen || mm->equi) return 0;
-        if (mm->lvl_t > 0) bits |= LT_SIK_TWO;
+    if (ms) { /* rough: the default lookup only */
+        if (!mm->cen || mm->lw != LT_SI_LW_TAPS) return 0;
     } else { /* the mirror */
         if (mm->cen || mm->dom > 0 || mm->lvl_t > 0 || !mm->equi || !t->lspec.equi) return 0;
         bits |= LT_SIK_MIRROR;
@@ -82,7 +82,7 @@ lt_si_class lt_si_kernel_class(int kern)
 {
     if (kern <= 0 || kern >= LT_SI_KERNELS) return LT_SI_CLASS_GENERAL;
     const int b = kern - 1;
-    if (b & LT_SIK_MIRROR) return (b & LT_SIK_TWO) ? LT_SI_CLASS_GENERAL : LT_SI_CLASS_MIRROR;
+    if (b & LT_SIK_MIRROR) return LT_SI_CLASS_MIRROR;
     if (b & LT_SIK_D) return (b & LT_SIK_GREY) ? LT_SI_CLASS_DIELECTRIC : LT_SI_CLASS_SEMICONDUCTOR;
     return (b & LT_SIK_GREY) ? LT_SI_CLASS_DIFFUSE_FREE : LT_SI_CLASS_CONDUCTOR;
 }

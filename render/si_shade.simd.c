@@ -123,16 +123,17 @@ static inline void octa(lt_vf x, lt_vf y, lt_vf z, lt_vf *u, lt_vf *v)
     *v = lt_vf_clamp(lt_vf_fma(b, h, h), lt_vf_zero(), one);
 }
 
-/* Bilinear on one padded level (tables/lmap.c's sampler). */
-LT_FETCH rgb_v bilinear(const lt_si_lmap *map, const int lf, int32_t off, int32_t n, lt_vf u, lt_vf v)
+/* Bilinear on one padded level (tables/lmap.c's sampler), per lane: first padded texel off and
+ * interior size n. */
+LT_FETCH rgb_v bilinear_lv(const lt_si_lmap *map, const int lf, lt_vi off, lt_vi n, lt_vf u, lt_vf v)
 {
-    lt_vf nf = lt_vf_set1((float)n), h = lt_vf_set1(0.5f);
+    lt_vf nf = lt_vi_to_vf(n), h = lt_vf_set1(0.5f);
     lt_vf fx = lt_vf_fma(u, nf, h), fy = lt_vf_fma(v, nf, h);
     lt_vf flx = lt_vf_floor(fx), fly = lt_vf_floor(fy);
     lt_vf tx = lt_vf_sub(fx, flx), ty = lt_vf_sub(fy, fly);
     lt_vi x0 = lt_vf_to_vi(flx), y0 = lt_vf_to_vi(fly);
-    lt_vi stride = lt_vi_set1(n + 2);
-    lt_vi i00 = lt_vi_add(lt_vi_set1(off), lt_vi_add(lt_vi_mullo(y0, stride), x0));
+    lt_vi stride = lt_vi_add(n, lt_vi_set1(2));
+    lt_vi i00 = lt_vi_add(off, lt_vi_add(lt_vi_mullo(y0, stride), x0));
     lt_vi i01 = lt_vi_add(i00, stride); /* the taps: i00, i00 + 1, i01, i01 + 1 */
     rgb_v a, b, c, d;
     texel_pair(map, lf, i00, &a, &b);
@@ -149,6 +150,12 @@ LT_FETCH rgb_v bilinear(const lt_si_lmap *map, const int lf, int32_t off, int32_
     bot = lt_vf_lerp(c.b, d.b, tx);
     o.b = lt_vf_lerp(top, bot, ty);
     return o;
+}
+
+/* The same on one level for every lane (the material's). */
+LT_FETCH rgb_v bilinear(const lt_si_lmap *map, const int lf, int32_t off, int32_t n, lt_vf u, lt_vf v)
+{
+    return bilinear_lv(map, lf, lt_vi_set1(off), lt_vi_set1(n), u, v);
 }
 
 /* atan2(y, x) in [-pi, pi]: the argument reduced to a = min / max in [0, 1], atan(a) by
@@ -372,6 +379,62 @@ static inline void store_rgba_row(float *dst, rgb_v c)
 }
 #endif
 
+/* The two L_spec levels around roughness sl (M - 1) per lane, and the weight of the upper one;
+ * level 0 is the octahedral level there (the source serves s = 0 alone). */
+typedef struct {
+    lt_vi off0, n0, off1, n1;
+    lt_vf t;
+} lvl_pair;
+
+static inline lvl_pair lvl_pair_at(const lt_si_lmap *map, lt_vf sl)
+{
+    const float top = (float)(map->levels - 1);
+    lt_vf p = lt_vf_mul(lt_vf_clamp(sl, lt_vf_zero(), lt_vf_set1(1.0f)), lt_vf_set1(top));
+    lt_vf pf = lt_vf_min(lt_vf_floor(p), lt_vf_set1(top - 1.0f));
+    lt_vi k0 = lt_vf_to_vi(pf), k1 = lt_vi_add(k0, lt_vi_set1(1));
+    lvl_pair q = {lt_vi_gather(map->off, k0), lt_vi_gather(map->n, k0), lt_vi_gather(map->off, k1),
+                  lt_vi_gather(map->n, k1), lt_vf_sub(p, pf)};
+    return q;
+}
+
+/* L_spec on a level pair along (x, y, z): each level bilinear, lerped. */
+LT_FETCH rgb_v lspec_pair(const lt_si_lmap *map, const int lf, const lvl_pair *q, lt_vf x, lt_vf y, lt_vf z)
+{
+    lt_vf u, v;
+    octa(x, y, z, &u, &v);
+    rgb_v a = bilinear_lv(map, lf, q->off0, q->n0, u, v);
+    rgb_v b = bilinear_lv(map, lf, q->off1, q->n1, u, v);
+    a.r = lt_vf_lerp(a.r, b.r, q->t);
+    a.g = lt_vf_lerp(a.g, b.g, q->t);
+    a.b = lt_vf_lerp(a.b, b.b, q->t);
+    return a;
+}
+
+/* L_spec for the lobe's width (render/si_lobe_width.c): at roughness lw_s(mu), along the centroid
+ * direction (rx, ry, rz), or (taps) the mean of two reads at C +- lw_d(mu) b, b the unit vector
+ * of the n-v plane normal to C, pointing toward n. ci, cw: mu's node and weight in the tables. */
+LT_FETCH rgb_v lw_lookup(const lt_si_lmap *map, const int lf, const lt_si_mat *mm, const int lw, lt_vf nx, lt_vf ny,
+                         lt_vf nz, lt_vf rx, lt_vf ry, lt_vf rz, lt_vi ci, lt_vf cw)
+{
+    const lt_vi c1 = lt_vi_add(ci, lt_vi_set1(1));
+    const lvl_pair q = lvl_pair_at(map, lt_vf_lerp(lt_vf_gather(mm->lw_s, ci), lt_vf_gather(mm->lw_s, c1), cw));
+    if (lw != LT_SI_LW_TAPS) return lspec_pair(map, lf, &q, rx, ry, rz);
+    const lt_vf zero = lt_vf_zero(), d = lt_vf_lerp(lt_vf_gather(mm->lw_d, ci), lt_vf_gather(mm->lw_d, c1), cw);
+    normalize_or(&rx, &ry, &rz, nx, ny, nz);
+    lt_vf nc = lt_vf_fma(nx, rx, lt_vf_fma(ny, ry, lt_vf_mul(nz, rz)));
+    lt_vf bx = lt_vf_sub(nx, lt_vf_mul(nc, rx)), by = lt_vf_sub(ny, lt_vf_mul(nc, ry));
+    lt_vf bz = lt_vf_sub(nz, lt_vf_mul(nc, rz));
+    normalize_or(&bx, &by, &bz, zero, zero, zero); /* C along n: no axis, the taps meet */
+    bx = lt_vf_mul(bx, d), by = lt_vf_mul(by, d), bz = lt_vf_mul(bz, d);
+    rgb_v A = lspec_pair(map, lf, &q, lt_vf_add(rx, bx), lt_vf_add(ry, by), lt_vf_add(rz, bz));
+    rgb_v B = lspec_pair(map, lf, &q, lt_vf_sub(rx, bx), lt_vf_sub(ry, by), lt_vf_sub(rz, bz));
+    const lt_vf h = lt_vf_set1(0.5f);
+    A.r = lt_vf_mul(lt_vf_add(A.r, B.r), h);
+    A.g = lt_vf_mul(lt_vf_add(A.g, B.g), h);
+    A.b = lt_vf_mul(lt_vf_add(A.b, B.b), h);
+    return A;
+}
+
 typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const[3], const float *const[3],
                               const float[3], const int32_t *, float *);
 
@@ -381,32 +444,20 @@ typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const
 #include "render/si_shade_tmp.h"
 
 #ifndef LT_SIMD_BACKEND_SCALAR
-/* The twelve classes (render/si_class.c picks one per material, docs/render.md says what each
- * saves): dielectric, semiconductor, conductor and diffuse-free with one or two L_spec levels,
- * and mirror with or without the diffuse lobe, grey or chromatic. */
-#define SIK_NAME dielectric1
+/* The eight classes (render/si_class.c picks one per material, docs/render.md says what each
+ * saves): dielectric, semiconductor, conductor and diffuse-free, which read L_spec the default way
+ * (the lobe's width and taps), and mirror with or without the diffuse lobe, grey or chromatic. */
+#define SIK_NAME dielectric
 #define SIK_BITS (LT_SIK_D | LT_SIK_GREY)
 #include "render/si_shade_tmp.h"
-#define SIK_NAME dielectric2
-#define SIK_BITS (LT_SIK_D | LT_SIK_GREY | LT_SIK_TWO)
-#include "render/si_shade_tmp.h"
-#define SIK_NAME semiconductor1
+#define SIK_NAME semiconductor
 #define SIK_BITS LT_SIK_D
 #include "render/si_shade_tmp.h"
-#define SIK_NAME semiconductor2
-#define SIK_BITS (LT_SIK_D | LT_SIK_TWO)
-#include "render/si_shade_tmp.h"
-#define SIK_NAME conductor1
+#define SIK_NAME conductor
 #define SIK_BITS 0
 #include "render/si_shade_tmp.h"
-#define SIK_NAME conductor2
-#define SIK_BITS LT_SIK_TWO
-#include "render/si_shade_tmp.h"
-#define SIK_NAME dfree1
+#define SIK_NAME dfree
 #define SIK_BITS LT_SIK_GREY
-#include "render/si_shade_tmp.h"
-#define SIK_NAME dfree2
-#define SIK_BITS (LT_SIK_GREY | LT_SIK_TWO)
 #include "render/si_shade_tmp.h"
 #define SIK_NAME mirror
 #define SIK_BITS LT_SIK_MIRROR
@@ -423,25 +474,20 @@ typedef void (*shade_rgba_fn)(const lt_si_tables *, int, int, const float *const
 
 #endif
 
-/* By kernel index (lt_si_kernel_of: 0 general, else 1 + LT_SIK_* bits); mirror with two levels
- * does not exist and takes the general kernel. */
+/* By kernel index (lt_si_kernel_of: 0 general, else 1 + LT_SIK_* bits). */
 typedef const shade_rgba_fn (*kernel_rows)[3];
 #ifdef LT_SIMD_BACKEND_SCALAR
 /* The scalar backend keeps the general kernel alone: it is the fallback, not a fast path, and its
- * twelve class instances took 3 min 20 s to compile in each build (2.1 MB of code) against 45-50 s
+ * class instances (twelve then) took 3 min 20 s to compile in each build (2.1 MB of code) against 45-50 s
  * for a SIMD backend's. Its runs take the general kernel, which gives every class's bits. */
 static const kernel_rows kernels[LT_SI_KERNELS] = {row_general};
 #else
 static const kernel_rows kernels[LT_SI_KERNELS] = {
     row_general,
-    [1 + 0] = row_conductor1,
-    [1 + LT_SIK_TWO] = row_conductor2,
-    [1 + LT_SIK_GREY] = row_dfree1,
-    [1 + (LT_SIK_GREY | LT_SIK_TWO)] = row_dfree2,
-    [1 + LT_SIK_D] = row_semiconductor1,
-    [1 + (LT_SIK_D | LT_SIK_TWO)] = row_semiconductor2,
-    [1 + (LT_SIK_D | LT_SIK_GREY)] = row_dielectric1,
-    [1 + (LT_SIK_D | LT_SIK_GREY | LT_SIK_TWO)] = row_dielectric2,
+    [1 + 0] = row_conductor,
+    [1 + LT_SIK_GREY] = row_dfree,
+    [1 + LT_SIK_D] = row_semiconductor,
+    [1 + (LT_SIK_D | LT_SIK_GREY)] = row_dielectric,
     [1 + LT_SIK_MIRROR] = row_mirror,
     [1 + (LT_SIK_MIRROR | LT_SIK_GREY)] = row_mirror_grey,
     [1 + (LT_SIK_MIRROR | LT_SIK_D)] = row_mirror_d,

@@ -16,10 +16,13 @@
  *     D        the diffuse lobe is present
  *     GREY     the SS and MS slices are the same in R, G and B (checked by si_class.c), so one
  *              fetch each serves the three channels
- *     TWO      L_spec is the lerp of two levels (mm->lvl_t > 0)
+ *   a class without MIRROR reads L_spec the default way: along the centroid, at the lobe's width,
+ *   by two taps (LT_SI_LW_TAPS, si_lobe_width.c)
  * From them, the features the body tests (each a constant, or the general kernel's run-time
- * expression): LOBES (LT_SI_LOBE_*), GREY, TWO, EQUI (level 0 from the source), CEN (L_spec
- * along the centroid), DOM (else along mix(R, n, mm->dom)), MAP (L_ms / L_d from the maps, else SH9).
+ * expression): LOBES (LT_SI_LOBE_*), GREY, TWO (the material's two fixed levels lerped), EQUI
+ * (level 0 from the source), CEN (L_spec along the centroid), DOM (else along mix(R, n, mm->dom)),
+ * LW (the level per pixel from the lobe's width: LT_SI_LW_WIDTH one lookup, LT_SI_LW_TAPS two),
+ * MAP (L_ms / L_d from the maps, else SH9).
  * Generates chunk_<NAME> (one chunk of LT_W pixels), shade_rgba_<D>_<L>_<NAME> for the (D format,
  * L format class) pairs (the general kernel: all twelve; a class: the paths' own four), and the
  * table row_<NAME>[4][3] of them (a class's other pairs: the general kernel's). */
@@ -30,15 +33,17 @@
 #define SIK_EQUI (mm->equi)
 #define SIK_CEN (mm->cen)
 #define SIK_DOM (mm->dom > 0)
+#define SIK_LW (mm->lw)
 #define SIK_MAP (t->diffuse == LT_SI_DIFFUSE_MAP)
 #else
 #define SIK_MIRROR ((SIK_BITS & LT_SIK_MIRROR) != 0)
 #define SIK_LOBES (LT_SI_LOBE_SS | (SIK_MIRROR ? 0 : LT_SI_LOBE_MS) | ((SIK_BITS & LT_SIK_D) ? LT_SI_LOBE_D : 0))
 #define SIK_GREY ((SIK_BITS & LT_SIK_GREY) != 0)
-#define SIK_TWO ((SIK_BITS & LT_SIK_TWO) != 0)
+#define SIK_TWO 0
 #define SIK_EQUI SIK_MIRROR
 #define SIK_CEN (!SIK_MIRROR)
 #define SIK_DOM 0
+#define SIK_LW (SIK_MIRROR ? 0 : LT_SI_LW_TAPS)
 #define SIK_MAP 1
 #endif
 #define SIK_CAT_(a, b) a##b
@@ -76,28 +81,35 @@ static inline __attribute__((always_inline)) rgb_v SIK_FN(chunk_)(const lt_si_ta
         lt_vf d2 = lt_vf_add(d, d);
         lt_vf rx = lt_vf_sub(lt_vf_mul(d2, nx), vx), ry = lt_vf_sub(lt_vf_mul(d2, ny), vy);
         lt_vf rz = lt_vf_sub(lt_vf_mul(d2, nz), vz);
+        lt_vi ci = lt_vi_set1(0); /* the node below mu in the per-material mu tables, and the weight above */
+        lt_vf cw = zero;
         if (SIK_CEN) { /* the centroid direction: w(mu) from the material's table */
             const float cn = (float)(LT_SI_CEN_N - 1);
             lt_vf cx = lt_vf_mul(mu, lt_vf_set1(cn));
             lt_vf cf = lt_vf_min(lt_vf_floor(cx), lt_vf_set1(cn - 1.0f));
-            lt_vi ci = lt_vf_to_vi(cf);
-            lt_vf w = lt_vf_lerp(lt_vf_gather(mm->cenw, ci), lt_vf_gather(mm->cenw, lt_vi_add(ci, lt_vi_set1(1))),
-                                 lt_vf_sub(cx, cf));
+            ci = lt_vf_to_vi(cf);
+            cw = lt_vf_sub(cx, cf);
+            lt_vf w = lt_vf_lerp(lt_vf_gather(mm->cenw, ci), lt_vf_gather(mm->cenw, lt_vi_add(ci, lt_vi_set1(1))), cw);
             rx = lt_vf_lerp(rx, nx, w), ry = lt_vf_lerp(ry, ny, w), rz = lt_vf_lerp(rz, nz, w);
         } else if (SIK_DOM) { /* the dominant direction (render/si.h); octa() is scale-invariant */
             lt_vf f = lt_vf_set1(mm->dom);
             rx = lt_vf_lerp(rx, nx, f), ry = lt_vf_lerp(ry, ny, f), rz = lt_vf_lerp(rz, nz, f);
         }
-        lt_vf u, v;
-        octa(rx, ry, rz, &u, &v);
-        rgb_v L = SIK_EQUI ? equi_bilinear(&t->lspec, lf, rx, ry, rz)
-                           : bilinear(&t->lspec, lf, mm->lvl_off[0], mm->lvl_n[0], u, v);
-        if (SIK_TWO) {
-            const lt_vf lvt = lt_vf_set1(mm->lvl_t);
-            rgb_v L1 = bilinear(&t->lspec, lf, mm->lvl_off[1], mm->lvl_n[1], u, v);
-            L.r = lt_vf_lerp(L.r, L1.r, lvt);
-            L.g = lt_vf_lerp(L.g, L1.g, lvt);
-            L.b = lt_vf_lerp(L.b, L1.b, lvt);
+        rgb_v L;
+        if (SIK_LW) {
+            L = lw_lookup(&t->lspec, lf, mm, SIK_LW, nx, ny, nz, rx, ry, rz, ci, cw);
+        } else {
+            lt_vf u, v;
+            octa(rx, ry, rz, &u, &v);
+            L = SIK_EQUI ? equi_bilinear(&t->lspec, lf, rx, ry, rz)
+                         : bilinear(&t->lspec, lf, mm->lvl_off[0], mm->lvl_n[0], u, v);
+            if (SIK_TWO) {
+                const lt_vf lvt = lt_vf_set1(mm->lvl_t);
+                rgb_v L1 = bilinear(&t->lspec, lf, mm->lvl_off[1], mm->lvl_n[1], u, v);
+                L.r = lt_vf_lerp(L.r, L1.r, lvt);
+                L.g = lt_vf_lerp(L.g, L1.g, lvt);
+                L.b = lt_vf_lerp(L.b, L1.b, lvt);
+            }
         }
         lt_vf e_r = dfetch(t, df, mm, slot_ss + 0, 0, xi, fr);
         lt_vf e_g = SIK_GREY ? e_r : dfetch(t, df, mm, slot_ss + 1, 1, xi, fr);
@@ -209,4 +221,5 @@ static const shade_rgba_fn SIK_FN(row_)[4][3] = {
 #undef SIK_EQUI
 #undef SIK_CEN
 #undef SIK_DOM
+#undef SIK_LW
 #undef SIK_MAP

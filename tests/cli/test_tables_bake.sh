@@ -37,7 +37,7 @@ expect_fail "refuses another environment" "baked under another environment" "$LU
 expect_fail "refuses a path it was not baked for" "si-f32.ltset.*bake it with: lutra tables bake" "$LUTRA" render --scene chart $F --path si-f32 $R --tables "$T/chart" -o "$T/c.exr"
 expect_fail "refuses another L_spec size" "L_spec size 32, not 64" "$LUTRA" render --scene chart --lspec-size 64 --env studio:256x128 --path si-u16 $R --tables "$T/chart" -o "$T/c.exr"
 expect_fail "refuses another L format" "L_spec format" "$LUTRA" render --scene chart $F --lformat f32 --path si-u16 $R --tables "$T/chart" -o "$T/c.exr"
-expect_fail "refuses another reflection" "reflect centroid, not mirror" "$LUTRA" render --scene chart $F --reflect mirror --path si-u16 $R --tables "$T/chart" -o "$T/c.exr"
+expect_fail "refuses another reflection" "reflect taps, not mirror" "$LUTRA" render --scene chart $F --reflect mirror --path si-u16 $R --tables "$T/chart" -o "$T/c.exr"
 mkdir -p "$T/old"
 python3 "$PY" "$T/chart/si-u16.ltset" --set-code "lutra 0.0.1 (0000000)" "$T/old/si-u16.ltset"
 expect_fail "refuses another code version" "baked by another code version \(lutra 0.0.1" "$LUTRA" render --scene chart $F --path si-u16 $R --tables "$T/old" -o "$T/c.exr"

@@ -1,7 +1,7 @@
 /* The material-class kernels of the si paths (render/si_class.c, render/si_shade_tmp.h) against
  * the general kernel: every class on its own materials, in every D format (f32, f16, u16, u8,
  * which also covers the three L formats f32, f16, RGB9E5) and under the options no class covers
- * (--reflect dominant|mirror, --env-diffuse sh9: those materials must take the general kernel),
+ * (--reflect dominant|mirror|centroid|width, --env-diffuse sh9: those materials must take the general kernel),
  * on every SIMD backend this machine runs, must give the same bits as the general kernel (lt_si_shade, which is the template with
  * every feature read at run time). The class each material gets is checked against a rule made
  * here from (s, r, g, rho) alone, not from the build's fields. */
@@ -65,7 +65,8 @@ static const mdef defs[] = {
     {0.0f, GREY3(0.0f), GREY3(0.9f), GREY3(1.0f)}, /* g = 1: no diffuse even with rho */
     /* r = g = 0 still reflects at grazing angles (the SS lobe exists): a dielectric */
     {0.5f, GREY3(0.9f), GREY3(0.0f), GREY3(0.0f)},
-    /* the general kernel: level 0 read from the source under a second level */
+    /* s below the first level: the default lookup reads octahedral level 0 (a class); under
+     * --reflect centroid the source under a second level (the general kernel) */
     {0.1f, GREY3(0.5f), GREY3(0.04f), GREY3(0.0f)},
 };
 #define NM ((int)(sizeof defs / sizeof defs[0]))
@@ -77,25 +78,24 @@ typedef struct {
     lt_si_diffuse diffuse;
 } config;
 static const config configs[] = {
-    {LT_TAB_F32, LT_SI_REFLECT_CENTROID, LT_SI_DIFFUSE_MAP},  {LT_TAB_F16, LT_SI_REFLECT_CENTROID, LT_SI_DIFFUSE_MAP},
-    {LT_TAB_U16, LT_SI_REFLECT_CENTROID, LT_SI_DIFFUSE_MAP},  {LT_TAB_U8, LT_SI_REFLECT_CENTROID, LT_SI_DIFFUSE_MAP},
+    {LT_TAB_F32, LT_SI_REFLECT_TAPS, LT_SI_DIFFUSE_MAP},      {LT_TAB_F16, LT_SI_REFLECT_TAPS, LT_SI_DIFFUSE_MAP},
+    {LT_TAB_U16, LT_SI_REFLECT_TAPS, LT_SI_DIFFUSE_MAP},      {LT_TAB_U8, LT_SI_REFLECT_TAPS, LT_SI_DIFFUSE_MAP},
     {LT_TAB_U16, LT_SI_REFLECT_DOMINANT, LT_SI_DIFFUSE_MAP},  {LT_TAB_F32, LT_SI_REFLECT_MIRROR, LT_SI_DIFFUSE_MAP},
-    {LT_TAB_U16, LT_SI_REFLECT_CENTROID, LT_SI_DIFFUSE_SH9},
+    {LT_TAB_U16, LT_SI_REFLECT_CENTROID, LT_SI_DIFFUSE_MAP},  {LT_TAB_F32, LT_SI_REFLECT_WIDTH, LT_SI_DIFFUSE_MAP},
+    {LT_TAB_U16, LT_SI_REFLECT_TAPS, LT_SI_DIFFUSE_SH9},
 };
 #define NCFG ((int)(sizeof configs / sizeof configs[0]))
 
 /* The class from (s, r, g, rho) and the options, independently of the build. */
-static lt_si_class expect_class(const mdef *d, const config *cf, int *two)
+static lt_si_class expect_class(const mdef *d, const config *cf)
 {
     const int grey = d->r[0] == d->r[1] && d->r[1] == d->r[2] && d->g[0] == d->g[1] && d->g[1] == d->g[2];
     int diffuse = 0;
     for (int c = 0; c < 3; c++) diffuse |= d->rho[c] > 0 && d->g[c] < 1;
-    double x = d->s * (LEVELS - 1);
-    *two = fabs(x - floor(x + 0.5)) > 1e-4;
     if (cf->diffuse != LT_SI_DIFFUSE_MAP && (d->s > 0 || diffuse)) return LT_SI_CLASS_GENERAL;
     if (d->s == 0) return LT_SI_CLASS_MIRROR;
-    if (cf->reflect != LT_SI_REFLECT_CENTROID) return LT_SI_CLASS_GENERAL;
-    if (*two && x < 1) return LT_SI_CLASS_GENERAL; /* level 0 is the source: general */
+    /* rough: the default lookup (per-pixel level, two taps) only, wherever s lies between levels */
+    if (cf->reflect != LT_SI_REFLECT_TAPS) return LT_SI_CLASS_GENERAL;
     if (diffuse) return grey ? LT_SI_CLASS_DIELECTRIC : LT_SI_CLASS_SEMICONDUCTOR;
     return grey ? LT_SI_CLASS_DIFFUSE_FREE : LT_SI_CLASS_CONDUCTOR;
 }
@@ -145,12 +145,11 @@ static void test_classes_match_general(void **state)
         char err[256];
         assert_int_equal(lt_si_build(&t, &env, mats, NM, &o, err, sizeof err), 0);
         for (int m = 0; m < NM; m++) {
-            int two;
-            const lt_si_class want = expect_class(&defs[m], cf, &two);
+            const lt_si_class want = expect_class(&defs[m], cf);
             const int k = lt_si_kernel_of(&t, m);
-            if (lt_si_kernel_class(k) != want || (want != LT_SI_CLASS_GENERAL && ((k - 1) & LT_SIK_TWO ? 1 : 0) != two))
-                fail_msg("config %d material %d: kernel %d (%s), expected %s, two %d", f, m, k,
-                         lt_si_class_name(lt_si_kernel_class(k)), lt_si_class_name(want), two);
+            if (lt_si_kernel_class(k) != want)
+                fail_msg("config %d material %d: kernel %d (%s), expected %s", f, m, k,
+                         lt_si_class_name(lt_si_kernel_class(k)), lt_si_class_name(want));
             seen[want]++;
             for (int b = 0; b < LT_SIMD_COUNT; b++) {
                 if (!lt_simd_available((lt_simd_backend)b)) continue;

@@ -99,9 +99,13 @@ static void test_psnr_vs_u16(void **state)
      * measured against si-u16 reading that same level, the equirect source switched off */
     void *equi = f.si.lspec.equi;
     f.si.lspec.equi = NULL;
-    for (int m = 0; m < f.si.nmat; m++) f.si.mat[m].equi = 0;
+    /* nor the lobe's width and taps (--reflect taps, the default): si-fixed reads each material's
+     * own levels along the centroid, which si-u16 does with lw off (--reflect centroid) */
+    int lw[49];
+    for (int m = 0; m < f.si.nmat; m++) f.si.mat[m].equi = 0, lw[m] = f.si.mat[m].lw, f.si.mat[m].lw = 0;
     float *a = render(&f, LT_PATH_SI_FIXED, 1), *b = render(&f, LT_PATH_SI_U16, 1);
     f.si.lspec.equi = equi;
+    for (int m = 0; m < f.si.nmat; m++) f.si.mat[m].lw = lw[m];
     uint8_t *mask = covered_mask(&f);
     lt_metrics m;
     assert_int_equal(lt_metrics_compare(a, b, W, H, 4, mask, &m, NULL), 0);

@@ -98,6 +98,9 @@ static void env_smooth(lt_image *env)
                 rgb[0] = 1.0 + 0.8 * d[1] + 0.3 * d[0];
                 rgb[1] = 1.0 + 0.6 * d[1] - 0.2 * d[2];
                 rgb[2] = 1.0 + 0.4 * d[1] * d[1] + 0.2 * d[0] * d[2];
+                /* kind 2: with sharp-edged strips, softboxes whose edges a grazing lobe smears */
+                double strip = smooth_kind == 2 && ((d[1] > 0.3 && d[1] < 0.45) || fabs(d[0]) < 0.12) ? 6.0 : 0.0;
+                for (int c = 0; c < 3; c++) rgb[c] += strip;
             }
             for (int c = 0; c < 3; c++) env->rgb[3 * (y * env->w + x) + c] = (float)rgb[c];
         }
@@ -235,6 +238,32 @@ static void test_dominant_direction(void **state)
     lt_image_free(&env);
 }
 
+/* The lobe's width and taps (--reflect taps, the default; render/si_lobe_width.c) against the
+ * centroid at the material's own level, on a map of sharp-edged strips, where the centroid blurs
+ * a grazing reflection across the plane of n and v by about 1/mu too much: the mean and the worst
+ * pixel both fall at s = 0.3, where the chart's error lived (docs/accuracy.md part 3b). */
+static void test_lobe_width(void **state)
+{
+    (void)state;
+    smooth_kind = 2;
+    lt_image env;
+    env_smooth(&env);
+    lt_pool *pool = lt_pool_create(2);
+    lt_material m = {{0, 0, 0}, 0.3f, {0.9f, 0.8f, 0.7f}, {0.5f, 0.5f, 0.5f}};
+    double mt, xt, mw, xw, mc, xc;
+    compare_rf(&m, &env, 256, LT_SI_REFLECT_TAPS, &mt, &xt, pool);
+    compare_rf(&m, &env, 256, LT_SI_REFLECT_WIDTH, &mw, &xw, pool);
+    compare_rf(&m, &env, 256, LT_SI_REFLECT_CENTROID, &mc, &xc, pool);
+    print_message("metal sphere (s 0.3) under strips: mean |diff| / mean: taps %.4f, width %.4f, centroid %.4f; "
+                  "worst pixel %.4f, %.4f, %.4f\n", mt, mw, mc, xt, xw, xc);
+    assert_true(mt < mc);
+    assert_true(mw < mc);
+    assert_true(xt < xc);
+    smooth_kind = 1;
+    lt_pool_destroy(pool);
+    lt_image_free(&env);
+}
+
 /* The same comparison under the studio map without its sun (softboxes of radiance 10..40 with
  * sharp edges): printed for docs/render.md, not asserted, since SH9 rings on those edges. */
 static void test_studio_report(void **state)
@@ -317,6 +346,7 @@ int main(void)
         cmocka_unit_test(test_diffuse_sphere),
         cmocka_unit_test(test_metal_sphere),
         cmocka_unit_test(test_dominant_direction),
+        cmocka_unit_test(test_lobe_width),
         cmocka_unit_test(test_studio_report),
         cmocka_unit_test(test_is_furnace),
     };
