@@ -3,6 +3,7 @@
  * library turns Y-only and luminance/chroma images into RGB). Exceptions never cross into C: the
  * C interface catches them and returns 0 with ImfErrorMessage(). */
 #include <ImfCRgbaFile.h>
+#include <errno.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -11,9 +12,53 @@
 #include "io/image.h"
 #include "platform/mem.h"
 
+/* The C++ library allocates each attribute at the size its header declares before reading it,
+ * so a few bytes can make it ask for gigabytes (a fuzzer's find: a 1.8 KB file declaring a
+ * 1.7 GB string). Core, which read the header first, does not bound them. So every attribute
+ * of every header must fit inside the file before the library sees it. Returns 0, or -1 with why. */
+static int attrs_fit(const char *path, char *err, size_t errn)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return snprintf(err, errn, "%s: cannot open: %s", path, strerror(errno)), -1;
+    long total = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+    unsigned char v[8];
+    int rc = total < 8 || fseek(f, 0, SEEK_SET) != 0 || fread(v, 1, 8, f) != 8 ? -1 : 0;
+    const int multipart = (v[5] & 0x10) != 0; /* version flags: bit 12 */
+    for (int header = 0; rc == 0; header++) {
+        char name[2][256];
+        int attrs = 0;
+        for (;;) {
+            for (int k = 0; k < 2 && rc == 0; k++) { /* the name, then the type */
+                int c = 0, n = 0;
+                while ((c = fgetc(f)) > 0 && n < 255) name[k][n++] = (char)c;
+                name[k][n] = 0;
+                if (c != 0) rc = -1; /* end of file, or longer than the format allows */
+                if (k == 0 && n == 0) break;
+            }
+            if (rc != 0 || !name[0][0]) break;
+            unsigned char b[4];
+            if (fread(b, 1, 4, f) != 4) { rc = -1; break; }
+            int32_t size = (int32_t)((uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24);
+            long at = ftell(f);
+            if (size < 0 || at < 0 || size > total - at || fseek(f, size, SEEK_CUR) != 0) {
+                snprintf(err, errn, "%s: corrupt EXR header: attribute '%s' (%s) declares %ld bytes, more than the file holds",
+                         path, name[0], name[1], (long)size);
+                fclose(f);
+                return -1;
+            }
+            attrs++;
+        }
+        if (rc != 0 || !multipart || attrs == 0) break; /* one header, or the empty one ending a multi-part list */
+    }
+    fclose(f);
+    if (rc != 0) return snprintf(err, errn, "%s: corrupt EXR header: truncated or malformed attribute list", path), -1;
+    return 0;
+}
+
 int lt_io_load_exr_rgba(const char *path, lt_image *img, lt_io_image_info *info, char *err, size_t errn)
 {
     memset(img, 0, sizeof *img);
+    if (attrs_fit(path, err, errn) != 0) return -1;
     ImfInputFile *in = ImfOpenInputFile(path);
     if (!in) {
         snprintf(err, errn, "%s: OpenEXR (ImfCRgbaFile) cannot open: %s", path, ImfErrorMessage());

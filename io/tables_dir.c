@@ -214,7 +214,8 @@ int lt_tables_read(const char *file, lt_tables_key *k, lt_blobs *b, void **bufp,
         bl->count = get32(e + 44);
         uint64_t off = get64(e + 48), len = get64(e + 56);
         if ((unsigned)bl->type > LT_BLOB_U16 || (uint64_t)bl->dims[0] * bl->dims[1] != bl->count ||
-            len != (uint64_t)bl->count * lt_blob_elem_size(bl->type) || off < dir_end || off > n || len > n - off) {
+            len != (uint64_t)bl->count * lt_blob_elem_size(bl->type) || off < dir_end || off > n || len > n - off ||
+            off % 64) { /* the format's 64-byte alignment: the readers load the data in place, as int32 and float */
             why = "a directory entry is inconsistent (type, dims, bytes or offset)";
             break;
         }

@@ -42,3 +42,7 @@ expect_fail "env info junk" 'junk\.exr: not an image lutra reads' "$LUTRA" env i
 expect_fail "env info no file" 'expected one FILE' "$LUTRA" env info
 expect_fail "env unknown subverb" "unknown subverb 'nosuch'" "$LUTRA" env nosuch
 expect_out "env bench types" '^   octahedral ' "$LUTRA" env bench --only types --dirs 20000
+# a DWAA header whose string attribute declares 1.7 GB in a 1.8 KB file (a fuzzer's find: the
+# C++ library allocated it before reading) is refused before that library sees it
+expect_fail "env info EXR attribute past the end" "attribute 'lutra:envmapConvention' \(string\) declares 1701970004 bytes, more than the file holds" \
+  "$LUTRA" env info "$(dirname "$0")/../fuzz/seeds/exr/attr-size-past-eof.exr"
