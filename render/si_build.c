@@ -379,8 +379,9 @@ static int fail(char *err, size_t errn, const char *msg)
 }
 
 /* Material m's tables over mu (the centroid's weights, the lobe's width), which depend on s
- * alone: copied from an earlier material of the same s (a chart row shares one), else computed. */
-static void mu_tables(lt_si_tables *t, const lt_material *mats, int m, const double *km)
+ * alone (s clamped to [0, 1]): copied from an earlier material of the same s (a chart row shares
+ * one), else computed. */
+static void mu_tables(lt_si_tables *t, const lt_material *mats, int m, float s, const double *km)
 {
     lt_si_mat *mm = &t->mat[m];
     for (int j = 0; j < m; j++) {
@@ -391,7 +392,6 @@ static void mu_tables(lt_si_tables *t, const lt_material *mats, int m, const dou
         memcpy(mm->lw_d, mj->lw_d, sizeof mm->lw_d);
         return;
     }
-    float s = mats[m].s > 0 ? (mats[m].s < 1 ? mats[m].s : 1) : 0;
     if (mm->cen) lt_si_centroid_weights(s, LT_SI_CEN_N, mm->cenw);
     if (mm->lw) lt_si_lw_tables(km, s, LT_SI_CEN_N, mm->lw_s, mm->lw_d);
 }
@@ -525,7 +525,7 @@ int lt_si_build(lt_si_tables *t, const lt_image *env, const lt_material *mats, i
         mm->cen = (o->reflect == LT_SI_REFLECT_CENTROID || lw) && s > 0;
         /* the per-pixel level lerps two levels, so it needs two; a mirror reads R at level 0 */
         mm->lw = mm->cen && M >= 2 ? lw : 0;
-        mu_tables(t, mats, m, km);
+        mu_tables(t, mats, m, s, km);
     }
     lt_si_classify(t);
     t->build_ms = lt_clock_ms_since(t0);
